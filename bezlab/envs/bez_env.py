@@ -1,0 +1,226 @@
+"""BezEnv: N Bez robots in one batch-locked TorchRL environment.
+
+One `step` writes joint targets for all robots, advances MuJoCo `sim.substeps` physics steps
+on a thread pool (`mujoco.batch.Batch`), and returns the observation, the weighted sum of the
+reward terms, every term's weighted value under `("reward_terms", name)`, and done flags.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+import numpy as np
+import torch
+from tensordict import TensorDict, TensorDictBase
+from torchrl.data import Bounded, Categorical, Composite, Unbounded
+from torchrl.envs import EnvBase
+
+from bezlab.envs.sim import BezSim, build_model
+from bezlab.envs.state import BezState, read_state, yaw_of
+from bezlab.envs.tasks import TASKS
+from bezlab.envs.terms import OBSERVATIONS, REWARDS, TERMINATIONS
+from bezlab.robot import constants as C
+
+# A robot whose speed exceeds this is numerically exploding: reset it rather than go on.
+MAX_SPEED = 1e3
+
+
+def _params(cfg: Mapping | None) -> dict:
+    return {} if cfg is None else dict(cfg)
+
+
+class BezEnv(EnvBase):
+    """Batch-locked env of `num_envs` robots; `cfg` holds `task`, `sim` and `robot` (conf/)."""
+
+    batch_locked = True
+    _has_frame_skip = True  # sim.substeps are MuJoCo steps; no FrameSkipTransform on top
+
+    def __init__(self, cfg: Mapping, num_envs: int, seed: int | None = None, device: str = "cpu"):
+        if not isinstance(num_envs, int) or num_envs <= 0:
+            raise ValueError(f"num_envs must be a positive integer, got {num_envs!r}")
+        task_cfg, sim_cfg, robot_cfg = cfg["task"], cfg["sim"], cfg["robot"]
+        if task_cfg["name"] not in TASKS:
+            raise ValueError(f"unknown task {task_cfg['name']!r}; available: {sorted(TASKS)}")
+        super().__init__(device=device, batch_size=torch.Size([num_envs]))
+        self._run_type_checks = False
+        self.num_envs = num_envs
+        self.task = TASKS[task_cfg["name"]](task_cfg)
+        self._configure_terms(task_cfg)
+        self.action_scale = float(task_cfg["action_scale"])
+        if not 0 < self.action_scale <= np.pi:
+            raise ValueError(f"task.action_scale must lie in (0, pi], got {self.action_scale}")
+        self.frozen = [C.joint_index(j) for j in task_cfg.get("frozen_joints", []) or []]
+        self.contact_height = float(task_cfg["contact_height"])
+        self.reset_cfg = dict(task_cfg["reset"])
+        self.sim = BezSim(build_model(robot_cfg, sim_cfg, with_ball=self.task.uses_ball), num_envs,
+                          int(sim_cfg["substeps"]), int(sim_cfg.get("nthread", 0)))
+        self.max_steps = int(round(float(task_cfg["episode_length_s"]) / self.sim.control_dt))
+        self.unstable_resets = 0  # robots reset because their physics blew up
+
+        n = num_envs
+        self.ready_pose = torch.tensor(C.ready_pose_vector(), dtype=torch.float32)
+        self.lower = torch.tensor(self.sim.lower, dtype=torch.float32)
+        self.upper = torch.tensor(self.sim.upper, dtype=torch.float32)
+        self.goal_xy, self.start_xy = torch.zeros(n, 2), torch.zeros(n, 2)
+        self.start_heading = torch.zeros(n)
+        self.ball_start_xy = torch.zeros(n, 2)
+        self.action = torch.zeros(n, C.NUM_JOINTS)
+        self.prev_action = torch.zeros(n, C.NUM_JOINTS)
+        self.episode_step = torch.zeros(n, dtype=torch.long)
+        self.prev_lin_vel: torch.Tensor | None = None
+        self.gen = torch.Generator().manual_seed(0 if seed is None else seed)
+        self.state: BezState | None = None
+        self._reset_robots(torch.arange(n))
+        self.state = self._read()
+        self._make_specs()
+        if seed is not None:
+            self.set_seed(seed)
+
+    # ---------------------------------------------------------------- configuration
+    def _configure_terms(self, task_cfg: Mapping) -> None:
+        obs_cfg = task_cfg.get("observations") or {}
+        if not obs_cfg:
+            raise ValueError(f"task.observations is empty; available terms: {sorted(OBSERVATIONS)}")
+        self.obs_terms, self.obs_noise = [], []
+        for name, p in obs_cfg.items():
+            p = _params(p)
+            noise = float(p.pop("noise", 0.0))
+            self.obs_terms.append(OBSERVATIONS.bind(name, p, "task.observations"))
+            self.obs_noise.append(noise)
+        self.reward_terms, self.reward_weights = [], []
+        for name, p in (task_cfg.get("rewards") or {}).items():
+            p = _params(p)
+            if "weight" not in p:
+                raise ValueError(f"task.rewards.{name} needs a weight")
+            weight = float(p.pop("weight"))
+            term = REWARDS.bind(name, p, "task.rewards")
+            if weight != 0.0:  # a zero weight costs nothing
+                self.reward_terms.append(term)
+                self.reward_weights.append(weight)
+        self.term_terms = [TERMINATIONS.bind(name, _params(p), "task.terminations")
+                           for name, p in (task_cfg.get("terminations") or {}).items()]
+
+    def _make_specs(self) -> None:
+        n = self.num_envs
+        obs = self._observe(self.state, noise=False)
+        self.obs_dim = obs.shape[-1]
+        self.observation_spec = Composite(
+            observation=Unbounded((n, self.obs_dim)),
+            reward_terms=Composite({t.name: Unbounded((n, 1)) for t in self.reward_terms}, shape=(n,)),
+            unstable=Unbounded((n, 1), dtype=torch.bool),
+            shape=(n,),
+        )
+        self.action_spec = Bounded(-1.0, 1.0, (n, C.NUM_JOINTS))
+        self.reward_spec = Unbounded((n, 1))
+        self.done_spec = Composite(
+            {k: Categorical(2, (n, 1), dtype=torch.bool) for k in ("done", "terminated", "truncated")},
+            shape=(n,))
+
+    # ---------------------------------------------------------------- state
+    def _read(self) -> BezState:
+        s = read_state(self.sim, self.prev_lin_vel, self.contact_height, goal_xy=self.goal_xy,
+                       start_xy=self.start_xy, action=self.action, prev_action=self.prev_action,
+                       episode_step=self.episode_step, ball_start_xy=self.ball_start_xy)
+        s.extras["ready_pose"] = self.ready_pose
+        self.prev_lin_vel = s.lin_vel_world
+        return s
+
+    def _observe(self, s: BezState, noise: bool = True) -> torch.Tensor:
+        parts = []
+        for term, std in zip(self.obs_terms, self.obs_noise):
+            x = term(s)
+            if noise and std > 0:
+                x = x + std * torch.randn(x.shape, generator=self.gen)
+            parts.append(x)
+        return torch.cat(parts, dim=-1)
+
+    def _reset_robots(self, ids: torch.Tensor) -> None:
+        """Ready pose plus noise, feet on the floor; the task places goal and ball."""
+        n = len(ids)
+        if n == 0:
+            return
+        idx = ids.numpy()
+        joints = self.ready_pose + float(self.reset_cfg.get("joint_noise", 0.0)) * torch.randn(
+            n, C.NUM_JOINTS, generator=self.gen)
+        joints = torch.minimum(torch.maximum(joints, self.lower), self.upper)
+        yaw = (torch.rand(n, generator=self.gen) * 2 - 1) * float(self.reset_cfg.get("yaw_range", 0.0))
+        qpos = np.repeat(self.sim.ready_qpos[None], n, axis=0)
+        qpos[:, self.sim.joint_qpos] = joints.double().numpy()
+        r = self.sim.root_qpos
+        qpos[:, r + 3] = np.cos(yaw.double().numpy() / 2)
+        qpos[:, r + 6] = np.sin(yaw.double().numpy() / 2)
+        self.start_xy[ids] = torch.from_numpy(qpos[:, r:r + 2]).float()
+        self.start_heading[ids] = yaw
+        self.task.reset(self, ids, self.gen)
+        if self.sim.has_ball:
+            b = self.sim.ball_qpos
+            qpos[:, b:b + 2] = self.ball_start_xy[ids].double().numpy()
+        self.sim.reset(idx, qpos, np.zeros((n, self.sim.model.nv)))
+        self.sim.ctrl[idx] = self.sim.ready_joints
+        self.sim.mocap_pos[idx, 0, :2] = self.goal_xy[ids].double().numpy()
+        self.action[ids] = 0.0
+        self.prev_action[ids] = 0.0
+        self.episode_step[ids] = 0
+        if self.prev_lin_vel is not None:
+            self.prev_lin_vel[ids] = 0.0
+
+    # ---------------------------------------------------------------- EnvBase API
+    def _reset(self, tensordict: TensorDictBase | None = None, **kwargs) -> TensorDictBase:
+        mask = None if tensordict is None else tensordict.get("_reset", None)
+        ids = torch.arange(self.num_envs) if mask is None else mask.reshape(-1).nonzero().squeeze(-1)
+        self._reset_robots(ids)
+        self.state = self._read()
+        return self._output(self.state, torch.zeros(self.num_envs, dtype=torch.bool), reset=True)
+
+    def _output(self, s: BezState, unstable: torch.Tensor, reset: bool = False,
+                values: list | None = None) -> TensorDict:
+        n = self.num_envs
+        if values is None:
+            values = [torch.zeros(n)] * len(self.reward_terms)
+        terms = {t.name: v[:, None] for t, v in zip(self.reward_terms, values)}
+        out = {"observation": self._observe(s), "unstable": unstable[:, None],
+               "reward_terms": TensorDict(terms, batch_size=[n])}
+        if reset:
+            zeros = torch.zeros(n, 1, dtype=torch.bool)
+            out |= {"done": zeros, "terminated": zeros.clone(), "truncated": zeros.clone()}
+        return TensorDict(out, batch_size=[n])
+
+    def _step(self, tensordict: TensorDictBase) -> TensorDictBase:
+        action = tensordict.get("action").clamp(-1.0, 1.0)
+        self.prev_action.copy_(self.action)
+        self.action.copy_(action)
+        target = self.ready_pose + self.action_scale * action
+        if self.frozen:
+            target[:, self.frozen] = self.ready_pose[self.frozen]
+        target = torch.minimum(torch.maximum(target, self.lower), self.upper)
+        self.sim.ctrl[:] = target.numpy()
+        failed = self.sim.step()
+        self.episode_step += 1
+        s = self._read()
+        unstable = ~(torch.isfinite(s.torso_pos).all(-1) & torch.isfinite(s.joint_vel).all(-1)
+                     & (torch.from_numpy(np.abs(self.sim.qvel).max(-1)) < MAX_SPEED))
+        unstable[torch.from_numpy(failed)] = True
+        values = [w * t(s) for t, w in zip(self.reward_terms, self.reward_weights)]
+        reward = torch.stack(values, -1).sum(-1) if values else torch.zeros(self.num_envs)
+        terminated = torch.zeros(self.num_envs, dtype=torch.bool)
+        for t in self.term_terms:
+            terminated |= t(s)
+        truncated = (self.episode_step >= self.max_steps) | unstable
+        if unstable.any():  # reset blown-up robots now so that nothing non-finite leaves the env
+            self.unstable_resets += int(unstable.sum())
+            bad = unstable.nonzero().squeeze(-1)
+            self._reset_robots(bad)
+            s = self._read()
+            reward = torch.where(unstable, 0.0, reward)
+            values = [torch.where(unstable, 0.0, v) for v in values]
+            terminated &= ~unstable
+        self.state = s
+        out = self._output(s, unstable, values=values)
+        out["reward"] = reward[:, None]
+        out["terminated"] = terminated[:, None]
+        out["truncated"] = truncated[:, None]
+        out["done"] = (terminated | truncated)[:, None]
+        return out
+
+    def _set_seed(self, seed: int | None) -> None:
+        self.gen.manual_seed(0 if seed is None else int(seed))

@@ -1,0 +1,103 @@
+"""N Bez robots stepped as one `mujoco.batch.Batch`, with live numpy views of their state."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+import mujoco
+import mujoco.batch
+import numpy as np
+
+from bezlab.robot import constants as C
+from bezlab.robot.mjcf import bez_mjcf
+from bezlab.robot.servo import apply_servos
+
+SOLVERS = {"newton": mujoco.mjtSolver.mjSOL_NEWTON, "cg": mujoco.mjtSolver.mjSOL_CG,
+           "pgs": mujoco.mjtSolver.mjSOL_PGS}
+INTEGRATORS = {"implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST,
+               "euler": mujoco.mjtIntegrator.mjINT_EULER, "rk4": mujoco.mjtIntegrator.mjINT_RK4,
+               "implicit": mujoco.mjtIntegrator.mjINT_IMPLICIT}
+CONES = {"pyramidal": mujoco.mjtCone.mjCONE_PYRAMIDAL, "elliptic": mujoco.mjtCone.mjCONE_ELLIPTIC}
+
+
+def _choice(table: Mapping, value: str, field: str):
+    if value not in table:
+        raise ValueError(f"{field} must be one of {list(table)}, got {value!r}")
+    return table[value]
+
+
+def build_model(robot: Mapping, sim: Mapping, with_ball: bool, powered: bool = True) -> mujoco.MjModel:
+    """Compile Bez with the configured feet, servos and physics options."""
+    control_hz, substeps = float(sim["control_hz"]), int(sim["substeps"])
+    if control_hz <= 0 or substeps < 1:
+        raise ValueError(f"sim.control_hz must be > 0 and sim.substeps >= 1, got {control_hz}, {substeps}")
+    xml = bez_mjcf(feet=robot["feet"], ball=with_ball, fix_bicep_mass=bool(robot["fix_bicep_mass"]),
+                   timestep=1.0 / (control_hz * substeps), floor_friction=float(sim["floor_friction"]))
+    model = mujoco.MjModel.from_xml_string(xml)
+    model.opt.solver = _choice(SOLVERS, sim["solver"], "sim.solver")
+    model.opt.integrator = _choice(INTEGRATORS, sim["integrator"], "sim.integrator")
+    model.opt.cone = _choice(CONES, sim["cone"], "sim.cone")
+    model.opt.iterations = int(sim["iterations"])
+    model.opt.o_solref[:] = [float(x) for x in sim.get("contact_solref", [0.02, 1.0])]
+    apply_servos(model, robot["servo"], powered=powered)
+    return model
+
+
+class BezSim:
+    """The batch and the indices bezlab reads from it; all arrays are (N, ...) numpy views."""
+
+    def __init__(self, model: mujoco.MjModel, num_envs: int, substeps: int, nthread: int = 0):
+        self.model, self.num_envs, self.substeps = model, num_envs, substeps
+        self.control_dt = model.opt.timestep * substeps
+        self.batch = mujoco.batch.Batch(model, num_envs, nthread)
+        b = self.batch
+        self.qpos, self.qvel, self.ctrl, self.mocap_pos = b.qpos, b.qvel, b.ctrl, b.mocap_pos
+        # Derived fields are those of the last substep's forward pass (as after mj_step): one
+        # substep behind qpos/qvel, which is what bezlab reads for the robot's own state.
+        self.site_xpos, self.xpos, self.xquat = b.bind("site_xpos"), b.bind("xpos"), b.bind("xquat")
+        self.actuator_force = b.bind("actuator_force")
+        self.joint_qpos = np.array([model.joint(j).qposadr[0] for j in C.JOINT_NAMES])
+        self.joint_dof = np.array([model.joint(j).dofadr[0] for j in C.JOINT_NAMES])
+        self.actuators = np.array([model.actuator(j).id for j in C.JOINT_NAMES])
+        self.root_qpos = model.joint("root").qposadr[0]
+        self.root_dof = model.joint("root").dofadr[0]
+        self.has_ball = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, C.BALL) >= 0
+        if self.has_ball:
+            self.ball_qpos = model.joint("ball").qposadr[0]
+            self.ball_dof = model.joint("ball").dofadr[0]
+        self.corner_sites = np.array([model.site(s).id for s in C.FOOT_CORNER_SITES])
+        self.head_body = model.body(C.HEAD).id
+        self.torso_body = model.body(C.TORSO).id
+        self.lower = model.jnt_range[[model.joint(j).id for j in C.JOINT_NAMES], 0].copy()
+        self.upper = model.jnt_range[[model.joint(j).id for j in C.JOINT_NAMES], 1].copy()
+        self.ready_joints = np.array(C.ready_pose_vector())
+        self.ready_qpos = self._standing_qpos(self.ready_joints)
+
+    def _standing_qpos(self, joints: np.ndarray) -> np.ndarray:
+        """qpos with `joints` and the root placed so the lowest foot corner touches the floor."""
+        data = mujoco.MjData(self.model)
+        qpos = self.model.qpos0.copy()
+        qpos[self.root_qpos:self.root_qpos + 7] = [0, 0, 0, 1, 0, 0, 0]
+        qpos[self.joint_qpos] = joints
+        data.qpos[:] = qpos
+        mujoco.mj_kinematics(self.model, data)
+        qpos[self.root_qpos + 2] = -data.site_xpos[self.corner_sites, 2].min()
+        return qpos
+
+    def step(self) -> np.ndarray:
+        """Advance every robot one control step; return the ids whose physics raised."""
+        try:
+            self.batch.step(nstep=self.substeps)
+        except mujoco.batch.SimulationError as err:
+            return np.asarray(err.ids)
+        return np.zeros(0, dtype=np.int64)
+
+    def reset(self, ids: np.ndarray, qpos: np.ndarray, qvel: np.ndarray) -> None:
+        """Reset robots `ids` to the given state, with feet placed on the floor."""
+        self.batch.reset(ids, stage=mujoco.mjtStage.mjSTAGE_NONE)
+        self.qpos[ids] = qpos
+        self.qvel[ids] = qvel
+        self.batch.forward(ids, stage=mujoco.mjtStage.mjSTAGE_POS)
+        lowest = self.site_xpos[ids][:, self.corner_sites, 2].min(axis=1)
+        self.qpos[ids, self.root_qpos + 2] -= lowest - 1e-4
+        self.batch.forward(ids)

@@ -1,0 +1,8 @@
+"""Tasks by name: add one with a module here and a `conf/task/<name>.yaml`."""
+
+from bezlab.envs.tasks.base import Task
+from bezlab.envs.tasks.walk import WalkTask
+
+TASKS: dict[str, type[Task]] = {"walk": WalkTask}
+
+__all__ = ["TASKS", "Task", "WalkTask"]

@@ -1,0 +1,7 @@
+"""Observation, reward and termination terms, each a small named function."""
+
+from bezlab.envs.terms.observations import OBSERVATIONS
+from bezlab.envs.terms.rewards import REWARDS
+from bezlab.envs.terms.terminations import TERMINATIONS
+
+__all__ = ["OBSERVATIONS", "REWARDS", "TERMINATIONS"]

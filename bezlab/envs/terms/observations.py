@@ -1,0 +1,74 @@
+"""Observation terms: `(state) -> tensor [N, k]`. The thesis table's terms, chosen by config."""
+
+from __future__ import annotations
+
+import torch
+
+from bezlab.envs.state import BezState
+from bezlab.envs.terms.registry import Registry
+
+OBSERVATIONS = Registry("observation")
+observation = OBSERVATIONS.register
+
+
+@observation
+def joint_pos(s: BezState) -> torch.Tensor:
+    """Joint positions relative to the ready pose (18)."""
+    return s.joint_pos - s.extras["ready_pose"]
+
+
+@observation
+def joint_vel(s: BezState) -> torch.Tensor:
+    """Joint velocities (18)."""
+    return s.joint_vel
+
+
+@observation
+def ang_vel(s: BezState) -> torch.Tensor:
+    """Gyro: torso angular velocity in the torso frame (3)."""
+    return s.ang_vel
+
+
+@observation
+def imu_accel(s: BezState) -> torch.Tensor:
+    """Accelerometer: finite-difference torso acceleration minus gravity, torso frame (3)."""
+    return s.accel
+
+
+@observation
+def lin_vel(s: BezState) -> torch.Tensor:
+    """Torso linear velocity in the torso frame (3); privileged, the robot has no such sensor."""
+    return s.lin_vel
+
+
+@observation
+def projected_gravity(s: BezState) -> torch.Tensor:
+    """Unit gravity direction in the torso frame (3), as an IMU orientation filter gives it."""
+    return s.gravity
+
+
+@observation
+def goal_dir(s: BezState) -> torch.Tensor:
+    """Unit vector to the goal in the robot's heading frame (2): (1, 0) is straight ahead."""
+    angle = torch.atan2(s.to_goal[:, 1], s.to_goal[:, 0]) - s.heading
+    return torch.stack([torch.cos(angle), torch.sin(angle)], dim=-1)
+
+
+@observation
+def ball_pos(s: BezState) -> torch.Tensor:
+    """Ball position relative to the torso in the heading frame, xy (2)."""
+    rel = s.ball_pos[:, :2] - s.torso_pos[:, :2]
+    c, si = torch.cos(s.heading), torch.sin(s.heading)
+    return torch.stack([c * rel[:, 0] + si * rel[:, 1], -si * rel[:, 0] + c * rel[:, 1]], dim=-1)
+
+
+@observation
+def foot_contacts(s: BezState) -> torch.Tensor:
+    """Four sole corners per foot, +1 touching and -1 not (8)."""
+    return s.foot_contact
+
+
+@observation
+def last_action(s: BezState) -> torch.Tensor:
+    """The previous action (18)."""
+    return s.prev_action

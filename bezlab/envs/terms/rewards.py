@@ -1,0 +1,76 @@
+"""Reward terms: `(state, **params) -> tensor [N]`. The config key is the function's name;
+its weight (sign included) and parameters sit beside it in `task.rewards`."""
+
+from __future__ import annotations
+
+import torch
+
+from bezlab.envs.state import BezState
+from bezlab.envs.terms.registry import Registry
+
+REWARDS = Registry("reward")
+reward = REWARDS.register
+
+
+def _unit(v: torch.Tensor) -> torch.Tensor:
+    return v / v.norm(dim=-1, keepdim=True).clamp_min(1e-6)
+
+
+@reward
+def velocity_forward(s: BezState) -> torch.Tensor:
+    """VelocityForwardReward: unit(goal - robot) . torso linear velocity xy (m/s)."""
+    return (_unit(s.to_goal) * s.lin_vel_world[:, :2]).sum(-1)
+
+
+@reward
+def upright(s: BezState) -> torch.Tensor:
+    """Cosine of the torso's tilt: 1 upright, 0 lying."""
+    return -s.gravity[:, 2]
+
+
+@reward
+def posture(s: BezState) -> torch.Tensor:
+    """Squared distance of the joints from the ready pose (rad^2); weight it negative."""
+    return ((s.joint_pos - s.extras["ready_pose"]) ** 2).sum(-1)
+
+
+@reward
+def height(s: BezState, target: float = 0.325) -> torch.Tensor:
+    """Absolute distance of the torso height from `target` (m); weight it negative."""
+    return (s.torso_pos[:, 2] - target).abs()
+
+
+@reward
+def alive(s: BezState) -> torch.Tensor:
+    """1 on every step."""
+    return torch.ones(s.num_envs)
+
+
+@reward
+def fall(s: BezState, height: float = 0.275) -> torch.Tensor:
+    """1 on the step the torso drops below `height`; weight it negative to punish falls."""
+    return (s.torso_pos[:, 2] < height).float()
+
+
+@reward
+def goal_reached(s: BezState, distance: float = 0.1) -> torch.Tensor:
+    """1 when the torso is within `distance` of the goal in the floor plane (the win bonus)."""
+    return (s.to_goal.norm(dim=-1) < distance).float()
+
+
+@reward
+def action_rate(s: BezState) -> torch.Tensor:
+    """Squared change of the action since the last step; weight it negative."""
+    return ((s.action - s.prev_action) ** 2).sum(-1)
+
+
+@reward
+def torque(s: BezState) -> torch.Tensor:
+    """Sum of squared servo torques (N^2 m^2); weight it negative."""
+    return (s.joint_torque**2).sum(-1)
+
+
+@reward
+def yaw_rate(s: BezState) -> torch.Tensor:
+    """Squared torso angular velocity about z; weight it negative."""
+    return s.ang_vel[:, 2] ** 2

@@ -1,0 +1,9 @@
+# The environment: a task, the physics and the robot. `bezlab.make_env` composes this file.
+defaults:
+  - task: walk
+  - sim: default
+  - robot: bez
+  - _self_
+
+num_envs: 64
+seed: 0
