@@ -31,7 +31,7 @@ def compose_config(name: str, overrides: Sequence[str] = ()) -> DictConfig:
         return compose(config_name=name, overrides=list(overrides))
 
 
-def env_config(task: str = "walk", num_envs: int = 64, overrides: Sequence[str] = (),
+def env_config(task: str = "walk", /, num_envs: int = 64, overrides: Sequence[str] = (),
                **kwargs) -> DictConfig:
     """The env config: `conf/env.yaml` with `task`, Hydra `overrides` and nested keyword overrides
     (e.g. `sim={"substeps": 4}`); an unknown key is an error naming it."""
@@ -41,6 +41,9 @@ def env_config(task: str = "walk", num_envs: int = 64, overrides: Sequence[str] 
     cfg.num_envs = num_envs
     if kwargs:
         OmegaConf.set_struct(cfg, True)
+        for open_node in ("observations", "rewards", "terminations", "params"):
+            if open_node in cfg.task:  # term names are checked against their registries instead
+                OmegaConf.set_struct(cfg.task[open_node], False)
         try:
             cfg = OmegaConf.merge(cfg, OmegaConf.create(_plain(kwargs)))
         except Exception as err:  # omegaconf's ConfigKeyError names the key
@@ -54,11 +57,14 @@ def _plain(value):
     return value
 
 
-def make_env(task: str = "walk", num_envs: int = 64, overrides: Sequence[str] = (),
+def make_env(task: str = "walk", /, num_envs: int = 64, overrides: Sequence[str] = (),
              seed: int | None = None, **kwargs) -> BezEnv:
     """A batch-locked BezEnv of `num_envs` robots for `task`.
 
     >>> env = make_env("walk", 16, ["task.params.goal_mode=random"], sim={"substeps": 4})
+    >>> env = make_env("walk", 16, task={"rewards": {"upright": {"weight": 0.5}}})
+
+    `task` is positional, so a `task=` keyword overrides the task config instead.
     """
     cfg = env_config(task, num_envs, overrides, **kwargs)
     return env_from_config(cfg, seed=seed)

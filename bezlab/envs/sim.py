@@ -17,6 +17,8 @@ SOLVERS = {"newton": mujoco.mjtSolver.mjSOL_NEWTON, "cg": mujoco.mjtSolver.mjSOL
 INTEGRATORS = {"implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST,
                "euler": mujoco.mjtIntegrator.mjINT_EULER, "rk4": mujoco.mjtIntegrator.mjINT_RK4,
                "implicit": mujoco.mjtIntegrator.mjINT_IMPLICIT}
+BAD_STATE_WARNINGS = [int(mujoco.mjtWarning.mjWARN_BADQPOS), int(mujoco.mjtWarning.mjWARN_BADQVEL),
+                      int(mujoco.mjtWarning.mjWARN_BADQACC)]
 CONES = {"pyramidal": mujoco.mjtCone.mjCONE_PYRAMIDAL, "elliptic": mujoco.mjtCone.mjCONE_ELLIPTIC}
 
 
@@ -26,7 +28,7 @@ def _choice(table: Mapping, value: str, field: str):
     return table[value]
 
 
-def build_model(robot: Mapping, sim: Mapping, with_ball: bool, powered: bool = True) -> mujoco.MjModel:
+def build_model(robot: Mapping, sim: Mapping, with_ball: bool) -> mujoco.MjModel:
     """Compile Bez with the configured feet, servos and physics options."""
     control_hz, substeps = float(sim["control_hz"]), int(sim["substeps"])
     if control_hz <= 0 or substeps < 1:
@@ -39,7 +41,7 @@ def build_model(robot: Mapping, sim: Mapping, with_ball: bool, powered: bool = T
     model.opt.cone = _choice(CONES, sim["cone"], "sim.cone")
     model.opt.iterations = int(sim["iterations"])
     model.opt.o_solref[:] = [float(x) for x in sim.get("contact_solref", [0.02, 1.0])]
-    apply_servos(model, robot["servo"], powered=powered)
+    apply_servos(model, robot["servo"], powered=bool(robot.get("powered", True)))
     return model
 
 
@@ -85,12 +87,17 @@ class BezSim:
         return qpos
 
     def step(self) -> np.ndarray:
-        """Advance every robot one control step; return the ids whose physics raised."""
+        """Advance every robot one control step; return the ids whose physics went bad: MuJoCo
+        raised, or warned of a bad qpos/qvel/qacc (it then resets that data on its own)."""
+        before = self.batch.warning[:, BAD_STATE_WARNINGS, 0].sum(-1)
         try:
             self.batch.step(nstep=self.substeps)
         except mujoco.batch.SimulationError as err:
-            return np.asarray(err.ids)
-        return np.zeros(0, dtype=np.int64)
+            return np.union1d(err.ids, np.flatnonzero(self._bad_since(before)))
+        return np.flatnonzero(self._bad_since(before))
+
+    def _bad_since(self, before: np.ndarray) -> np.ndarray:
+        return self.batch.warning[:, BAD_STATE_WARNINGS, 0].sum(-1) > before
 
     def reset(self, ids: np.ndarray, qpos: np.ndarray, qvel: np.ndarray) -> None:
         """Reset robots `ids` to the given state, with feet placed on the floor."""

@@ -1,6 +1,7 @@
 # Bez1 (bezlab.robot). Servos: position loop with duty clipped at +-stall torque, and back-EMF
 # damping stall/no_load_speed (bezlab.robot.servo): the datasheet torque-speed line.
 feet: flat             # flat | cleats ("new feet": soccerbot_box_sensor.urdf's four cleats)
+powered: true          # false: servo torque off (no position loop, open motor circuit)
 fix_bicep_mass: true   # URDF says 0.000213 kg, a unit slip for 0.213 kg (see bezlab.robot.mjcf)
 servo:
   legs:                # MX-28: 2.5 N m stall, 55 rpm no load

@@ -1,0 +1,92 @@
+"""Reward, termination and observation terms on hand-built states."""
+
+import math
+
+import pytest
+import torch
+
+from bezlab.envs.state import BezState, quat_rotate, quat_rotate_inverse
+from bezlab.envs.terms import OBSERVATIONS, REWARDS, TERMINATIONS
+from bezlab.envs.factory import env_config
+from bezlab.robot import constants as C
+
+
+def state(n=2, **kw):
+    z = lambda *s: torch.zeros(n, *s)  # noqa: E731
+    base = dict(torso_pos=torch.tensor([[0.0, 0.0, 0.32]]).repeat(n, 1),
+                torso_quat=torch.tensor([[1.0, 0, 0, 0]]).repeat(n, 1),
+                lin_vel_world=z(3), lin_vel=z(3), ang_vel=z(3), accel=z(3),
+                gravity=torch.tensor([[0, 0, -1.0]]).repeat(n, 1),
+                joint_pos=torch.tensor(C.ready_pose_vector()).repeat(n, 1), joint_vel=z(18),
+                joint_target=z(18), joint_torque=z(18), foot_contact=torch.ones(n, 8), head_quat=z(4),
+                goal_xy=torch.tensor([[1.0, 0.0]]).repeat(n, 1), start_xy=z(2), action=z(18),
+                prev_action=z(18), episode_step=torch.zeros(n, dtype=torch.long), dt=1 / 120)
+    base.update(kw)
+    s = BezState(**base)
+    s.extras["ready_pose"] = torch.tensor(C.ready_pose_vector())
+    return s
+
+
+def test_velocity_forward_projects_velocity_on_goal_direction():
+    s = state(lin_vel_world=torch.tensor([[0.5, 0.2, 0.0], [0.5, 0.2, 0.0]]),
+              goal_xy=torch.tensor([[1.0, 0.0], [0.0, 3.0]]))
+    assert REWARDS["velocity_forward"](s).tolist() == pytest.approx([0.5, 0.2])
+    s.goal_xy = torch.tensor([[-2.0, 0.0], [3.0, 3.0]])
+    assert REWARDS["velocity_forward"](s).tolist() == pytest.approx([-0.5, 0.7 / math.sqrt(2)])
+
+
+def test_upright_posture_height_fall_goal():
+    tilted = state(gravity=torch.tensor([[0, 0, -1.0], [-1.0, 0, 0]]))
+    assert REWARDS["upright"](tilted).tolist() == pytest.approx([1.0, 0.0])
+    bent = state()
+    bent.joint_pos[1, 0] += 0.3
+    bent.joint_pos[1, 7] -= 0.4
+    assert REWARDS["posture"](bent).tolist() == pytest.approx([0.0, 0.25])
+    low = state(torso_pos=torch.tensor([[0, 0, 0.325], [0, 0, 0.2]]))
+    assert REWARDS["height"](low, target=0.325).tolist() == pytest.approx([0.0, 0.125])
+    assert REWARDS["fall"](low, height=0.275).tolist() == [0.0, 1.0]
+    assert TERMINATIONS["fall"](low, height=0.275).tolist() == [False, True]
+    near = state(goal_xy=torch.tensor([[0.05, 0.0], [0.5, 0.0]]))
+    assert REWARDS["goal_reached"](near, distance=0.1).tolist() == [1.0, 0.0]
+    assert TERMINATIONS["goal_reached"](near, distance=0.1).tolist() == [True, False]
+    far = state(torso_pos=torch.tensor([[3.5, 0, 0.3], [1.0, 0, 0.3]]))
+    assert TERMINATIONS["too_far"](far, distance=3.0).tolist() == [True, False]
+
+
+def test_action_rate_and_torque():
+    s = state(action=torch.tensor([[1.0] * 18, [0.0] * 18]), joint_torque=torch.full((2, 18), 0.5))
+    assert REWARDS["action_rate"](s).tolist() == pytest.approx([18.0, 0.0])
+    assert REWARDS["torque"](s).tolist() == pytest.approx([4.5, 4.5])
+
+
+def test_goal_direction_in_heading_frame():
+    yaw = math.pi / 2  # facing +y
+    q = torch.tensor([[1.0, 0, 0, 0], [math.cos(yaw / 2), 0, 0, math.sin(yaw / 2)]])
+    s = state(torso_quat=q, goal_xy=torch.tensor([[2.0, 0.0], [0.0, 2.0]]))
+    assert OBSERVATIONS["goal_dir"](s).tolist() == [pytest.approx([1.0, 0.0], abs=1e-6)] * 2
+    s.goal_xy = torch.tensor([[0.0, 2.0], [2.0, 0.0]])  # to the left / to the right
+    assert OBSERVATIONS["goal_dir"](s)[0].tolist() == pytest.approx([0.0, 1.0], abs=1e-6)
+    assert OBSERVATIONS["goal_dir"](s)[1].tolist() == pytest.approx([0.0, -1.0], abs=1e-6)
+
+
+def test_quaternion_rotations_are_inverse():
+    q = torch.nn.functional.normalize(torch.tensor([[0.9, 0.1, -0.3, 0.2]]), dim=-1)
+    v = torch.tensor([[0.3, -1.0, 2.0]])
+    assert torch.allclose(quat_rotate_inverse(q, quat_rotate(q, v)), v, atol=1e-6)
+
+
+def test_imu_noise_in_config_is_the_thesis_percentage_of_full_scale():
+    obs = env_config("walk", 1).task.observations
+    assert obs.ang_vel.noise == pytest.approx(C.GYRO_NOISE_FRACTION * C.GYRO_FULL_SCALE, rel=1e-3)
+    assert obs.imu_accel.noise == pytest.approx(C.ACCEL_NOISE_FRACTION * C.ACCEL_FULL_SCALE, rel=1e-3)
+
+
+def test_imu_at_rest_reads_one_g_up_and_no_rotation():
+    import bezlab
+    from conftest import zero_step
+
+    env = bezlab.make_env("walk", 2, seed=0)
+    zero_step(env, env.reset(), 240)
+    s = env.state
+    assert s.accel[:, 2].tolist() == pytest.approx([9.81, 9.81], abs=0.3)  # standing still: +1 g up
+    assert s.ang_vel.abs().max() < 0.05
