@@ -1,5 +1,7 @@
 """The Rerun recorder writes a readable .rrd with the robot, contacts, COM and time series."""
 
+from pathlib import Path
+
 import pytest
 
 import bezlab
@@ -30,6 +32,5 @@ def test_zero_action_stands(recording):
 
 
 def test_file_exists(recording):
-    from pathlib import Path
     path = Path(recording["path"])
     assert path.is_file() and path.stat().st_size > 0

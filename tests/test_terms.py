@@ -31,7 +31,7 @@ def test_velocity_forward_projects_velocity_on_goal_direction():
     s = state(lin_vel_world=torch.tensor([[0.5, 0.2, 0.0], [0.5, 0.2, 0.0]]),
               goal_xy=torch.tensor([[1.0, 0.0], [0.0, 3.0]]))
     assert REWARDS["velocity_forward"](s).tolist() == pytest.approx([0.5, 0.2])
-    s.goal_xy = torch.tensor([[-2.0, 0.0], [3.0, 3.0]])
+    s = state(lin_vel_world=s.lin_vel_world, goal_xy=torch.tensor([[-2.0, 0.0], [3.0, 3.0]]))
     assert REWARDS["velocity_forward"](s).tolist() == pytest.approx([-0.5, 0.7 / math.sqrt(2)])
 
 
@@ -64,7 +64,7 @@ def test_goal_direction_in_heading_frame():
     q = torch.tensor([[1.0, 0, 0, 0], [math.cos(yaw / 2), 0, 0, math.sin(yaw / 2)]])
     s = state(torso_quat=q, goal_xy=torch.tensor([[2.0, 0.0], [0.0, 2.0]]))
     assert OBSERVATIONS["goal_dir"](s).tolist() == [pytest.approx([1.0, 0.0], abs=1e-6)] * 2
-    s.goal_xy = torch.tensor([[0.0, 2.0], [2.0, 0.0]])  # to the left / to the right
+    s = state(torso_quat=q, goal_xy=torch.tensor([[0.0, 2.0], [2.0, 0.0]]))  # to the left / right
     assert OBSERVATIONS["goal_dir"](s)[0].tolist() == pytest.approx([0.0, 1.0], abs=1e-6)
     assert OBSERVATIONS["goal_dir"](s)[1].tolist() == pytest.approx([0.0, -1.0], abs=1e-6)
 

@@ -81,12 +81,11 @@ class BezEnv(EnvBase):
         obs_cfg = task_cfg.get("observations") or {}
         if not obs_cfg:
             raise ValueError(f"task.observations is empty; available terms: {sorted(OBSERVATIONS)}")
-        self.obs_terms, self.obs_noise = [], []
+        self.obs_terms, self._noise_per_term = [], []
         for name, p in obs_cfg.items():
             p = _params(p)
-            noise = float(p.pop("noise", 0.0))
+            self._noise_per_term.append(float(p.pop("noise", 0.0)))
             self.obs_terms.append(OBSERVATIONS.bind(name, p, "task.observations"))
-            self.obs_noise.append(noise)
         self.reward_terms, self.reward_weights = [], []
         for name, p in (task_cfg.get("rewards") or {}).items():
             p = _params(p)
@@ -102,8 +101,11 @@ class BezEnv(EnvBase):
 
     def _make_specs(self) -> None:
         n = self.num_envs
-        obs = self._observe(self.state, noise=False)
-        self.obs_dim = obs.shape[-1]
+        sizes = [term(self.state).shape[-1] for term in self.obs_terms]
+        self.obs_dim = sum(sizes)
+        noise = torch.cat([torch.full((k,), std) for k, std in zip(sizes, self._noise_per_term)])
+        self.noisy_columns = noise.nonzero().squeeze(-1)  # noise is drawn for these entries only
+        self.obs_noise = noise[self.noisy_columns]
         self.observation_spec = Composite(
             observation=Unbounded((n, self.obs_dim)),
             reward_terms=Composite({t.name: Unbounded((n, 1)) for t in self.reward_terms}, shape=(n,)),
@@ -126,13 +128,11 @@ class BezEnv(EnvBase):
         return s
 
     def _observe(self, s: BezState, noise: bool = True) -> torch.Tensor:
-        parts = []
-        for term, std in zip(self.obs_terms, self.obs_noise):
-            x = term(s)
-            if noise and std > 0:
-                x = x + std * torch.randn(x.shape, generator=self.gen)
-            parts.append(x)
-        return torch.cat(parts, dim=-1)
+        obs = torch.cat([term(s) for term in self.obs_terms], dim=-1)
+        if noise and len(self.noisy_columns):
+            cols = self.noisy_columns
+            obs[:, cols] += self.obs_noise * torch.randn(obs.shape[0], len(cols), generator=self.gen)
+        return obs
 
     def _reset_robots(self, ids: torch.Tensor) -> None:
         """Ready pose plus noise, feet on the floor; the task places goal and ball."""
@@ -177,9 +177,8 @@ class BezEnv(EnvBase):
         n = self.num_envs
         if values is None:
             values = [torch.zeros(n)] * len(self.reward_terms)
-        terms = {t.name: v[:, None] for t, v in zip(self.reward_terms, values)}
         out = {"observation": self._observe(s), "unstable": unstable[:, None],
-               "reward_terms": TensorDict(terms, batch_size=[n])}
+               "reward_terms": {t.name: v[:, None] for t, v in zip(self.reward_terms, values)}}
         if reset:
             zeros = torch.zeros(n, 1, dtype=torch.bool)
             out |= {"done": zeros, "terminated": zeros.clone(), "truncated": zeros.clone()}
@@ -187,34 +186,33 @@ class BezEnv(EnvBase):
 
     def _step(self, tensordict: TensorDictBase) -> TensorDictBase:
         action = tensordict.get("action").clamp(-1.0, 1.0)
-        self.prev_action.copy_(self.action)
-        self.action.copy_(action)
+        self.prev_action, self.action = self.action, action
         target = self.ready_pose + self.action_scale * action
         if self.frozen:
             target[:, self.frozen] = self.ready_pose[self.frozen]
-        target = torch.minimum(torch.maximum(target, self.lower), self.upper)
-        self.sim.ctrl[:] = target.numpy()
+        self.sim.ctrl[:] = torch.minimum(torch.maximum(target, self.lower), self.upper).numpy()
         failed = self.sim.step()
         self.episode_step += 1
         s = self._read()
-        unstable = ~(torch.isfinite(s.torso_pos).all(-1) & torch.isfinite(s.joint_vel).all(-1)
-                     & (torch.from_numpy(np.abs(self.sim.qvel).max(-1)) < MAX_SPEED))
+        # NaN, inf or an exploding speed: amax() propagates NaN, and NaN < x is False
+        unstable = ~(s._qvel.abs().amax(-1) < MAX_SPEED)
         unstable[torch.from_numpy(failed)] = True
+        any_unstable = bool(unstable.any())
+        if any_unstable:  # reset blown-up robots now so that nothing non-finite leaves the env
+            self.unstable_resets += int(unstable.sum())
+            self._reset_robots(unstable.nonzero().squeeze(-1))
+            s = self._read()
+        self.state = s
         values = [w * t(s) for t, w in zip(self.reward_terms, self.reward_weights)]
         reward = torch.stack(values, -1).sum(-1) if values else torch.zeros(self.num_envs)
         terminated = torch.zeros(self.num_envs, dtype=torch.bool)
         for t in self.term_terms:
             terminated |= t(s)
         truncated = (self.episode_step >= self.max_steps) | unstable
-        if unstable.any():  # reset blown-up robots now so that nothing non-finite leaves the env
-            self.unstable_resets += int(unstable.sum())
-            bad = unstable.nonzero().squeeze(-1)
-            self._reset_robots(bad)
-            s = self._read()
+        if any_unstable:  # their transition is not the policy's doing: no reward, no terminal
             reward = torch.where(unstable, 0.0, reward)
             values = [torch.where(unstable, 0.0, v) for v in values]
             terminated &= ~unstable
-        self.state = s
         out = self._output(s, unstable, values=values)
         out["reward"] = reward[:, None]
         out["terminated"] = terminated[:, None]

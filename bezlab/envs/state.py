@@ -1,8 +1,13 @@
-"""The per-step state every observation, reward and termination term reads: torch tensors [N, ...]."""
+"""The per-step state every observation, reward and termination term reads: torch tensors [N, ...].
+
+Fields a term does not ask for are never computed (lazy properties): a zero-weight reward or an
+unused observation costs nothing. A BezState describes one control step; the env makes a new one
+after each step.
+"""
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 import torch
@@ -30,79 +35,105 @@ def yaw_of(q: torch.Tensor) -> torch.Tensor:
     return torch.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
 
 
-@dataclass
-class BezState:
-    """What the robots' sensors and the task know at one control step. All tensors are [N, ...]."""
+def _t(a: np.ndarray) -> torch.Tensor:
+    return torch.from_numpy(np.asarray(a, dtype=np.float32))  # a float32 copy
 
-    torso_pos: torch.Tensor  # world, m
-    torso_quat: torch.Tensor  # world, (w, x, y, z)
-    lin_vel_world: torch.Tensor  # torso origin, world frame, m/s
-    lin_vel: torch.Tensor  # torso frame
-    ang_vel: torch.Tensor  # torso frame, rad/s (the gyro)
-    accel: torch.Tensor  # accelerometer: finite difference of velocity minus gravity, torso frame
-    gravity: torch.Tensor  # unit gravity direction in the torso frame
-    joint_pos: torch.Tensor  # JOINT_NAMES order, rad
-    joint_vel: torch.Tensor
-    joint_target: torch.Tensor
-    joint_torque: torch.Tensor  # actuator force, N·m
-    foot_contact: torch.Tensor  # +1 touching, -1 not, 8 corners
-    head_quat: torch.Tensor
-    goal_xy: torch.Tensor
-    start_xy: torch.Tensor
-    action: torch.Tensor
-    prev_action: torch.Tensor
-    episode_step: torch.Tensor  # int, steps since reset
-    dt: float
-    ball_pos: torch.Tensor | None = None
+
+class BezState:
+    """What the robots' sensors and the task know at one control step. All tensors are [N, ...].
+
+    Built by `from_sim` (a snapshot of the batch) or directly from tensors (tests, replays):
+    `BezState(torso_pos=..., torso_quat=..., ...)` sets any field, lazy or not.
+    """
+
+    dt: float = 1 / 120
+    ball_pos: torch.Tensor | None = None  # world, m (tasks with a ball)
     ball_vel: torch.Tensor | None = None
     ball_start_xy: torch.Tensor | None = None
-    extras: dict = field(default_factory=dict)
+
+    def __init__(self, **fields):
+        self.extras: dict = {}
+        for k, v in fields.items():
+            setattr(self, k, v)
+
+    @classmethod
+    def from_sim(cls, sim, prev_lin_vel_world: torch.Tensor | None, contact_height: float,
+                 **task) -> "BezState":
+        """Snapshot the batch: qpos/qvel now, the derived fields (one substep behind) on demand."""
+        s = cls(dt=sim.control_dt, **task)
+        s._contact_height = contact_height
+        s._qpos, s._qvel = _t(sim.qpos), _t(sim.qvel)
+        s._prev_v = prev_lin_vel_world
+        r, d = sim.root_qpos, sim.root_dof
+        s.torso_pos = s._qpos[:, r:r + 3]  # world, m
+        s.torso_quat = s._qpos[:, r + 3:r + 7]  # world, (w, x, y, z)
+        s.lin_vel_world = s._qvel[:, d:d + 3]  # torso origin, world frame, m/s
+        s.ang_vel = s._qvel[:, d + 3:d + 6]  # gyro: a free joint's angular velocity is in the body frame
+        s.joint_pos = s._qpos[:, sim.joint_qpos]  # JOINT_NAMES order, rad
+        s.joint_vel = s._qvel[:, sim.joint_dof]
+        if sim.has_ball:
+            s.ball_pos = s._qpos[:, sim.ball_qpos:sim.ball_qpos + 3]
+            s.ball_vel = s._qvel[:, sim.ball_dof:sim.ball_dof + 3]
+        # derived fields are copied now: the batch's views change at the next step
+        s._corner_z = _t(sim.site_xpos[:, sim.corner_sites, 2])
+        s._ctrl, s._force = _t(sim.ctrl), _t(sim.actuator_force)
+        s._head_quat = _t(sim.xquat[:, sim.head_body])
+        return s
 
     @property
     def num_envs(self) -> int:
         return self.torso_pos.shape[0]
 
-    @property
+    @cached_property
+    def lin_vel(self) -> torch.Tensor:
+        """Torso linear velocity in the torso frame."""
+        return quat_rotate_inverse(self.torso_quat, self.lin_vel_world)
+
+    @cached_property
+    def accel(self) -> torch.Tensor:
+        """Accelerometer: finite difference of the torso velocity minus gravity, torso frame."""
+        prev = self.lin_vel_world if self._prev_v is None else self._prev_v
+        return quat_rotate_inverse(self.torso_quat, (self.lin_vel_world - prev) / self.dt - GRAVITY)
+
+    @cached_property
+    def gravity(self) -> torch.Tensor:
+        """Unit gravity direction in the torso frame."""
+        return quat_rotate_inverse(self.torso_quat, (GRAVITY / 9.81).expand_as(self.lin_vel_world))
+
+    @cached_property
+    def foot_contact(self) -> torch.Tensor:
+        """+1 touching, -1 not, for the 8 sole corners."""
+        return torch.where(self._corner_z < self._contact_height, 1.0, -1.0)
+
+    @cached_property
+    def joint_target(self) -> torch.Tensor:
+        return self._ctrl
+
+    @cached_property
+    def joint_torque(self) -> torch.Tensor:
+        """Actuator (servo) torque, N·m."""
+        return self._force
+
+    @cached_property
+    def head_quat(self) -> torch.Tensor:
+        """Head orientation in the world (w, x, y, z): its pitch is the thesis's lean metric."""
+        return self._head_quat
+
+    @cached_property
     def heading(self) -> torch.Tensor:
         return yaw_of(self.torso_quat)
 
-    @property
+    @cached_property
     def to_goal(self) -> torch.Tensor:
         """Vector from the torso to the goal in the floor plane, [N,2]."""
         return self.goal_xy - self.torso_pos[:, :2]
 
+    @cached_property
+    def goal_distance(self) -> torch.Tensor:
+        """Distance from the torso to the goal in the floor plane, [N]."""
+        return self.to_goal.norm(dim=-1)
 
-def _t(a: np.ndarray) -> torch.Tensor:
-    return torch.from_numpy(np.asarray(a, dtype=np.float32))  # a float32 copy of the view
 
-
-def read_state(sim, prev_lin_vel_world: torch.Tensor | None, contact_height: float, **task) -> BezState:
+def read_state(sim, prev_lin_vel_world, contact_height: float, **task) -> BezState:
     """Read the batch into a BezState; `task` holds goal, start, actions and step counts."""
-    qpos, qvel = _t(sim.qpos), _t(sim.qvel)
-    r, d = sim.root_qpos, sim.root_dof
-    quat = qpos[:, r + 3:r + 7]
-    v_world = qvel[:, d:d + 3]
-    prev = v_world if prev_lin_vel_world is None else prev_lin_vel_world
-    accel_world = (v_world - prev) / sim.control_dt - GRAVITY
-    corners_z = _t(sim.site_xpos[:, sim.corner_sites, 2])
-    state = BezState(
-        torso_pos=qpos[:, r:r + 3],
-        torso_quat=quat,
-        lin_vel_world=v_world,
-        lin_vel=quat_rotate_inverse(quat, v_world),
-        ang_vel=qvel[:, d + 3:d + 6],  # a free joint's angular velocity is in the body frame
-        accel=quat_rotate_inverse(quat, accel_world),
-        gravity=quat_rotate_inverse(quat, GRAVITY.expand_as(v_world) / 9.81),
-        joint_pos=qpos[:, sim.joint_qpos],
-        joint_vel=qvel[:, sim.joint_dof],
-        joint_target=_t(sim.ctrl),
-        joint_torque=_t(sim.actuator_force),
-        foot_contact=torch.where(corners_z < contact_height, 1.0, -1.0),
-        head_quat=_t(sim.xquat[:, sim.head_body]),
-        dt=sim.control_dt,
-        **task,
-    )
-    if sim.has_ball:
-        state.ball_pos = qpos[:, sim.ball_qpos:sim.ball_qpos + 3]
-        state.ball_vel = qvel[:, sim.ball_dof:sim.ball_dof + 3]
-    return state
+    return BezState.from_sim(sim, prev_lin_vel_world, contact_height, **task)

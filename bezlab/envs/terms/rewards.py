@@ -12,14 +12,10 @@ REWARDS = Registry("reward")
 reward = REWARDS.register
 
 
-def _unit(v: torch.Tensor) -> torch.Tensor:
-    return v / v.norm(dim=-1, keepdim=True).clamp_min(1e-6)
-
-
 @reward
 def velocity_forward(s: BezState) -> torch.Tensor:
     """VelocityForwardReward: unit(goal - robot) . torso linear velocity xy (m/s)."""
-    return (_unit(s.to_goal) * s.lin_vel_world[:, :2]).sum(-1)
+    return (s.to_goal * s.lin_vel_world[:, :2]).sum(-1) / s.goal_distance.clamp_min(1e-6)
 
 
 @reward
@@ -55,7 +51,7 @@ def fall(s: BezState, height: float = 0.275) -> torch.Tensor:
 @reward
 def goal_reached(s: BezState, distance: float = 0.1) -> torch.Tensor:
     """1 when the torso is within `distance` of the goal in the floor plane (the win bonus)."""
-    return (s.to_goal.norm(dim=-1) < distance).float()
+    return (s.goal_distance < distance).float()
 
 
 @reward

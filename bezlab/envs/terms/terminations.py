@@ -21,7 +21,7 @@ def fall(s: BezState, height: float = 0.275) -> torch.Tensor:
 @termination
 def goal_reached(s: BezState, distance: float = 0.1) -> torch.Tensor:
     """The torso is within `distance` (m) of the goal in the floor plane."""
-    return s.to_goal.norm(dim=-1) < distance
+    return s.goal_distance < distance
 
 
 @termination

@@ -1,0 +1,101 @@
+"""Env steps/s of BezEnv beside MuJoCo's own stepping of the same model, in the same run.
+
+    python experiments/bench/env_throughput.py [--seconds 3] [--sizes 1 64 256] [--memory 256 4096]
+
+For each N: the physics-only limit is `mujoco.batch.Batch.step(nstep=substeps)` on the env's
+own compiled model (same timestep, sub-steps, threads), with the ready-pose targets held; the env
+figure is `BezEnv.step` with zero actions (TorchRL's step, observation, reward and done terms
+included). The ratio env/physics is the overhead the env adds. Peak memory is the resident-set
+high-water mark of a fresh process that builds the env and steps it.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+import time
+
+import numpy as np
+import torch
+
+
+def physics_steps_per_s(env, seconds: float) -> float:
+    batch, substeps = env.sim.batch, env.sim.substeps
+    env.reset()
+    n, start = 0, time.perf_counter()
+    while time.perf_counter() - start < seconds:
+        batch.step(nstep=substeps)
+        n += 1
+    return n * env.num_envs / (time.perf_counter() - start)
+
+
+def env_steps_per_s(env, seconds: float) -> float:
+    td = env.reset()
+    td["action"] = torch.zeros(env.num_envs, 18)
+    n, start = 0, time.perf_counter()
+    while time.perf_counter() - start < seconds:
+        out = env.step(td)
+        td = env.step_mdp(out)
+        td["action"] = torch.zeros(env.num_envs, 18)
+        n += 1
+    return n * env.num_envs / (time.perf_counter() - start)
+
+
+def peak_memory_mb(num_envs: int) -> float:
+    """Peak RSS of a child process that builds an env of `num_envs` robots and steps it 20 times."""
+    code = (
+        "import resource, torch, bezlab\n"
+        "torch.set_num_threads(1)\n"
+        f"env = bezlab.make_env('walk', {num_envs}, seed=0)\n"
+        "td = env.reset()\n"
+        f"for _ in range(20):\n    td['action'] = torch.zeros({num_envs}, 18); td = env.step_mdp(env.step(td))\n"
+        "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024)\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    return float(out.stdout.strip().splitlines()[-1])
+
+
+def main() -> None:
+    import bezlab
+
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--seconds", type=float, default=6.0, help="time per N, for each side")
+    parser.add_argument("--sizes", type=int, nargs="+", default=[1, 64, 256])
+    parser.add_argument("--memory", type=int, nargs="*", default=[256, 4096])
+    parser.add_argument("--repeats", type=int, default=6,
+                        help="alternating physics/env measurements of seconds/repeats each; medians kept")
+    parser.add_argument("--json", help="also write the figures to this file")
+    args = parser.parse_args()
+    torch.set_num_threads(1)  # MuJoCo's batch threads use the cores; torch would compete
+
+    rows = []
+    print(f"{'N':>6} {'physics steps/s':>16} {'env steps/s':>12} {'ratio':>6}")
+    for n in args.sizes:
+        env = bezlab.make_env("walk", n, seed=0)
+        chunk = args.seconds / args.repeats
+        physics_steps_per_s(env, 0.2), env_steps_per_s(env, 0.2)  # warm up
+        # short alternating chunks, so that the machine's drifts hit both sides alike
+        phys_runs, env_runs = [], []
+        for _ in range(args.repeats):
+            phys_runs.append(physics_steps_per_s(env, chunk))
+            env_runs.append(env_steps_per_s(env, chunk))
+        phys, full = float(np.median(phys_runs)), float(np.median(env_runs))
+        rows.append({"num_envs": n, "physics_steps_per_s": phys, "env_steps_per_s": full,
+                     "ratio": full / phys})
+        print(f"{n:>6} {phys:>16.0f} {full:>12.0f} {full / phys:>6.2f}")
+    cfg = env.sim.model.opt
+    print(f"model: timestep {cfg.timestep:.5f} s, {env.sim.substeps} substeps/control step, "
+          f"{env.sim.batch.nthread} threads")
+    mem = {}
+    for n in args.memory:
+        mem[n] = peak_memory_mb(n)
+        print(f"peak memory at N={n}: {mem[n]:.0f} MB")
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump({"rows": rows, "peak_memory_mb": mem}, f, indent=2)
+
+
+if __name__ == "__main__":
+    main()
