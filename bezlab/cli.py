@@ -1,0 +1,85 @@
+"""bezlab-eval and bezlab-play: key=value command lines over a training checkpoint.
+
+    bezlab-eval checkpoint=outputs/.../checkpoint.pt episodes=10
+    bezlab-play checkpoint=... steps=600 out=walk.rrd  # then: rerun walk.rrd
+Any other `a.b=c` argument overrides the run's config (e.g. task.params.goal_mode=random).
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import torch
+from omegaconf import OmegaConf
+
+from bezlab.evaluation.metrics import evaluate, markdown_table, write_reports
+from bezlab.evaluation.policy import load_policy
+
+EVAL_KEYS = {"checkpoint": None, "episodes": 10, "out": None, "seed": 0}
+PLAY_KEYS = {"checkpoint": None, "steps": 600, "out": None, "seed": 0, "robot": 0}
+
+
+def parse(argv: list[str], defaults: dict, command: str) -> tuple[dict, list[str]]:
+    """Split key=value arguments into this command's options and config overrides."""
+    options, overrides = dict(defaults), []
+    for arg in argv:
+        if "=" not in arg:
+            raise SystemExit(f"{command}: arguments are key=value, got {arg!r}; "
+                             f"options: {', '.join(defaults)}, or config overrides like task.x=y")
+        key, value = arg.split("=", 1)
+        if key in defaults:
+            options[key] = OmegaConf.from_dotlist([arg])[key]
+        elif "." in key:
+            overrides.append(arg)
+        else:
+            raise SystemExit(f"{command}: unknown option {key!r}; options: {', '.join(defaults)}")
+    if options["checkpoint"] is None:
+        raise SystemExit(f"{command}: checkpoint=<run dir or checkpoint.pt> is required")
+    return options, overrides
+
+
+def run_eval(checkpoint: str, episodes: int = 10, overrides: list[str] = (), out: str | None = None,
+             seed: int = 0) -> tuple[str, dict]:
+    """(task, the task's thesis metrics) for a checkpoint; writes <out>.json and <out>.md."""
+    if int(episodes) <= 0:
+        raise ValueError(f"episodes must be positive, got {episodes}")
+    torch.set_num_threads(1)
+    _, actor, cfg = load_policy(checkpoint, 1, overrides, seed)
+
+    def make_env(extra):
+        return load_policy(checkpoint, int(episodes), [*overrides, *extra], seed)[0]
+
+    results = evaluate(cfg.task.name, make_env, actor)
+    if out:
+        write_reports(cfg.task.name, results, out)
+    return cfg.task.name, results
+
+
+def eval_main(argv: list[str] | None = None) -> None:
+    opts, overrides = parse(sys.argv[1:] if argv is None else argv, EVAL_KEYS, "bezlab-eval")
+    task, results = run_eval(opts["checkpoint"], opts["episodes"], overrides, opts["out"], opts["seed"])
+    print(markdown_table(task, results))
+    print(OmegaConf.to_yaml(OmegaConf.create({"json": results})))
+
+
+def run_play(checkpoint: str, steps: int = 600, out: str | None = None, overrides: list[str] = (),
+             seed: int = 0, robot: int = 0) -> dict:
+    """Record a deterministic rollout of the checkpoint's policy to a Rerun .rrd file."""
+    from torchrl.envs.utils import ExplorationType, set_exploration_type
+
+    from bezlab.viz.recorder import record_rollout
+
+    torch.set_num_threads(1)
+    env, actor, _ = load_policy(checkpoint, max(1, int(robot) + 1), overrides, seed)
+    run_dir = Path(checkpoint) if Path(checkpoint).is_dir() else Path(checkpoint).parent
+    path = Path(out) if out else run_dir / "rollout.rrd"
+    with set_exploration_type(ExplorationType.DETERMINISTIC):
+        return record_rollout(env, actor, str(path), steps=int(steps), env_index=int(robot))
+
+
+def play_main(argv: list[str] | None = None) -> None:
+    opts, overrides = parse(sys.argv[1:] if argv is None else argv, PLAY_KEYS, "bezlab-play")
+    summary = run_play(opts["checkpoint"], opts["steps"], opts["out"], overrides, opts["seed"], opts["robot"])
+    print(f"wrote {summary['path']} ({summary['steps']} steps, return {summary['return']:.3f}, "
+          f"fell: {summary['fell']}); open it with: rerun {summary['path']}")

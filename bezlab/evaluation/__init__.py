@@ -1,0 +1,1 @@
+"""Evaluation with the thesis's metrics: shared episode runner, per-task tables."""

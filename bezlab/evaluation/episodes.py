@@ -1,0 +1,66 @@
+"""Run each robot of a batched env for one episode and collect what the metrics need."""
+
+from __future__ import annotations
+
+import math
+
+import torch
+from torchrl.envs.utils import ExplorationType, set_exploration_type
+
+from bezlab.robot import constants as C
+
+
+def head_pitch(quat: torch.Tensor) -> torch.Tensor:
+    """Lean of the head about the world y axis (rad) from (w, x, y, z) quaternions [N,4]."""
+    w, x, y, z = quat.unbind(-1)
+    return torch.asin((2 * (w * y - z * x)).clamp(-1, 1))
+
+
+@torch.no_grad()
+def run_episodes(env, policy=None) -> dict[str, torch.Tensor]:
+    """One episode per robot, deterministic policy (None: zero actions). Returns per-episode
+    tensors: duration_s, progress_velocity (m/s toward the goal), mean_abs_pitch_deg, fell,
+    reached_goal, return, plus the torso path's start and end and the ball's start and end."""
+    n = env.num_envs
+    td = env.reset()
+    s = env.state
+    start_dist = (env.goal_xy - s.torso_pos[:, :2]).norm(dim=-1)
+    active = torch.ones(n, dtype=torch.bool)
+    steps = torch.zeros(n)
+    pitch_sum, ret = torch.zeros(n), torch.zeros(n)
+    fell = torch.zeros(n, dtype=torch.bool)
+    end_dist = start_dist.clone()
+    end_pos = s.torso_pos.clone()
+    ball_start = s.ball_pos.clone() if s.ball_pos is not None else None
+    ball_end = ball_start.clone() if ball_start is not None else None
+    ball_speed_max = torch.zeros(n)
+    with set_exploration_type(ExplorationType.DETERMINISTIC):
+        for _ in range(env.max_steps):
+            td["action"] = torch.zeros(n, 18) if policy is None else policy(td)["action"]
+            out = env.step(td)
+            nxt, s = out["next"], env.state
+            live = active.clone()
+            steps += live.float()
+            pitch_sum += torch.where(live, head_pitch(s.head_quat).abs(), 0.0)
+            ret += torch.where(live, nxt["reward"].squeeze(-1), 0.0)
+            fell |= live & (s.torso_pos[:, 2] < C.FALL_HEIGHT)
+            end_dist = torch.where(live, s.goal_distance, end_dist)
+            end_pos = torch.where(live[:, None], s.torso_pos, end_pos)
+            if ball_end is not None:
+                ball_end = torch.where(live[:, None], s.ball_pos, ball_end)
+                ball_speed_max = torch.maximum(ball_speed_max,
+                                               torch.where(live, s.ball_vel[:, :2].norm(dim=-1), 0.0))
+            active &= ~nxt["done"].squeeze(-1)
+            if not active.any():
+                break
+            td = env.step_mdp(out)
+    duration = steps * env.sim.control_dt
+    result = {
+        "duration_s": duration,
+        "progress_velocity": (start_dist - end_dist) / duration.clamp_min(1e-6),
+        "mean_abs_pitch_deg": pitch_sum / steps.clamp_min(1) * 180 / math.pi,
+        "fell": fell, "reached_goal": end_dist < 0.1 + 1e-6, "return": ret, "end_pos": end_pos,
+    }
+    if ball_end is not None:
+        result |= {"ball_start": ball_start, "ball_end": ball_end, "ball_speed_max": ball_speed_max}
+    return result

@@ -1,0 +1,32 @@
+"""Load a trained policy and the env it was trained on from a checkpoint."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from omegaconf import DictConfig, OmegaConf
+
+from bezlab.envs.factory import env_from_config
+from bezlab.training import checkpoint
+from bezlab.training.models import make_actor_critic
+
+
+def checkpoint_config(ckpt: dict, num_envs: int, overrides: Sequence[str] = ()) -> DictConfig:
+    """The run's config with `num_envs` robots and dotted overrides (e.g. task.params.goal_mode=random)."""
+    cfg = OmegaConf.create(ckpt["config"])
+    cfg.num_envs = num_envs
+    return OmegaConf.merge(cfg, OmegaConf.from_dotlist(list(overrides)))
+
+
+def load_policy(path: str, num_envs: int, overrides: Sequence[str] = (), seed: int = 0):
+    """(env, actor, cfg) from a checkpoint: the actor includes its observation normalisation."""
+    ckpt = checkpoint.load(path)
+    cfg = checkpoint_config(ckpt, num_envs, overrides)
+    env = env_from_config(cfg, seed=seed)
+    if env.obs_dim != ckpt["obs_dim"]:
+        raise ValueError(f"the checkpoint's policy reads {ckpt['obs_dim']} observations but this env "
+                         f"gives {env.obs_dim}: the overrides changed task.observations")
+    actor, _, _ = make_actor_critic(env.obs_dim, env.action_spec, cfg.algo)
+    actor.load_state_dict(ckpt["actor"])
+    actor.eval()
+    return env, actor, cfg

@@ -1,0 +1,207 @@
+"""bezlab-train: PPO on a Bez task, in one loop that reads top to bottom.
+
+    bezlab-train                                   # walk, CPU default (conf/train.yaml)
+    bezlab-train algo=ppo_isaac num_envs=4096      # the original code's hyperparameters
+    bezlab-train resume=outputs/2026-12-13/10-00-00  # continue a killed run
+    bezlab-train -m algo.lr=1e-4,3e-4 seed=0,1     # a Hydra multirun sweep
+
+Writes into the Hydra run directory: checkpoint.pt (atomically, every `checkpoint_every`
+iterations and at the end), CSV/TensorBoard/W&B metrics, eval.json/eval.md and rollout.rrd.
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import hydra
+import torch
+from hydra.core.hydra_config import HydraConfig
+from omegaconf import DictConfig, OmegaConf
+from torchrl.collectors import Collector, MultiSyncCollector
+from torchrl.objectives import ClipPPOLoss
+from torchrl.objectives.value import GAE
+from torchrl.record.loggers import get_logger
+from tqdm import tqdm
+
+from bezlab.envs.factory import config_dir, env_from_config
+from bezlab.training import checkpoint
+from bezlab.training.episodes import EpisodeTracker
+from bezlab.training.models import make_actor_critic
+
+
+def make_collector(cfg: DictConfig, env, actor, frames: int):
+    """A TorchRL collector: in this process (sync) or over worker processes (multisync)."""
+    per_batch = cfg.num_envs * cfg.algo.horizon
+    kind = cfg.collector.kind
+    if kind == "sync":
+        return Collector(env, actor, frames_per_batch=per_batch, total_frames=frames,
+                         auto_register_policy_transforms=False)
+    if kind == "multisync":
+        workers = int(cfg.collector.workers)
+        make = EnvMaker(OmegaConf.to_container(cfg, resolve=True))
+        return MultiSyncCollector([make] * workers, actor, frames_per_batch=per_batch * workers,
+                                  total_frames=frames, auto_register_policy_transforms=False)
+    raise ValueError(f"collector.kind must be one of ['sync', 'multisync'], got {kind!r}")
+
+
+class EnvMaker:
+    """Picklable env factory for worker processes; each worker gets its own seed."""
+
+    def __init__(self, cfg: dict):
+        self.cfg = cfg
+
+    def __call__(self):
+        torch.set_num_threads(1)
+        return env_from_config(OmegaConf.create(self.cfg))
+
+
+def adapt_lr(optim, kl: float, algo) -> float:
+    """rl_games' adaptive rule: shrink lr when KL overshoots 2x the target, grow it below half."""
+    lr = optim.param_groups[0]["lr"]
+    if algo.kl_target is not None:
+        if kl > 2.0 * algo.kl_target:
+            lr = max(lr / 1.5, algo.lr_min)
+        elif kl < 0.5 * algo.kl_target:
+            lr = min(lr * 1.5, algo.lr_max)
+        for group in optim.param_groups:
+            group["lr"] = lr
+    return lr
+
+
+def train(cfg: DictConfig, run_dir: Path) -> dict:
+    """Run PPO as configured; return the final metrics. Used by the Hydra app and the tests."""
+    run_dir.mkdir(parents=True, exist_ok=True)
+    torch.set_num_threads(int(cfg.torch_threads))
+    torch.manual_seed(cfg.seed)
+    resume = checkpoint.load(cfg.resume) if cfg.resume else None
+
+    env = env_from_config(cfg)
+    actor, critic, norm = make_actor_critic(env.obs_dim, env.action_spec, cfg.algo)
+    if cfg.init_from and not resume:  # warm start: an earlier stage's policy and normalisation
+        start = checkpoint.load(cfg.init_from)
+        actor.load_state_dict(start["actor"])
+        critic.load_state_dict(start["critic"])
+    loss_fn = ClipPPOLoss(actor, critic, clip_epsilon=cfg.algo.clip_epsilon,
+                          entropy_coeff=cfg.algo.entropy_coef, critic_coeff=cfg.algo.critic_coef,
+                          loss_critic_type=cfg.algo.loss_critic_type,
+                          normalize_advantage=cfg.algo.normalize_advantage)
+    advantage = GAE(gamma=cfg.algo.gamma, lmbda=cfg.algo.lmbda, value_network=critic)
+    optim = torch.optim.Adam(loss_fn.parameters(), lr=cfg.algo.lr)
+
+    frames_done, iteration = 0, 0
+    if resume:  # same frame count, optimiser state and normalisation as when it stopped
+        actor.load_state_dict(resume["actor"])
+        critic.load_state_dict(resume["critic"])
+        optim.load_state_dict(resume["optim"])
+        frames_done, iteration = resume["frames"], resume["iteration"]
+    remaining = int(cfg.frames) - frames_done
+    if remaining <= 0:
+        raise ValueError(f"frames={cfg.frames} is already reached ({frames_done} done)")
+
+    logger = get_logger(cfg.logger.backend, logger_name=str(run_dir), experiment_name="train",
+                        **({"project": cfg.logger.project} if cfg.logger.backend == "wandb" else {}))
+    tracker = EpisodeTracker(cfg.num_envs, [t.name for t in env.reward_terms])
+    collector = make_collector(cfg, env, actor, remaining)
+
+    def save(final: bool = False) -> None:
+        checkpoint.save_atomic({
+            "actor": actor.state_dict(), "critic": critic.state_dict(), "optim": optim.state_dict(),
+            "frames": frames_done, "iteration": iteration, "final": final,
+            "config": OmegaConf.to_container(cfg, resolve=True), "obs_dim": env.obs_dim,
+        }, run_dir / "checkpoint.pt")
+
+    start_time, last_return, metrics = time.perf_counter(), float("nan"), {}
+    t_last = start_time
+    bar = tqdm(total=int(cfg.frames), initial=frames_done, unit="frames", dynamic_ncols=True)
+    for batch in collector:
+        t_collected = time.perf_counter()
+        frames_done += batch.numel()
+        iteration += 1
+        episodes = tracker.update(batch)
+        last_return = episodes.get("episode/return", last_return)
+
+        # PPO update: normalisation statistics, GAE, then epochs of shuffled minibatches.
+        norm.update(batch["observation"])
+        batch["next", "reward"] = batch["next", "reward"] * cfg.algo.reward_scale
+        with torch.no_grad():
+            advantage(batch)
+        data = batch.reshape(-1)
+        kls = []
+        for _ in range(cfg.algo.epochs):
+            for idx in torch.randperm(data.numel()).split(cfg.algo.minibatch):
+                out = loss_fn(data[idx])
+                loss = sum(v for k, v in out.items() if k.startswith("loss_"))
+                optim.zero_grad()
+                loss.backward()
+                grad_norm = torch.nn.utils.clip_grad_norm_(loss_fn.parameters(), cfg.algo.max_grad_norm)
+                optim.step()
+                kls.append(float(out["kl_approx"]))
+            lr = adapt_lr(optim, sum(kls[-3:]) / len(kls[-3:]), cfg.algo)
+        collector.update_policy_weights_()
+
+        now = time.perf_counter()
+        metrics = {
+            **episodes, "frames": frames_done, "iteration": iteration,
+            "fps": batch.numel() / (now - t_last),  # collection and update together
+            "loss/objective": float(out["loss_objective"].detach()),
+            "loss/critic": float(out["loss_critic"].detach()),
+            "kl": sum(kls) / len(kls), "lr": lr, "grad_norm": float(grad_norm),
+            "policy_std": float(batch["scale"].mean()),
+            "update_s": now - t_collected, "minutes": (now - start_time) / 60,
+        }
+        t_last = now
+        for key, value in metrics.items():
+            logger.log_scalar(key, float(value), step=frames_done)
+        bar.update(batch.numel())
+        bar.set_postfix(fps=f"{metrics['fps']:.0f}", ret=f"{last_return:.2f}", kl=f"{metrics['kl']:.4f}")
+        if iteration % cfg.checkpoint_every == 0:
+            save()
+        if cfg.record.every and iteration % cfg.record.every == 0:
+            record_during_training(cfg, actor, run_dir / f"rollout_{iteration:05d}.rrd")
+    collector.shutdown()
+    bar.close()
+    save(final=True)
+    metrics["return"] = last_return
+    return metrics
+
+
+def record_during_training(cfg: DictConfig, actor, path: Path) -> None:
+    """A deterministic rollout of the current policy on one fresh robot, to a Rerun file."""
+    from torchrl.envs.utils import ExplorationType, set_exploration_type
+
+    from bezlab.viz.recorder import record_rollout
+
+    env = env_from_config(OmegaConf.merge(cfg, {"num_envs": 1}), seed=cfg.seed)
+    with set_exploration_type(ExplorationType.DETERMINISTIC):
+        record_rollout(env, actor, str(path), steps=cfg.record.steps)
+
+
+def run_dir_of(cfg: DictConfig) -> Path:
+    if cfg.resume:
+        path = Path(cfg.resume)
+        return path.parent if path.is_file() else path
+    return Path(HydraConfig.get().runtime.output_dir)
+
+
+@hydra.main(config_path=str(config_dir()), config_name="train", version_base=None)
+def main(cfg: DictConfig) -> float:
+    from bezlab.cli import run_eval, run_play
+    from bezlab.evaluation.metrics import markdown_table
+
+    run_dir = run_dir_of(cfg)
+    metrics = train(cfg, run_dir)
+    ckpt = run_dir / "checkpoint.pt"
+    print(f"trained {metrics['frames']} frames in {metrics['minutes']:.1f} min; "
+          f"last episode return {metrics['return']:.3f}; checkpoint {ckpt}")
+    if cfg.eval.episodes > 0:
+        task, results = run_eval(str(ckpt), cfg.eval.episodes, out=str(run_dir / "eval"), seed=cfg.seed)
+        print(markdown_table(task, results))
+    if cfg.record.steps > 0:
+        summary = run_play(str(ckpt), cfg.record.steps, str(run_dir / "rollout.rrd"), seed=cfg.seed)
+        print(f"recording: rerun {summary['path']}")
+    return float(metrics["return"])
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,1 @@
+"""Training pieces used by `bezlab-train`: models, checkpoints, episode statistics."""

@@ -1,0 +1,23 @@
+# PPO tuned to learn on a 2-core CPU (bezlab's default). The thesis and the original code's
+# values are the presets algo=ppo_thesis and algo=ppo_isaac.
+name: ppo
+hidden: [400, 200, 100]
+activation: elu
+init_std: 0.5             # initial policy std (pre-tanh)
+init_action_gain: 0.01    # scale of the initial output layer: start near the ready pose
+horizon: 32               # control steps per robot per batch (frames per batch = num_envs x horizon)
+epochs: 5
+minibatch: 4096
+gamma: 0.99
+lmbda: 0.95
+clip_epsilon: 0.2
+lr: 3.0e-4
+kl_target: 0.008          # adaptive learning rate (rl_games' rule); null keeps lr fixed
+lr_min: 1.0e-5
+lr_max: 1.0e-2
+critic_coef: 1.0
+entropy_coef: 0.0
+loss_critic_type: l2
+max_grad_norm: 1.0
+normalize_advantage: true
+reward_scale: 1.0         # rewards are multiplied by this before the value estimate

@@ -1,0 +1,2 @@
+# No curriculum: one stage, the task as configured.
+stages: []

@@ -1,0 +1,2 @@
+backend: csv            # csv | tensorboard | wandb (TorchRL loggers)
+project: bezlab         # W&B project

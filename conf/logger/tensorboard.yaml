@@ -1,0 +1,2 @@
+backend: tensorboard    # needs the `tensorboard` package
+project: bezlab

@@ -1,0 +1,2 @@
+backend: wandb          # needs the `wandb` package; offline unless WANDB_MODE says otherwise
+project: bezlab

@@ -1,0 +1,24 @@
+# bezlab-train: PPO on a Bez task. Compose with groups, e.g.
+#   bezlab-train task=walk algo=ppo_isaac frames=20_000_000 logger=tensorboard
+defaults:
+  - env                  # task, sim, robot (conf/env.yaml)
+  - algo: ppo
+  - logger: csv
+  - curriculum: none
+  - _self_
+
+num_envs: 128
+seed: 0
+frames: 3_000_000        # total environment steps (robots x control steps)
+torch_threads: 1         # MuJoCo's batch threads take the cores while collecting
+resume: null             # a run directory or checkpoint.pt to continue from
+init_from: null          # a checkpoint whose policy (and normalisation) starts this run
+checkpoint_every: 20     # iterations between checkpoints (and one at the end)
+collector:
+  kind: sync             # sync: one process | multisync: MultiSyncCollector over `workers` processes
+  workers: 2
+eval:
+  episodes: 10           # 0 skips the evaluation at the end
+record:
+  steps: 600             # Rerun recording of one robot at the end (0: none)
+  every: 0               # also record every this many iterations (0: only at the end)
