@@ -14,8 +14,8 @@ def test_check_env_specs_walk(walk_env):
 
 
 def test_reward_terms_are_in_the_output_and_sum_to_the_reward():
-    env = bezlab.make_env("walk", 3, seed=0, task={"rewards": {"upright": {"weight": 0.5},
-                                                                "alive": {"weight": 0.1}}})
+    env = bezlab.make_env("walk_thesis", 3, seed=0,
+                          task={"rewards": {"upright": {"weight": 0.5}, "alive": {"weight": 0.1}}})
     out, _ = zero_step(env, env.reset(), 5)
     terms = out["next", "reward_terms"]
     assert set(terms.keys()) == {"velocity_forward", "upright", "alive"}  # zero weights are off
@@ -96,11 +96,13 @@ def test_time_limit_truncates():
 
 
 def test_observation_terms_chosen_by_config():
-    base = bezlab.make_env("walk", 2, seed=0)
-    assert base.obs_dim == 18 + 18 + 3 + 3 + 2
-    feet = bezlab.make_env("walk", 2, seed=0, task={"observations": {"foot_contacts": {"noise": 0.0}}})
+    base = bezlab.make_env("walk_thesis", 2, seed=0)
+    assert base.obs_dim == 18 + 18 + 3 + 3 + 2  # the thesis table, feet off
+    assert bezlab.make_env("walk", 2, seed=0).obs_dim == base.obs_dim + 3 + 18  # + gravity, last action
+    feet = bezlab.make_env("walk_thesis", 2, seed=0,
+                           task={"observations": {"foot_contacts": {"noise": 0.0}}})
     assert feet.obs_dim == base.obs_dim + 8
-    less = bezlab.make_env("walk", 2, ["~task.observations.joint_vel"], seed=0)
+    less = bezlab.make_env("walk_thesis", 2, ["~task.observations.joint_vel"], seed=0)
     assert less.obs_dim == base.obs_dim - 18
     out, _ = zero_step(feet, feet.reset(), 60)
     assert torch.equal(out["next", "observation"][:, -8:], torch.ones(2, 8))  # settled: all corners touch

@@ -6,6 +6,7 @@ the normalisation statistics are part of the policy's state.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 
 import torch
@@ -41,8 +42,8 @@ def make_actor_critic(obs_dim: int, action_spec, algo: Mapping):
         last = [m for m in body.modules() if isinstance(m, nn.Linear)][-1]
         last.weight.mul_(float(algo.get("init_action_gain", 0.01)))
         last.bias.zero_()
-    head = nn.Sequential(body, AddStateIndependentNormalScale(
-        act_dim, scale_lb=1e-4, init_value=float(algo.get("init_std", 1.0))))
+    head = nn.Sequential(body, AddStateIndependentNormalScale(  # exp(parameter) is the std
+        act_dim, scale_lb=1e-4, init_value=math.log(float(algo.get("init_std", 1.0)))))
     policy_net = TensorDictSequential(
         norm_module, TensorDictModule(head, in_keys=["observation_norm"], out_keys=["loc", "scale"]))
     actor = ProbabilisticActor(

@@ -3,7 +3,7 @@
 name: ppo
 hidden: [400, 200, 100]
 activation: elu
-init_std: 0.5             # initial policy std (pre-tanh)
+init_std: 0.3             # initial policy std (before the tanh squashing)
 init_action_gain: 0.01    # scale of the initial output layer: start near the ready pose
 horizon: 32               # control steps per robot per batch (frames per batch = num_envs x horizon)
 epochs: 5

@@ -1,5 +1,9 @@
-# Walk to a goal (thesis §Walk; original code bez_walk). Rewards: the key is the term's name in
-# bezlab.envs.terms.rewards, `weight` its weight (0 = off, costs nothing), the rest its params.
+# Walk to a goal: bezlab's default, tuned to learn on a 2-core CPU. Against the thesis's
+# formulation (task=walk_thesis) it adds the IMU's gravity estimate and the last action to the
+# observation, caps the forward-velocity reward, and adds the original code's extra terms
+# (alive, uprightness, posture) and an action-rate penalty.
+# Rewards: the key is the term's name in bezlab.envs.terms.rewards, `weight` its weight
+# (0 = off, costs nothing), the rest its params.
 name: walk
 episode_length_s: 10.0
 action_scale: 0.5          # joint target = ready pose + action_scale * action, action in [-1, 1]
@@ -19,15 +23,17 @@ observations:              # thesis observation table; noise is a Gaussian std
   ang_vel: {noise: 0.0702}      # 0.804 % of the 500 deg/s gyro full scale (LSM6DSOX)
   imu_accel: {noise: 0.0398}    # 0.203 % of the 2 g accelerometer full scale
   goal_dir: {noise: 0.0}
+  projected_gravity: {noise: 0.01}  # the IMU's orientation filter
+  last_action: {noise: 0.0}
 rewards:
-  velocity_forward: {weight: 1.0}      # unit(goal - robot) . v_xy
-  upright: {weight: 0.0}
-  posture: {weight: 0.0}
+  velocity_forward: {weight: 2.0, max_speed: 0.5}   # unit(goal - robot) . v_xy
+  upright: {weight: 0.2}
+  posture: {weight: -0.05}
   height: {weight: 0.0, target: 0.325}
-  alive: {weight: 0.0}
-  fall: {weight: 0.0, height: 0.275}
+  alive: {weight: 0.5}
+  fall: {weight: -10.0, height: 0.275}
   goal_reached: {weight: 0.0, distance: 0.1}   # win bonus at the goal
-  action_rate: {weight: 0.0}
+  action_rate: {weight: -0.01}
   torque: {weight: 0.0}
 terminations:
   fall: {height: 0.275}

@@ -13,9 +13,11 @@ reward = REWARDS.register
 
 
 @reward
-def velocity_forward(s: BezState) -> torch.Tensor:
-    """VelocityForwardReward: unit(goal - robot) . torso linear velocity xy (m/s)."""
-    return (s.to_goal * s.lin_vel_world[:, :2]).sum(-1) / s.goal_distance.clamp_min(1e-6)
+def velocity_forward(s: BezState, max_speed: float | None = None) -> torch.Tensor:
+    """VelocityForwardReward: unit(goal - robot) . torso linear velocity xy (m/s), capped at
+    `max_speed` if given (so that diving at the goal pays no more than walking to it)."""
+    v = (s.to_goal * s.lin_vel_world[:, :2]).sum(-1) / s.goal_distance.clamp_min(1e-6)
+    return v if max_speed is None else v.clamp(max=max_speed)
 
 
 @reward
