@@ -24,6 +24,7 @@ from torchrl.objectives.value import GAE
 from torchrl.record.loggers import get_logger
 from tqdm import tqdm
 
+from bezlab.curricula import Curriculum
 from bezlab.envs.factory import config_dir, env_from_config
 from bezlab.training import checkpoint
 from bezlab.training.episodes import EpisodeTracker
@@ -89,27 +90,34 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
     advantage = GAE(gamma=cfg.algo.gamma, lmbda=cfg.algo.lmbda, value_network=critic)
     optim = torch.optim.Adam(loss_fn.parameters(), lr=cfg.algo.lr)
 
-    frames_done, iteration = 0, 0
+    frames_done, iteration, minutes_before = 0, 0, 0.0
     if resume:  # same frame count, optimiser state and normalisation as when it stopped
         actor.load_state_dict(resume["actor"])
         critic.load_state_dict(resume["critic"])
         optim.load_state_dict(resume["optim"])
         frames_done, iteration = resume["frames"], resume["iteration"]
+        minutes_before = resume.get("minutes", 0.0)
     remaining = int(cfg.frames) - frames_done
     if remaining <= 0:
         raise ValueError(f"frames={cfg.frames} is already reached ({frames_done} done)")
 
     logger = get_logger(cfg.logger.backend, logger_name=str(run_dir), experiment_name="train",
                         **({"project": cfg.logger.project} if cfg.logger.backend == "wandb" else {}))
-    tracker = EpisodeTracker(cfg.num_envs, [t.name for t in env.reward_terms])
+    tracker = EpisodeTracker(cfg.num_envs, [t.name for t in env.reward_terms],
+                             [t.name for t in env.term_terms])
+    curriculum = Curriculum(cfg.curriculum, env)
+    if resume and "curriculum" in resume:
+        curriculum.load_state_dict(resume["curriculum"])
     collector = make_collector(cfg, env, actor, remaining)
 
-    def save(final: bool = False) -> None:
+    def save(final: bool = False, path: Path = run_dir / "checkpoint.pt") -> None:
         checkpoint.save_atomic({
             "actor": actor.state_dict(), "critic": critic.state_dict(), "optim": optim.state_dict(),
             "frames": frames_done, "iteration": iteration, "final": final,
             "config": OmegaConf.to_container(cfg, resolve=True), "obs_dim": env.obs_dim,
-        }, run_dir / "checkpoint.pt")
+            "curriculum": curriculum.state_dict(),
+            "minutes": minutes_before + (time.perf_counter() - start_time) / 60,
+        }, path)
 
     start_time, last_return, metrics = time.perf_counter(), float("nan"), {}
     t_last = start_time
@@ -120,6 +128,10 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
         iteration += 1
         episodes = tracker.update(batch)
         last_return = episodes.get("episode/return", last_return)
+        for event in curriculum.update(frames_done, episodes):  # stage switches, schedules
+            bar.write(f"curriculum: {event}")
+            logger.log_scalar("curriculum/stage_switch", float(curriculum.index), step=frames_done)
+            save(path=run_dir / f"stage_{curriculum.index - 1}_{curriculum.stages[curriculum.index - 1].name}.pt")
 
         # PPO update: normalisation statistics, GAE, then epochs of shuffled minibatches.
         norm.update(batch["observation"])
@@ -148,7 +160,8 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
             "loss/critic": float(out["loss_critic"].detach()),
             "kl": sum(kls) / len(kls), "lr": lr, "grad_norm": float(grad_norm),
             "policy_std": float(batch["scale"].mean()),
-            "update_s": now - t_collected, "minutes": (now - start_time) / 60,
+            "update_s": now - t_collected, "minutes": minutes_before + (now - start_time) / 60,
+            **curriculum.values(),
         }
         t_last = now
         for key, value in metrics.items():

@@ -109,6 +109,8 @@ class BezEnv(EnvBase):
         self.observation_spec = Composite(
             observation=Unbounded((n, self.obs_dim)),
             reward_terms=Composite({t.name: Unbounded((n, 1)) for t in self.reward_terms}, shape=(n,)),
+            termination_terms=Composite(
+                {t.name: Categorical(2, (n, 1), dtype=torch.bool) for t in self.term_terms}, shape=(n,)),
             unstable=Unbounded((n, 1), dtype=torch.bool),
             shape=(n,),
         )
@@ -117,6 +119,32 @@ class BezEnv(EnvBase):
         self.done_spec = Composite(
             {k: Categorical(2, (n, 1), dtype=torch.bool) for k in ("done", "terminated", "truncated")},
             shape=(n,))
+
+    def set_param(self, path: str, value) -> None:
+        """Change a task parameter while running (curricula, schedules): `task.params.<key>`,
+        `task.rewards.<term>.weight` or `.<param>`, `task.terminations.<term>.<param>`,
+        `task.action_scale`. Takes effect at the next step or reset."""
+        parts = path.split(".")
+        if parts[:2] == ["task", "params"] and len(parts) == 3:
+            if parts[2] not in self.task.params:
+                raise ValueError(f"{path}: task {type(self.task).__name__} has params {list(self.task.params)}")
+            self.task.set_param(parts[2], value)
+        elif parts[:2] in (["task", "rewards"], ["task", "terminations"]) and len(parts) == 4:
+            terms = self.reward_terms if parts[1] == "rewards" else self.term_terms
+            names = [t.name for t in terms]
+            if parts[2] not in names:
+                raise ValueError(f"{path}: only terms active from the start can change; active: {names}")
+            i = names.index(parts[2])
+            if parts[3] == "weight" and parts[1] == "rewards":
+                self.reward_weights[i] = float(value)
+            else:
+                registry = REWARDS if parts[1] == "rewards" else TERMINATIONS
+                terms[i] = registry.bind(parts[2], {**terms[i].params, parts[3]: value}, f"task.{parts[1]}")
+        elif path == "task.action_scale":
+            self.action_scale = float(value)
+        else:
+            raise ValueError(f"cannot set {path!r}: use task.params.<key>, task.rewards.<term>.<weight|param>, "
+                             "task.terminations.<term>.<param> or task.action_scale")
 
     # ---------------------------------------------------------------- state
     def _read(self) -> BezState:
@@ -173,12 +201,14 @@ class BezEnv(EnvBase):
         return self._output(self.state, torch.zeros(self.num_envs, dtype=torch.bool), reset=True)
 
     def _output(self, s: BezState, unstable: torch.Tensor, reset: bool = False,
-                values: list | None = None) -> TensorDict:
+                values: list | None = None, fired: list | None = None) -> TensorDict:
         n = self.num_envs
         if values is None:
             values = [torch.zeros(n)] * len(self.reward_terms)
+            fired = [torch.zeros(n, dtype=torch.bool)] * len(self.term_terms)
         out = {"observation": self._observe(s), "unstable": unstable[:, None],
-               "reward_terms": {t.name: v[:, None] for t, v in zip(self.reward_terms, values)}}
+               "reward_terms": {t.name: v[:, None] for t, v in zip(self.reward_terms, values)},
+               "termination_terms": {t.name: f[:, None] for t, f in zip(self.term_terms, fired)}}
         if reset:
             zeros = torch.zeros(n, 1, dtype=torch.bool)
             out |= {"done": zeros, "terminated": zeros.clone(), "truncated": zeros.clone()}
@@ -205,15 +235,15 @@ class BezEnv(EnvBase):
         self.state = s
         values = [w * t(s) for t, w in zip(self.reward_terms, self.reward_weights)]
         reward = torch.stack(values, -1).sum(-1) if values else torch.zeros(self.num_envs)
-        terminated = torch.zeros(self.num_envs, dtype=torch.bool)
-        for t in self.term_terms:
-            terminated |= t(s)
+        fired = [t(s) for t in self.term_terms]
+        terminated = torch.stack(fired, -1).any(-1) if fired else torch.zeros(self.num_envs, dtype=torch.bool)
         truncated = (self.episode_step >= self.max_steps) | unstable
         if any_unstable:  # their transition is not the policy's doing: no reward, no terminal
             reward = torch.where(unstable, 0.0, reward)
             values = [torch.where(unstable, 0.0, v) for v in values]
             terminated &= ~unstable
-        out = self._output(s, unstable, values=values)
+            fired = [f & ~unstable for f in fired]
+        out = self._output(s, unstable, values=values, fired=fired)
         out["reward"] = reward[:, None]
         out["terminated"] = terminated[:, None]
         out["truncated"] = truncated[:, None]

@@ -1,2 +1,3 @@
 # No curriculum: one stage, the task as configured.
 stages: []
+schedules: []

@@ -19,6 +19,10 @@ class Task:
             raise ValueError(f"task.params has unknown keys {sorted(unknown)}; allowed: {list(self.params)}")
         self.cfg = dict(cfg.get("params", {}) or {})
 
+    def set_param(self, key: str, value) -> None:
+        """Change a param at run time (a curriculum stage or schedule); subclasses validate."""
+        self.cfg[key] = value
+
     def reset(self, env, ids: torch.Tensor, gen: torch.Generator) -> None:
         """Place goals (and balls) for robots `ids`; env.start_xy and heading are already set."""
         raise NotImplementedError

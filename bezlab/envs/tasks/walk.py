@@ -17,19 +17,16 @@ class WalkTask(Task):
 
     def __init__(self, cfg):
         super().__init__(cfg)
-        if self.cfg.get("goal_mode", "fixed") not in GOAL_MODES:
-            raise ValueError(f"task.params.goal_mode must be one of {list(GOAL_MODES)}, "
-                             f"got {self.cfg['goal_mode']!r}")
+        self.set_param("goal_mode", self.goal_mode)  # validates it
 
     @property
     def goal_mode(self) -> str:
         return self.cfg.get("goal_mode", "fixed")
 
-    @goal_mode.setter
-    def goal_mode(self, mode: str) -> None:
-        if mode not in GOAL_MODES:
-            raise ValueError(f"goal_mode must be one of {list(GOAL_MODES)}, got {mode!r}")
-        self.cfg["goal_mode"] = mode
+    def set_param(self, key, value):
+        if key == "goal_mode" and value not in GOAL_MODES:
+            raise ValueError(f"task.params.goal_mode must be one of {list(GOAL_MODES)}, got {value!r}")
+        super().set_param(key, value)
 
     def reset(self, env, ids, gen):
         n = len(ids)
