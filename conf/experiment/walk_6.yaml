@@ -1,0 +1,18 @@
+# @package _global_
+# Walk experiment 6 (thesis appendix, "Walking Motion Experiments"): 4 + 100*goal + new distance height
+# Note in the table: (none)
+defaults:
+  - walk_4
+  - _self_
+
+experiment:
+  name: walk_6
+  parent: walk_4
+  change: "4 + 100*goal + new distance height"
+  note: ""
+  changes: [task.rewards.goal_reached.weight, task.rewards.height.weight]
+task:
+  rewards:
+    goal_reached: {weight: 100.0}   # 100 * goal
+    # "new distance height": read as a penalty on the torso's distance from its ready height
+    height: {weight: -1.0, target: 0.325}

@@ -1,0 +1,44 @@
+"""Every experiment config composes and builds an env, and differs from its parent by exactly
+the change it states (the thesis's "experiment K = experiment J + a change")."""
+
+import pytest
+from omegaconf import OmegaConf
+
+from bezlab.envs.factory import available, compose_config, env_from_config
+
+EXPERIMENTS = available("experiment")
+
+
+def flat(cfg, prefix=""):
+    out = {}
+    for key, value in cfg.items():
+        path = f"{prefix}{key}"
+        if isinstance(value, dict):
+            out |= flat(value, path + ".")
+        else:
+            out[path] = value
+    return out
+
+
+def composed(name):
+    cfg = compose_config("train", [f"+experiment={name}"])
+    return cfg, flat({k: v for k, v in OmegaConf.to_container(cfg, resolve=True).items() if k != "experiment"})
+
+
+def test_the_thesis_families_are_all_there():
+    assert {f"walk_{i}" for i in range(1, 7)} <= set(EXPERIMENTS)
+
+
+@pytest.mark.parametrize("name", EXPERIMENTS)
+def test_experiment_composes_builds_an_env_and_states_its_change(name):
+    cfg, values = composed(name)
+    meta = cfg.experiment
+    assert meta.name == name and meta.change
+    env = env_from_config(OmegaConf.merge(cfg, {"num_envs": 2}))
+    assert env.num_envs == 2
+    if meta.parent is None:
+        return
+    assert meta.parent in EXPERIMENTS, f"{name} names a parent {meta.parent!r} that does not exist"
+    _, parent = composed(meta.parent)
+    differing = {k for k in values.keys() | parent.keys() if values.get(k) != parent.get(k)}
+    assert differing == set(meta.changes), f"{name} vs {meta.parent}: {sorted(differing)}"
