@@ -1,0 +1,215 @@
+"""bezlab-report: one table (and one plot) over the runs of a Hydra sweep.
+
+    bezlab-report multirun/2026-12-13/10-00-00            # report.md, report.csv, curves.png there
+    bezlab-report outputs/2026-12-13/10-00-00 --out /tmp  # a single run, or a folder of runs
+
+A row per run: its experiment (the `experiment.name` of its config, else its overrides), the
+experiment's change, a status ("ok", or why not), the last episode return, the task's metrics
+from eval.json, frames and minutes. A broken or unfinished run is a row that says so.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import re
+from datetime import datetime
+from pathlib import Path
+
+FIXED = ["experiment", "change", "status", "return"]
+
+
+def find_runs(root: Path) -> list[Path]:
+    """Run directories under root: those with a .hydra/ folder or a checkpoint, and every
+    numbered job folder of a multirun (a job that died early is still a row)."""
+    if (root / ".hydra").is_dir() or (root / "checkpoint.pt").exists():
+        return [root]
+    runs = []
+    multirun = (root / "multirun.yaml").exists()
+    for child in sorted(p for p in root.iterdir() if p.is_dir() and not p.name.startswith(".")):
+        found = find_runs(child)
+        runs += found or ([child] if multirun and child.name.isdigit() else [])
+    return runs
+
+
+def read_scalar(run: Path, name: str) -> list[tuple[float, float]]:
+    """(step, value) rows of TorchRL's CSVLogger file <run>/train/scalars/<name>.csv."""
+    path = run / "train" / "scalars" / f"{name}.csv"
+    rows = []
+    if path.exists():
+        for line in path.read_text().splitlines():
+            try:
+                step, value = line.split(",")
+                rows.append((float(step), float(value)))
+            except ValueError:
+                continue  # a half-written last line of a killed run
+    return rows
+
+
+def load_yaml(path: Path):
+    from omegaconf import OmegaConf
+
+    try:
+        return OmegaConf.to_container(OmegaConf.load(path), resolve=False)
+    except Exception:
+        return None
+
+
+def load_checkpoint(path: Path) -> tuple[dict | None, str | None]:
+    """(checkpoint dict, None) or (None, why it could not be read)."""
+    if not path.exists():
+        return None, "failed: no checkpoint"
+    try:
+        import torch
+
+        ckpt = torch.load(path, map_location="cpu", weights_only=False)
+        if not isinstance(ckpt, dict):
+            raise TypeError(f"a {type(ckpt).__name__}, not a dict")
+        return ckpt, None
+    except Exception as err:
+        return None, f"failed: unreadable checkpoint ({type(err).__name__})"
+
+
+def read_run(run: Path) -> dict:
+    """One run's row: experiment, change, note, status, return, metrics, frames, minutes."""
+    ckpt, status = load_checkpoint(run / "checkpoint.pt")
+    cfg = load_yaml(run / ".hydra" / "config.yaml") or (ckpt or {}).get("config") or {}
+    overrides = load_yaml(run / ".hydra" / "overrides.yaml") or []
+    exp = cfg.get("experiment") if isinstance(cfg, dict) else None
+    if isinstance(exp, dict) and isinstance(exp.get("experiment"), dict):
+        exp = exp["experiment"]  # an experiment file without `# @package _global_`
+    exp = exp if isinstance(exp, dict) else {}
+    chosen = [o.split("=", 1)[1] for o in overrides if re.match(r"\+?experiment=", o)]
+    metrics = {}
+    if status is None and not ckpt.get("final", False):
+        status = f"incomplete: checkpoint not final (iteration {ckpt.get('iteration', '?')})"
+    if (run / "eval.json").exists():
+        try:
+            metrics = {k: v for k, v in json.loads((run / "eval.json").read_text()).items() if k != "task"}
+        except (ValueError, AttributeError):
+            status = status or "failed: unreadable eval.json"
+    elif status is None:
+        status = "no eval"
+    returns, frames = read_scalar(run, "episode/return"), read_scalar(run, "frames")
+    minutes = read_scalar(run, "minutes")
+    return {
+        "name": exp.get("name") or (chosen[0] if chosen else None), "overrides": overrides,
+        "change": exp.get("change", ""), "note": exp.get("note", ""), "status": status or "ok",
+        "return": returns[-1][1] if returns else None, "metrics": metrics,
+        "frames": int(ckpt["frames"]) if ckpt and "frames" in ckpt else (int(frames[-1][1]) if frames else None),
+        "minutes": minutes[-1][1] if minutes else None, "curve": returns,
+    }
+
+
+def natural_key(text: str) -> list:
+    """'kick_2' before 'kick_10': digit runs compare as numbers."""
+    return [int(t) if t.isdigit() else t.lower() for t in re.split(r"(\d+)", text)]
+
+
+def collect(root: Path) -> tuple[list[dict], list[str]]:
+    """The sorted rows of every run under root, and the overrides all runs share."""
+    rows = []
+    for run in find_runs(root):
+        row = read_run(run)
+        row["run"] = str(run.relative_to(root)) if run != root else run.name
+        rows.append(row)
+    lists = [r["overrides"] for r in rows if r["overrides"]]
+    shared = [o for o in lists[0] if all(o in other for other in lists)] if len(lists) > 1 else []
+    for row in rows:  # the name, plus what sets this run apart from the others (e.g. seed=1)
+        own = [o for o in row["overrides"] if o not in shared and not re.match(r"\+?experiment=", o)]
+        parts = ([row["name"]] if row["name"] else []) + own
+        row["experiment"] = " ".join(parts) or row["run"]
+    job = [int(r["run"]) if r["run"].isdigit() else 0 for r in rows]
+    order = sorted(range(len(rows)), key=lambda i: (0, natural_key(rows[i]["experiment"]), job[i])
+                   if rows[i]["name"] else (1, [], job[i]))
+    return [rows[i] for i in order], shared
+
+
+def table_columns(rows: list[dict]) -> list[str]:
+    metric_keys = list(dict.fromkeys(k for r in rows for k in r["metrics"]))
+    return FIXED + metric_keys + ["frames", "minutes"]
+
+
+def cell(row: dict, key: str):
+    return row["metrics"].get(key) if key in row["metrics"] else row.get(key)
+
+
+def markdown(rows: list[dict], columns: list[str]) -> str:
+    def show(value) -> str:
+        if value is None:
+            return ""
+        if isinstance(value, float):
+            return f"{value:.3f}"
+        return str(value).replace("|", "\\|").replace("\n", " ")
+
+    lines = ["| " + " | ".join(columns) + " |", "|" + "---|" * len(columns)]
+    lines += ["| " + " | ".join(show(cell(r, c)) for c in columns) + " |" for r in rows]
+    return "\n".join(lines)
+
+
+def plot_curves(rows: list[dict], path: Path) -> None:
+    """episode/return against frames, every run with data on one axes."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(8, 5))
+    drawn = [r for r in rows if r["curve"]]
+    for row in drawn:
+        steps, values = zip(*row["curve"])
+        ax.plot(steps, values, marker="." if len(steps) < 20 else None, label=row["experiment"])
+    if drawn:
+        ax.legend(fontsize="small")
+    else:
+        ax.text(0.5, 0.5, "no episode/return data", ha="center", va="center", transform=ax.transAxes)
+    ax.set(xlabel="frames", ylabel="episode return", title="episode/return")
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def write_report(root: Path, out: Path | None = None) -> tuple[list[dict], str]:
+    """report.md, report.csv and curves.png for the runs under root (into out, else root)."""
+    root = Path(root)
+    out = Path(out) if out else root
+    out.mkdir(parents=True, exist_ok=True)
+    rows, shared = collect(root)
+    if not rows:
+        raise SystemExit(f"bezlab-report: no runs under {root}")
+    columns = table_columns(rows)
+    table = markdown(rows, columns)
+    ok = sum(r["status"] == "ok" for r in rows)
+    header = [f"# bezlab report: {root.resolve()}", "",
+              f"{datetime.now():%Y-%m-%d %H:%M}: {len(rows)} runs, {ok} ok."]
+    if shared:
+        header.append("All runs: " + " ".join(f"`{o}`" for o in shared))
+    (out / "report.md").write_text("\n".join(header) + "\n\n" + table + "\n")
+    with open(out / "report.csv", "w", newline="") as f:
+        writer = csv.writer(f)
+        writer.writerow(["run", *columns, "note", "overrides"])
+        for r in rows:
+            values = [cell(r, c) for c in columns]
+            writer.writerow([r["run"], *("" if v is None else v for v in values), r["note"],
+                             " ".join(r["overrides"])])
+    plot_curves(rows, out / "curves.png")
+    return rows, table
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(prog="bezlab-report", description=__doc__.split("\n\n")[0])
+    parser.add_argument("path", type=Path, help="a multirun dir, a run dir, or a folder of runs")
+    parser.add_argument("--out", type=Path, default=None, help="where to write (default: path)")
+    args = parser.parse_args(argv)
+    if not args.path.is_dir():
+        parser.error(f"not a directory: {args.path}")
+    rows, table = write_report(args.path, args.out)
+    print(table)
+    out = args.out or args.path
+    print(f"\nwrote {out / 'report.md'}, {out / 'report.csv'}, {out / 'curves.png'}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,120 @@
+"""bezlab-report: a hand-built sweep (one complete run, one unfinished, one dead) and a real
+3-job bezlab-train multirun reported end to end."""
+
+from __future__ import annotations
+
+import csv
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import torch
+
+from bezlab.report import main, natural_key, write_report
+
+PNG = b"\x89PNG\r\n\x1a\n"
+BIN = Path(sys.executable).parent
+
+
+def write_run(run: Path, config: str = "", overrides: list[str] = (), final: bool | None = None,
+              frames: int = 0, returns: list[float] = (), evals: dict | None = None) -> None:
+    (run / ".hydra").mkdir(parents=True)
+    (run / ".hydra" / "config.yaml").write_text(config or "seed: 0\n")
+    (run / ".hydra" / "overrides.yaml").write_text("".join(f"- {o}\n" for o in overrides) or "[]\n")
+    if final is not None:
+        torch.save({"frames": frames, "iteration": frames // 256, "final": final, "config": {}},
+                   run / "checkpoint.pt")
+    scalars = run / "train" / "scalars"
+    (scalars / "episode").mkdir(parents=True)
+    steps = [256 * (i + 1) for i in range(len(returns))]
+    (scalars / "episode" / "return.csv").write_text("".join(f"{s},{r}\n" for s, r in zip(steps, returns)))
+    (scalars / "minutes.csv").write_text("".join(f"{s},{s / 1e4}\n" for s in steps))
+    if evals is not None:
+        (run / "eval.json").write_text(json.dumps({"task": "walk", **evals}))
+
+
+def fake_sweep(root: Path) -> None:
+    """Job 0 is kick_10 (complete), job 1 kick_2 (killed mid-run), job 2 died before anything."""
+    root.mkdir()
+    (root / "multirun.yaml").write_text("hydra: {}\n")
+    config = ("experiment:\n  name: kick_10\n  parent: kick_2\n"
+              "  change: 'ball | closer'\n  note: from the table\nseed: 0\n")
+    write_run(root / "0", config, ["+experiment=kick_10", "frames=1024"], final=True, frames=1024,
+              returns=[1.0, 2.0, 3.5, 4.25], evals={"kick_velocity": 1.5, "fell_of_10": 2})
+    write_run(root / "1", "", ["+experiment=kick_2", "frames=1024"], final=False, frames=512,
+              returns=[0.5, 1.5])
+    (root / "2").mkdir()
+
+
+def md_rows(text: str) -> list[list[str]]:
+    lines = [ln for ln in text.splitlines() if ln.startswith("|")]
+    return [[c.strip() for c in ln.strip("|").split(" | ")] for ln in lines[2:]]
+
+
+def test_natural_sort_key():
+    assert sorted(["kick_10", "kick_2", "kick_1"], key=natural_key) == ["kick_1", "kick_2", "kick_10"]
+
+
+def test_report_of_a_hand_built_sweep(tmp_path, capsys):
+    sweep = tmp_path / "sweep"
+    fake_sweep(sweep)
+    main([str(sweep), "--out", str(tmp_path / "out")])
+    printed = capsys.readouterr().out
+    md = (tmp_path / "out" / "report.md").read_text()
+    assert str(sweep.resolve()) in md.splitlines()[0]
+    assert "| experiment | change | status | return | kick_velocity | fell_of_10 | frames | minutes |" in md
+    rows = md_rows(md)
+    assert rows == md_rows(printed)
+    assert [r[0] for r in rows] == ["kick_2", "kick_10", "2"]  # experiment number, then the dead job
+    assert rows[0][2] == "incomplete: checkpoint not final (iteration 2)"
+    assert rows[0][3] == "1.500" and rows[0][-2] == "512"
+    assert rows[1] == ["kick_10", "ball \\| closer", "ok", "4.250", "1.500", "2", "1024", "0.102"]
+    assert rows[2][2] == "failed: no checkpoint" and rows[2][3] == ""
+
+    with open(tmp_path / "out" / "report.csv") as f:
+        table = list(csv.DictReader(f))
+    assert [(r["run"], r["experiment"], r["status"]) for r in table] == [
+        ("1", "kick_2", rows[0][2]), ("0", "kick_10", "ok"), ("2", "2", "failed: no checkpoint")]
+    assert float(table[1]["return"]) == 4.25 and table[1]["change"] == "ball | closer"
+    assert table[1]["note"] == "from the table" and table[1]["kick_velocity"] == "1.5"
+    assert (tmp_path / "out" / "curves.png").read_bytes()[:8] == PNG
+
+
+def test_single_run_with_a_broken_checkpoint_and_no_eval(tmp_path):
+    write_run(tmp_path / "run", overrides=["algo.lr=1e-4"], returns=[1.0])
+    (tmp_path / "run" / "checkpoint.pt").write_bytes(b"not a checkpoint")
+    rows, _ = write_report(tmp_path / "run")
+    assert [(r["experiment"], r["status"]) for r in rows] == [
+        ("algo.lr=1e-4", "failed: unreadable checkpoint (UnpicklingError)")]
+    torch.save({"frames": 256, "iteration": 1, "final": True}, tmp_path / "run" / "checkpoint.pt")
+    rows, _ = write_report(tmp_path, tmp_path / "out")  # a folder holding the run
+    assert rows[0]["status"] == "no eval" and rows[0]["frames"] == 256
+    assert (tmp_path / "out" / "curves.png").read_bytes()[:8] == PNG
+
+
+def test_report_of_a_real_tiny_multirun(tmp_path):
+    """bezlab-train -m over three seeds, then bezlab-report over the sweep (about 20 s)."""
+    sweep = tmp_path / "sweep"
+    env = {**os.environ, "HYDRA_FULL_ERROR": "1", "RL_WARNINGS": "False"}
+    train = [str(BIN / "bezlab-train"), "-m", "seed=0,1,2", "num_envs=8", "frames=1024",
+             "algo.horizon=16", "algo.minibatch=128", "algo.hidden=[16,16]", "eval.episodes=2",
+             "record.steps=0", "task.episode_length_s=0.5", f"hydra.sweep.dir={sweep}"]
+    proc = subprocess.run(train, cwd=tmp_path, env=env, capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr[-4000:]
+    proc = subprocess.run([str(BIN / "bezlab-report"), str(sweep)], cwd=tmp_path, env=env,
+                          capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 0, proc.stderr[-4000:]
+
+    md = (sweep / "report.md").read_text()
+    header = next(ln for ln in md.splitlines() if ln.startswith("| experiment"))
+    columns = [c.strip() for c in header.strip("|").split(" | ")]
+    rows = [dict(zip(columns, r)) for r in md_rows(md)]
+    assert [r["experiment"] for r in rows] == ["seed=0", "seed=1", "seed=2"]
+    for row in rows:
+        assert row["status"] == "ok" and row["frames"] == "1024"
+        assert float(row["return"]) == float(row["return"])  # a number, not nan or empty
+        assert "velocity_straight_m_s" in row and row["fell_of_2"] in {"0", "1", "2"}
+    assert md_rows(proc.stdout) == md_rows(md)
+    assert (sweep / "curves.png").read_bytes()[:8] == PNG and (sweep / "report.csv").exists()
