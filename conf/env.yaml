@@ -3,6 +3,7 @@ defaults:
   - task: walk
   - sim: default
   - robot: bez
+  - randomization: none
   - _self_
 
 num_envs: 64

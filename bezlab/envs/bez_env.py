@@ -7,6 +7,7 @@ reward terms, every term's weighted value under `("reward_terms", name)`, and do
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 
 import numpy as np
@@ -15,6 +16,7 @@ from tensordict import TensorDict, TensorDictBase
 from torchrl.data import Bounded, Categorical, Composite, Unbounded
 from torchrl.envs import EnvBase
 
+from bezlab.envs.randomization import DomainRandomizer, imu_bias_columns
 from bezlab.envs.sim import BezSim, build_model
 from bezlab.envs.state import BezState, read_state, yaw_of
 from bezlab.envs.tasks import TASKS
@@ -55,6 +57,13 @@ class BezEnv(EnvBase):
         self.sim = BezSim(build_model(robot_cfg, sim_cfg, with_ball=self.task.uses_ball), num_envs,
                           int(sim_cfg["substeps"]), int(sim_cfg.get("nthread", 0)))
         self.max_steps = int(round(float(task_cfg["episode_length_s"]) / self.sim.control_dt))
+        self.gen = torch.Generator().manual_seed(0 if seed is None else seed)
+        self.randomizer = DomainRandomizer(cfg.get("randomization"), self.sim, self.gen)
+        cutoff = task_cfg.get("action_filter_hz")
+        if cutoff is not None and float(cutoff) <= 0:
+            raise ValueError(f"task.action_filter_hz must be positive or null, got {cutoff}")
+        # first-order low-pass on the action: y += alpha (a - y), alpha = 1 - exp(-2 pi fc dt)
+        self.filter_alpha = None if cutoff is None else 1.0 - math.exp(-2 * math.pi * float(cutoff) * self.sim.control_dt)
         self.unstable_resets = 0  # robots reset because their physics blew up
 
         n = num_envs
@@ -67,9 +76,11 @@ class BezEnv(EnvBase):
         self.action = torch.zeros(n, C.NUM_JOINTS)
         self.prev_action = torch.zeros(n, C.NUM_JOINTS)
         self.episode_step = torch.zeros(n, dtype=torch.long)
+        self.filtered_action = torch.zeros(n, C.NUM_JOINTS)
         self.prev_lin_vel: torch.Tensor | None = None
-        self.gen = torch.Generator().manual_seed(0 if seed is None else seed)
         self.state: BezState | None = None
+        # targets of the last control steps, for actuation latency: the ready pose at the start
+        self._target_history = [self.ready_pose.expand(n, -1).clone() for _ in range(self.randomizer.max_latency)]
         self._reset_robots(torch.arange(n))
         self.state = self._read()
         self._make_specs()
@@ -106,12 +117,15 @@ class BezEnv(EnvBase):
         noise = torch.cat([torch.full((k,), std) for k, std in zip(sizes, self._noise_per_term)])
         self.noisy_columns = noise.nonzero().squeeze(-1)  # noise is drawn for these entries only
         self.obs_noise = noise[self.noisy_columns]
+        self.gyro_columns, self.accel_columns = imu_bias_columns(self.obs_terms, sizes)
         self.observation_spec = Composite(
             observation=Unbounded((n, self.obs_dim)),
             reward_terms=Composite({t.name: Unbounded((n, 1)) for t in self.reward_terms}, shape=(n,)),
             termination_terms=Composite(
                 {t.name: Categorical(2, (n, 1), dtype=torch.bool) for t in self.term_terms}, shape=(n,)),
             unstable=Unbounded((n, 1), dtype=torch.bool),
+            randomization=Composite({k: Unbounded((n, v.shape[-1])) for k, v in self.randomizer.values.items()},
+                                    shape=(n,)),
             shape=(n,),
         )
         self.action_spec = Bounded(-1.0, 1.0, (n, C.NUM_JOINTS))
@@ -160,6 +174,12 @@ class BezEnv(EnvBase):
         if noise and len(self.noisy_columns):
             cols = self.noisy_columns
             obs[:, cols] += self.obs_noise * torch.randn(obs.shape[0], len(cols), generator=self.gen)
+        bias = self.randomizer.imu_bias()
+        if noise and bias is not None:  # a per-episode IMU bias (domain randomisation)
+            if self.gyro_columns:
+                obs[:, self.gyro_columns] += bias[:, :3]
+            if self.accel_columns:
+                obs[:, self.accel_columns] += bias[:, 3:]
         return obs
 
     def _reset_robots(self, ids: torch.Tensor) -> None:
@@ -180,6 +200,7 @@ class BezEnv(EnvBase):
         self.start_xy[ids] = torch.from_numpy(qpos[:, r:r + 2]).float()
         self.start_heading[ids] = yaw
         self.task.reset(self, ids, self.gen)
+        self.randomizer.resample(idx)
         if self.sim.has_ball:
             b = self.sim.ball_qpos
             qpos[:, b:b + 2] = self.ball_start_xy[ids].double().numpy()
@@ -188,6 +209,9 @@ class BezEnv(EnvBase):
         self.sim.mocap_pos[idx, 0, :2] = self.goal_xy[ids].double().numpy()
         self.action[ids] = 0.0
         self.prev_action[ids] = 0.0
+        self.filtered_action[ids] = 0.0
+        for past in self._target_history:  # a reset robot's servos start from the ready pose
+            past[ids] = self.ready_pose
         self.episode_step[ids] = 0
         if self.prev_lin_vel is not None:
             self.prev_lin_vel[ids] = 0.0
@@ -207,6 +231,7 @@ class BezEnv(EnvBase):
             values = [torch.zeros(n)] * len(self.reward_terms)
             fired = [torch.zeros(n, dtype=torch.bool)] * len(self.term_terms)
         out = {"observation": self._observe(s), "unstable": unstable[:, None],
+               "randomization": {k: v.clone() for k, v in self.randomizer.values.items()},
                "reward_terms": {t.name: v[:, None] for t, v in zip(self.reward_terms, values)},
                "termination_terms": {t.name: f[:, None] for t, f in zip(self.term_terms, fired)}}
         if reset:
@@ -217,12 +242,17 @@ class BezEnv(EnvBase):
     def _step(self, tensordict: TensorDictBase) -> TensorDictBase:
         action = tensordict.get("action").clamp(-1.0, 1.0)
         self.prev_action, self.action = self.action, action
+        if self.filter_alpha is not None:
+            self.filtered_action = self.filtered_action + self.filter_alpha * (action - self.filtered_action)
+            action = self.filtered_action
         target = self.ready_pose + self.action_scale * action
         if self.frozen:
             target[:, self.frozen] = self.ready_pose[self.frozen]
+        target = self.randomizer.delayed(target, self._target_history)
         self.sim.ctrl[:] = torch.minimum(torch.maximum(target, self.lower), self.upper).numpy()
         failed = self.sim.step()
         self.episode_step += 1
+        self.randomizer.maybe_push(self.episode_step)
         s = self._read()
         # NaN, inf or an exploding speed: amax() propagates NaN, and NaN < x is False
         unstable = ~(s._qvel.abs().amax(-1) < MAX_SPEED)

@@ -40,7 +40,7 @@ def build_model(robot: Mapping, sim: Mapping, with_ball: bool) -> mujoco.MjModel
     model.opt.integrator = _choice(INTEGRATORS, sim["integrator"], "sim.integrator")
     model.opt.cone = _choice(CONES, sim["cone"], "sim.cone")
     model.opt.iterations = int(sim["iterations"])
-    model.opt.o_solref[:] = [float(x) for x in sim.get("contact_solref", [0.02, 1.0])]
+    model.geom_solref[:] = [float(x) for x in sim.get("contact_solref", [0.02, 1.0])]  # every geom's contacts
     apply_servos(model, robot["servo"], powered=bool(robot.get("powered", True)))
     return model
 

@@ -1,0 +1,153 @@
+"""Domain randomisation: physics and sensor parameters drawn per robot at every reset.
+
+Configured under `randomization:` (conf/randomization/). Each entry names a distribution:
+
+    mass: {dist: gaussian, mean: 1.0, std: 0.1}     # scale of every body's mass
+    friction: {dist: uniform, low: 0.7, high: 1.3}  # scale of the floor/foot friction
+
+Physics values go into the batch's per-simulation model fields (`mujoco.batch.Batch.expand`),
+so robot i runs on its own masses, friction, gravity and servos. The values drawn are in the
+env's output under `("randomization", name)` [N, k]. Disabled (`enabled: false`) nothing is
+expanded and the nominal model runs unchanged.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+import numpy as np
+import torch
+
+from bezlab.robot import constants as C
+
+DISTRIBUTIONS = ("gaussian", "uniform")
+# name -> (number of values per robot, the value that means "unchanged")
+PARAMS = {
+    "mass": (1, 1.0),          # scale of all body masses
+    "com": (3, 0.0),           # torso centre-of-mass offset, m
+    "friction": (1, 1.0),      # scale of sliding friction of every geom
+    "gravity": (3, 0.0),       # added to gravity, m/s^2
+    "kp": (1, 1.0),            # scale of servo position gains
+    "torque": (1, 1.0),        # scale of servo stall torque
+    "speed": (1, 1.0),         # scale of servo no-load speed (back-EMF damping = stall / speed)
+    "latency": (1, 0.0),       # actuation delay, whole control steps (uniform integer draw)
+    "imu_bias": (6, 0.0),      # gyro (3) and accelerometer (3) bias, held for the episode
+    "push": (2, 0.0),          # xy velocity kick added every `push.interval_s`, m/s
+}
+
+
+def draw(spec: Mapping, shape: tuple, gen: torch.Generator, field: str) -> torch.Tensor:
+    """Samples of one configured distribution."""
+    dist = spec.get("dist", "gaussian")
+    if dist == "gaussian":
+        return float(spec.get("mean", 0.0)) + float(spec.get("std", 0.0)) * torch.randn(shape, generator=gen)
+    if dist == "uniform":
+        low, high = float(spec["low"]), float(spec["high"])
+        return low + (high - low) * torch.rand(shape, generator=gen)
+    raise ValueError(f"randomization.{field}.dist must be one of {list(DISTRIBUTIONS)}, got {dist!r}")
+
+
+class DomainRandomizer:
+    """Draws and applies the configured parameters for the robots being reset."""
+
+    def __init__(self, cfg: Mapping | None, sim, gen: torch.Generator):
+        cfg = dict(cfg or {})
+        self.enabled = bool(cfg.pop("enabled", False))
+        unknown = set(cfg) - set(PARAMS)
+        if unknown:
+            raise ValueError(f"randomization has unknown entries {sorted(unknown)}; allowed: {sorted(PARAMS)}")
+        self.cfg = {k: dict(v) for k, v in cfg.items() if v is not None} if self.enabled else {}
+        self.sim, self.gen, n = sim, gen, sim.num_envs
+        self.values = {k: torch.full((n, PARAMS[k][0]), PARAMS[k][1]) for k in self.cfg}
+        for k, spec in self.cfg.items():  # fail on a bad distribution before any physics
+            draw(spec, (1, PARAMS[k][0]), torch.Generator(), k)
+        m = sim.model
+        self.nominal = {"mass": m.body_mass.copy(), "ipos": m.body_ipos.copy(), "friction": m.geom_friction.copy(),
+                        "gravity": m.opt.gravity.copy(), "gain": m.actuator_gainprm.copy(),
+                        "bias": m.actuator_biasprm.copy(), "force": m.actuator_forcerange.copy(),
+                        "damping": m.dof_damping.copy()}
+        self.max_latency = int(self.cfg.get("latency", {}).get("high", 0)) if "latency" in self.cfg else 0
+        self.push_every = None
+        if "push" in self.cfg:
+            self.push_every = max(1, int(round(float(self.cfg["push"].pop("interval_s", 4.0)) / sim.control_dt)))
+
+    def resample(self, ids: np.ndarray) -> None:
+        """New parameters for robots `ids` (called at their reset)."""
+        if not self.cfg or len(ids) == 0:
+            return
+        tids = torch.as_tensor(ids)
+        for k, spec in self.cfg.items():
+            if k == "push":
+                continue
+            v = draw(spec, (len(ids), PARAMS[k][0]), self.gen, k)
+            self.values[k][tids] = v.round() if k == "latency" else v
+        self._write(ids)
+
+    def _write(self, ids: np.ndarray) -> None:
+        b, nom, v = self.sim.batch, self.nominal, {k: x[torch.as_tensor(ids)].double().numpy() for k, x in self.values.items()}
+        if "mass" in v:
+            b.expand("body_mass")[ids] = nom["mass"] * v["mass"]
+        if "com" in v:
+            ipos = np.repeat(nom["ipos"][None], len(ids), 0)
+            ipos[:, self.sim.torso_body] += v["com"]
+            b.expand("body_ipos")[ids] = ipos
+        if "friction" in v:
+            fr = np.repeat(nom["friction"][None], len(ids), 0)
+            fr[:, :, 0] *= v["friction"]
+            b.expand("geom_friction")[ids] = fr
+        if "gravity" in v:
+            b.expand("opt.gravity")[ids] = nom["gravity"] + v["gravity"]
+        if {"kp", "torque", "speed"} & v.keys():
+            a, dof = self.sim.actuators, self.sim.joint_dof
+            kp = v.get("kp", np.ones((len(ids), 1)))
+            tq = v.get("torque", np.ones((len(ids), 1)))
+            sp = v.get("speed", np.ones((len(ids), 1)))
+            gain = np.repeat(nom["gain"][None], len(ids), 0)
+            bias = np.repeat(nom["bias"][None], len(ids), 0)
+            gain[:, a, 0] *= kp
+            bias[:, a, 1] *= kp
+            b.expand("actuator_gainprm")[ids] = gain
+            b.expand("actuator_biasprm")[ids] = bias
+            b.expand("actuator_forcerange")[ids] = nom["force"][None] * tq[:, :, None]
+            # back-EMF damping stall/speed scales with torque/speed; passive damping is small beside it
+            damping = np.repeat(nom["damping"][None], len(ids), 0)
+            damping[:, dof] *= tq / sp
+            b.expand("dof_damping")[ids] = damping
+        if {"mass", "com"} & v.keys():
+            b.set_const(ids)
+
+    def delayed(self, target: torch.Tensor, history: list) -> torch.Tensor:
+        """The joint targets each robot's servos receive after its latency (control steps)."""
+        if not self.max_latency:
+            return target
+        history.insert(0, target)
+        del history[self.max_latency + 1:]
+        lag = self.values["latency"][:, 0].long().clamp(max=len(history) - 1)
+        stacked = torch.stack(history)  # [L+1, N, 18], newest first
+        return stacked[lag, torch.arange(target.shape[0])]
+
+    def imu_bias(self) -> torch.Tensor | None:
+        return self.values.get("imu_bias")
+
+    def maybe_push(self, episode_step: torch.Tensor) -> None:
+        """Kick robots whose episode step is a multiple of the push interval."""
+        if self.push_every is None:
+            return
+        due = ((episode_step % self.push_every) == 0) & (episode_step > 0)
+        if due.any():
+            ids = due.nonzero().squeeze(-1)
+            kick = draw(self.cfg["push"], (len(ids), 2), self.gen, "push")
+            self.values["push"][ids] = kick
+            self.sim.qvel[ids.numpy(), self.sim.root_dof:self.sim.root_dof + 2] += kick.double().numpy()
+
+
+def imu_bias_columns(obs_terms, sizes) -> tuple[list[int], list[int]]:
+    """Columns of ang_vel (gyro) and imu_accel in the observation, for the IMU bias."""
+    cols, start = {}, 0
+    for term, k in zip(obs_terms, sizes):
+        cols[term.name] = list(range(start, start + k))
+        start += k
+    return cols.get("ang_vel", []), cols.get("imu_accel", [])
+
+
+__all__ = ["DomainRandomizer", "PARAMS", "draw", "imu_bias_columns", "C"]

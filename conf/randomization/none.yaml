@@ -1,0 +1,2 @@
+# No domain randomisation: every robot runs the nominal model.
+enabled: false

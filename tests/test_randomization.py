@@ -1,0 +1,90 @@
+"""Domain randomisation, pushes, the action filter."""
+
+import math
+
+import numpy as np
+import pytest
+import torch
+
+import bezlab
+from conftest import zero_step
+
+
+def dr_env(n=8, extra=(), **kw):
+    return bezlab.make_env("walk", n, ["randomization=thesis", *extra], seed=0, **kw)
+
+
+def test_randomised_parameters_lie_in_range_and_differ_between_robots_and_episodes():
+    env = dr_env()
+    td = env.reset()
+    r = td["randomization"]
+    assert ((r["mass"] >= 0.5) & (r["mass"] <= 1.5)).all() and r["mass"].std() > 0.05
+    assert ((r["friction"] >= 0.7) & (r["friction"] <= 1.3)).all()
+    assert set(r["latency"].unique().tolist()) <= {0.0, 1.0, 2.0}
+    # the physics of each robot follows its draw
+    masses = env.sim.batch.expanded("body_mass")
+    assert np.allclose(masses[:, 1] / env.sim.model.body_mass[1], r["mass"][:, 0].numpy(), rtol=1e-5)
+    friction = env.sim.batch.expanded("geom_friction")[:, 0, 0]
+    assert np.allclose(friction / env.sim.model.geom_friction[0, 0], r["friction"][:, 0].numpy(), rtol=1e-5)
+    gains = env.sim.batch.expanded("actuator_gainprm")[:, :, 0]
+    assert np.allclose(gains / env.sim.model.actuator_gainprm[:, 0], r["kp"].numpy(), rtol=1e-5)
+    before = r["mass"].clone()
+    env.reset()  # a new episode draws again
+    assert not torch.equal(before, env.randomizer.values["mass"])
+
+
+def test_fixed_when_randomisation_is_off():
+    env = bezlab.make_env("walk", 4, seed=0)
+    assert not env.randomizer.cfg and env.sim.batch.expanded("body_mass") is None
+    assert "randomization" not in env.reset().keys() or len(env.reset()["randomization"].keys()) == 0
+
+
+def test_a_push_changes_the_robot_velocity():
+    env = bezlab.make_env("walk", 2, ["randomization=none", "randomization.enabled=true",
+                                      "+randomization.push={dist:uniform,low:0.5,high:0.5,interval_s:0.25}"], seed=0)
+    td = env.reset()
+    speeds = []
+    for _ in range(31):
+        out, td = zero_step(env, td)
+        speeds.append(float(env.state.lin_vel_world[:, :2].norm(dim=-1).min()))
+    assert max(speeds[:25]) < 0.1  # standing still before the push at 0.25 s (step 30)
+    assert speeds[-1] > 0.4  # the kick of 0.5 m/s per axis
+
+
+def test_latency_delays_the_targets():
+    env = bezlab.make_env("walk", 2, ["randomization=none", "randomization.enabled=true",
+                                      "+randomization.latency={dist:uniform,low:2,high:2}"], seed=0)
+    td = env.reset()
+    td["action"] = torch.ones(2, 18)
+    env.step(td)
+    ready = env.ready_pose.numpy()
+    assert np.allclose(env.sim.ctrl, ready, atol=1e-6)  # two steps late: still the ready pose
+    env.step(td)
+    assert np.allclose(env.sim.ctrl, ready, atol=1e-6)
+    env.step(td)
+    assert not np.allclose(env.sim.ctrl[:, 4:], ready[4:])
+
+
+def test_bad_randomisation_config_is_refused():
+    with pytest.raises(ValueError, match="randomization has unknown entries"):
+        bezlab.make_env("walk", 2, ["randomization=thesis", "+randomization.wind={std:1}"])
+    with pytest.raises(ValueError, match="randomization.mass.dist must be one of"):
+        bezlab.make_env("walk", 2, ["randomization=thesis", "randomization.mass.dist=cauchy"])
+
+
+def test_low_pass_filter_attenuates_a_step_as_designed():
+    cutoff = 5.0
+    env = bezlab.make_env("walk", 1, ["+task.action_filter_hz=5.0"], seed=0)
+    td = env.reset()
+    alpha = 1 - math.exp(-2 * math.pi * cutoff / 120)
+    targets = []
+    for _ in range(24):
+        td["action"] = torch.ones(1, 18)
+        td = env.step_mdp(env.step(td))
+        targets.append(env.sim.ctrl[0, 6] - env.ready_pose[6].item())  # left hip pitch
+    scale = env.action_scale
+    expected = [scale * (1 - (1 - alpha) ** (k + 1)) for k in range(24)]
+    assert np.allclose(targets, expected, atol=1e-5)
+    assert targets[0] < 0.25 * scale  # the first step passes a quarter of the step at most
+    with pytest.raises(ValueError, match="action_filter_hz must be positive"):
+        bezlab.make_env("walk", 1, ["+task.action_filter_hz=-1"])

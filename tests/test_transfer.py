@@ -1,0 +1,31 @@
+"""Held-out physics profiles change the physics they name."""
+
+import pytest
+
+import bezlab
+from bezlab.evaluation.transfer import gap_table, physics_overrides
+
+
+def env_with(profile):
+    return bezlab.make_env("walk", 1, physics_overrides(profile) if profile else [], seed=0)
+
+
+def test_profiles_change_what_they_name():
+    base = env_with(None).sim.model
+    fine = env_with("fine_timestep_cg").sim.model
+    assert fine.opt.timestep == pytest.approx(base.opt.timestep / 2) and fine.opt.solver != base.opt.solver
+    soft, hard = env_with("soft_contacts").sim.model, env_with("hard_contacts").sim.model
+    assert (soft.geom_solref[:, 0] > base.geom_solref[:, 0]).all() and (base.geom_solref[:, 0] > hard.geom_solref[:, 0]).all()
+    assert hard.opt.cone != base.opt.cone
+    slippery = env_with("low_friction").sim.model
+    assert slippery.geom_friction[0, 0] == pytest.approx(0.5 * base.geom_friction[0, 0])
+    tired = env_with("strict_servo").sim.model
+    assert (abs(tired.actuator_forcerange[:, 1]) < abs(base.actuator_forcerange[:, 1])).all()
+    assert (tired.actuator_gainprm[:, 0] < base.actuator_gainprm[:, 0]).all()
+
+
+def test_unknown_profile_and_gap_table():
+    with pytest.raises(ValueError, match="unknown physics profile 'moon'; available: \\["):
+        physics_overrides("moon")
+    table = gap_table({"v": 0.5, "fell_of_10": 1}, {"v": 0.3, "fell_of_10": 4}, "low_friction")
+    assert "| v | 0.500 | 0.300 | -0.200 |" in table and "| fell_of_10 | 1 | 4 | 3 |" in table
