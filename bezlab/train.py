@@ -19,6 +19,7 @@ import torch
 from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig, OmegaConf
 from torchrl.collectors import Collector, MultiSyncCollector
+from torchrl.modules import set_recurrent_mode
 from torchrl.objectives import ClipPPOLoss
 from torchrl.objectives.value import GAE
 from torchrl.record.loggers import get_logger
@@ -28,7 +29,7 @@ from bezlab.curricula import Curriculum
 from bezlab.envs.factory import config_dir, env_from_config
 from bezlab.training import checkpoint
 from bezlab.training.episodes import EpisodeTracker
-from bezlab.training.models import make_actor_critic
+from bezlab.training.models import lstm_of, make_actor_critic, recurrent_env
 
 
 def make_collector(cfg: DictConfig, env, actor, frames: int):
@@ -54,7 +55,10 @@ class EnvMaker:
 
     def __call__(self):
         torch.set_num_threads(1)
-        return env_from_config(OmegaConf.create(self.cfg))
+        cfg = OmegaConf.create(self.cfg)
+        env = env_from_config(cfg)
+        actor, _, _ = make_actor_critic(env.obs_dim, env.action_spec, cfg.algo)  # for an LSTM's primer
+        return recurrent_env(env, actor)
 
 
 def adapt_lr(optim, kl: float, algo) -> float:
@@ -77,8 +81,10 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
     torch.manual_seed(cfg.seed)
     resume = checkpoint.load(cfg.resume) if cfg.resume else None
 
-    env = env_from_config(cfg)
-    actor, critic, norm = make_actor_critic(env.obs_dim, env.action_spec, cfg.algo)
+    base_env = env_from_config(cfg)
+    actor, critic, norm = make_actor_critic(base_env.obs_dim, base_env.action_spec, cfg.algo)
+    env = recurrent_env(base_env, actor)  # adds the LSTM's state to the env for an LSTM policy
+    recurrent = lstm_of(actor) is not None
     if cfg.init_from and not resume:  # warm start: an earlier stage's policy and normalisation
         start = checkpoint.load(cfg.init_from)
         actor.load_state_dict(start["actor"])
@@ -103,9 +109,9 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
 
     logger = get_logger(cfg.logger.backend, logger_name=str(run_dir), experiment_name="train",
                         **({"project": cfg.logger.project} if cfg.logger.backend == "wandb" else {}))
-    tracker = EpisodeTracker(cfg.num_envs, [t.name for t in env.reward_terms],
-                             [t.name for t in env.term_terms])
-    curriculum = Curriculum(cfg.curriculum, env)
+    tracker = EpisodeTracker(cfg.num_envs, [t.name for t in base_env.reward_terms],
+                             [t.name for t in base_env.term_terms])
+    curriculum = Curriculum(cfg.curriculum, base_env)
     if resume and "curriculum" in resume:
         curriculum.load_state_dict(resume["curriculum"])
     collector = make_collector(cfg, env, actor, remaining)
@@ -114,7 +120,7 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
         checkpoint.save_atomic({
             "actor": actor.state_dict(), "critic": critic.state_dict(), "optim": optim.state_dict(),
             "frames": frames_done, "iteration": iteration, "final": final,
-            "config": OmegaConf.to_container(cfg, resolve=True), "obs_dim": env.obs_dim,
+            "config": OmegaConf.to_container(cfg, resolve=True), "obs_dim": base_env.obs_dim,
             "curriculum": curriculum.state_dict(),
             "minutes": minutes_before + (time.perf_counter() - start_time) / 60,
         }, path)
@@ -138,11 +144,14 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
         batch["next", "reward"] = batch["next", "reward"] * cfg.algo.reward_scale
         with torch.no_grad():
             advantage(batch)
-        data = batch.reshape(-1)
+        # minibatches of single steps, or of whole robot rows [b, T] for a recurrent policy
+        data = batch if recurrent else batch.reshape(-1)
+        rows = max(1, cfg.algo.minibatch // batch.shape[-1]) if recurrent else cfg.algo.minibatch
         kls = []
         for _ in range(cfg.algo.epochs):
-            for idx in torch.randperm(data.numel()).split(cfg.algo.minibatch):
-                out = loss_fn(data[idx])
+            for idx in torch.randperm(data.shape[0]).split(rows):
+                with set_recurrent_mode(recurrent):
+                    out = loss_fn(data[idx])
                 loss = sum(v for k, v in out.items() if k.startswith("loss_"))
                 optim.zero_grad()
                 loss.backward()

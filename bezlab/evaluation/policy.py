@@ -8,7 +8,7 @@ from omegaconf import DictConfig, OmegaConf
 
 from bezlab.envs.factory import env_from_config
 from bezlab.training import checkpoint
-from bezlab.training.models import make_actor_critic
+from bezlab.training.models import make_actor_critic, recurrent_env
 
 
 def checkpoint_config(ckpt: dict, num_envs: int, overrides: Sequence[str] = ()) -> DictConfig:
@@ -29,4 +29,4 @@ def load_policy(path: str, num_envs: int, overrides: Sequence[str] = (), seed: i
     actor, _, _ = make_actor_critic(env.obs_dim, env.action_spec, cfg.algo)
     actor.load_state_dict(ckpt["actor"])
     actor.eval()
-    return env, actor, cfg
+    return recurrent_env(env, actor), actor, cfg

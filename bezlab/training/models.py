@@ -12,7 +12,8 @@ from collections.abc import Mapping
 import torch
 from tensordict.nn import AddStateIndependentNormalScale, TensorDictModule, TensorDictSequential
 from torch import nn
-from torchrl.modules import MLP, ProbabilisticActor, TanhNormal, ValueOperator
+from torchrl.envs import Compose, InitTracker, TransformedEnv
+from torchrl.modules import MLP, LSTMModule, ProbabilisticActor, TanhNormal, ValueOperator
 
 from bezlab.training.normalization import RunningNorm
 
@@ -33,19 +34,26 @@ def _mlp(obs_dim: int, out: int, algo: Mapping) -> MLP:
 def make_actor_critic(obs_dim: int, action_spec, algo: Mapping):
     """(actor, critic, norm): a tanh-squashed Gaussian policy whose std is a learned,
     state-independent parameter (rl_games' fixed_sigma) starting at `algo.init_std`, a value
-    network, and the RunningNorm they share."""
+    network, and the RunningNorm they share. With `algo.lstm_hidden` the policy reads the
+    observation through an LSTM (TorchRL's LSTMModule; the env needs `recurrent_env`)."""
     norm = RunningNorm(obs_dim)
     norm_module = TensorDictModule(norm, in_keys=["observation"], out_keys=["observation_norm"])
     act_dim = action_spec.shape[-1]
-    body = _mlp(obs_dim, act_dim, algo)
+    lstm = None
+    if algo.get("lstm_hidden"):
+        lstm = LSTMModule(input_size=obs_dim, hidden_size=int(algo["lstm_hidden"]),
+                          in_key="observation_norm", out_key="observation_memory")
+    body = _mlp(int(algo["lstm_hidden"]) if lstm else obs_dim, act_dim, algo)
     with torch.no_grad():  # small first actions: the policy starts near the ready pose
         last = [m for m in body.modules() if isinstance(m, nn.Linear)][-1]
         last.weight.mul_(float(algo.get("init_action_gain", 0.01)))
         last.bias.zero_()
     head = nn.Sequential(body, AddStateIndependentNormalScale(  # exp(parameter) is the std
         act_dim, scale_lb=1e-4, init_value=math.log(float(algo.get("init_std", 1.0)))))
+    features = "observation_memory" if lstm else "observation_norm"
     policy_net = TensorDictSequential(
-        norm_module, TensorDictModule(head, in_keys=["observation_norm"], out_keys=["loc", "scale"]))
+        norm_module, *([lstm] if lstm else []),
+        TensorDictModule(head, in_keys=[features], out_keys=["loc", "scale"]))
     actor = ProbabilisticActor(
         policy_net, in_keys=["loc", "scale"], spec=action_spec, distribution_class=TanhNormal,
         distribution_kwargs={"low": action_spec.space.low[0], "high": action_spec.space.high[0]},
@@ -54,3 +62,16 @@ def make_actor_critic(obs_dim: int, action_spec, algo: Mapping):
     critic = TensorDictSequential(
         norm_module, ValueOperator(_mlp(obs_dim, 1, algo), in_keys=["observation_norm"]))
     return actor, critic, norm
+
+
+def lstm_of(actor) -> LSTMModule | None:
+    return next((m for m in actor.modules() if isinstance(m, LSTMModule)), None)
+
+
+def recurrent_env(env, actor):
+    """The env with what a recurrent policy needs (TorchRL's InitTracker and the LSTM's state
+    primer), or the env itself for a feed-forward policy."""
+    lstm = lstm_of(actor)
+    if lstm is None:
+        return env
+    return TransformedEnv(env, Compose(InitTracker(), lstm.make_tensordict_primer()))

@@ -2,6 +2,7 @@
 # values are the presets algo=ppo_thesis and algo=ppo_isaac.
 name: ppo
 hidden: [400, 200, 100]
+lstm_hidden: null          # e.g. 128: the policy reads its observation through an LSTM
 activation: elu
 init_std: 0.3             # initial policy std (before the tanh squashing)
 init_action_gain: 0.01    # scale of the initial output layer: start near the ready pose
