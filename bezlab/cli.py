@@ -1,6 +1,7 @@
 """bezlab-eval and bezlab-play: key=value command lines over a training checkpoint.
 
     bezlab-eval checkpoint=outputs/.../checkpoint.pt episodes=10
+    bezlab-eval scripted=rightkick task=kick episodes=10   # a scripted keyframe motion instead
     bezlab-play checkpoint=... steps=600 out=walk.rrd  # then: rerun walk.rrd
 Any other `a.b=c` argument overrides the run's config (e.g. task.params.goal_mode=random).
 """
@@ -16,7 +17,7 @@ from omegaconf import OmegaConf
 from bezlab.evaluation.metrics import evaluate, markdown_table, write_reports
 from bezlab.evaluation.policy import load_policy
 
-EVAL_KEYS = {"checkpoint": None, "episodes": 10, "out": None, "seed": 0}
+EVAL_KEYS = {"checkpoint": None, "episodes": 10, "out": None, "seed": 0, "scripted": None, "task": None}
 PLAY_KEYS = {"checkpoint": None, "steps": 600, "out": None, "seed": 0, "robot": 0}
 
 
@@ -34,8 +35,16 @@ def parse(argv: list[str], defaults: dict, command: str) -> tuple[dict, list[str
             overrides.append(arg)
         else:
             raise SystemExit(f"{command}: unknown option {key!r}; options: {', '.join(defaults)}")
-    if options["checkpoint"] is None:
-        raise SystemExit(f"{command}: checkpoint=<run dir or checkpoint.pt> is required")
+    if options.get("scripted") is not None:
+        if options["checkpoint"] is not None:
+            raise SystemExit(f"{command}: give checkpoint= or scripted=, not both")
+        if options.get("task") is None:
+            raise SystemExit(f"{command}: scripted=<motion> also needs task=<task>, e.g. task=kick")
+    elif options["checkpoint"] is None:
+        alt = " (or scripted=<motion> task=<task>)" if "scripted" in defaults else ""
+        raise SystemExit(f"{command}: checkpoint=<run dir or checkpoint.pt> is required{alt}")
+    elif options.get("task") is not None:
+        raise SystemExit(f"{command}: task= goes with scripted=; a checkpoint brings its own task")
     return options, overrides
 
 
@@ -56,8 +65,54 @@ def run_eval(checkpoint: str, episodes: int = 10, overrides: list[str] = (), out
     return cfg.task.name, results
 
 
+def scripted_overrides(motion: str, task: str, overrides: list[str] = ()) -> list[str]:
+    """The config overrides a scripted motion is evaluated under: its own (where the ball sits,
+    bezlab.motions.keyframes.SCRIPTED_TASK_OVERRIDES), then `overrides`, then task.action_scale
+    raised to what the motion needs if the task's is smaller (the motion would be clipped)."""
+    from bezlab.envs.factory import env_config
+    from bezlab.motions.keyframes import SCRIPTED_TASK_OVERRIDES, load_motion
+
+    need = load_motion(motion).required_action_scale()
+    out = [*SCRIPTED_TASK_OVERRIDES.get(motion, []), *overrides]
+    if float(env_config(task, 1, out).task.action_scale) < need:
+        out.append(f"task.action_scale={need:.6g}")
+    return out
+
+
+def run_scripted_eval(motion: str, task: str, episodes: int = 10, overrides: list[str] = (),
+                      out: str | None = None, seed: int = 0) -> tuple[str, dict]:
+    """(task, the task's thesis metrics) for a scripted keyframe motion (bezlab/motions/data);
+    writes <out>.json and <out>.md."""
+    from bezlab.envs.factory import env_config, env_from_config
+    from bezlab.motions.keyframes import KeyframePlayer, load_motion
+
+    if int(episodes) <= 0:
+        raise ValueError(f"episodes must be positive, got {episodes}")
+    torch.set_num_threads(1)
+    base = scripted_overrides(motion, task, overrides)
+    player = KeyframePlayer(load_motion(motion))
+
+    def make_env(extra):
+        env = env_from_config(env_config(task, int(episodes), [*base, *extra]), seed=seed)
+        player.bind(env)
+        return env
+
+    results = evaluate(task, make_env, player)
+    if out:
+        write_reports(task, results, out, label=f"scripted {motion}")
+    return task, results
+
+
 def eval_main(argv: list[str] | None = None) -> None:
     opts, overrides = parse(sys.argv[1:] if argv is None else argv, EVAL_KEYS, "bezlab-eval")
+    if opts["scripted"] is not None:
+        task, results = run_scripted_eval(opts["scripted"], opts["task"], opts["episodes"], overrides,
+                                          opts["out"], opts["seed"])
+        print(f"scripted {opts['scripted']} on task {task}, overrides: "
+              f"{' '.join(scripted_overrides(opts['scripted'], task, overrides))}")
+        print(markdown_table(task, results, label=f"scripted {opts['scripted']}"))
+        print(OmegaConf.to_yaml(OmegaConf.create({"json": results})))
+        return
     task, results = run_eval(opts["checkpoint"], opts["episodes"], overrides, opts["out"], opts["seed"])
     print(markdown_table(task, results))
     print(OmegaConf.to_yaml(OmegaConf.create({"json": results})))

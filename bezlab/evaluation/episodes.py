@@ -20,7 +20,8 @@ def head_pitch(quat: torch.Tensor) -> torch.Tensor:
 def run_episodes(env, policy=None) -> dict[str, torch.Tensor]:
     """One episode per robot, deterministic policy (None: zero actions). Returns per-episode
     tensors: duration_s, progress_velocity (m/s toward the goal), mean_abs_pitch_deg, fell,
-    reached_goal, return, plus the torso path's start and end and the ball's start and end."""
+    reached_goal, return, plus the torso path's start and end and, with a ball, the ball's start
+    and end, its top speed and its closest approach to the goal (ball_goal_min_dist, m)."""
     n = env.num_envs
     td = env.reset()
     s = env.state
@@ -34,6 +35,7 @@ def run_episodes(env, policy=None) -> dict[str, torch.Tensor]:
     ball_start = s.ball_pos.clone() if s.ball_pos is not None else None
     ball_end = ball_start.clone() if ball_start is not None else None
     ball_speed_max = torch.zeros(n)
+    ball_goal_min = (ball_start[:, :2] - env.goal_xy).norm(dim=-1) if ball_start is not None else None
     with set_exploration_type(ExplorationType.DETERMINISTIC):
         for _ in range(env.max_steps):
             td["action"] = torch.zeros(n, 18) if policy is None else policy(td)["action"]
@@ -50,6 +52,8 @@ def run_episodes(env, policy=None) -> dict[str, torch.Tensor]:
                 ball_end = torch.where(live[:, None], s.ball_pos, ball_end)
                 ball_speed_max = torch.maximum(ball_speed_max,
                                                torch.where(live, s.ball_vel[:, :2].norm(dim=-1), 0.0))
+                ball_goal_min = torch.where(live, torch.minimum(
+                    ball_goal_min, (s.ball_pos[:, :2] - env.goal_xy).norm(dim=-1)), ball_goal_min)
             active &= ~nxt["done"].squeeze(-1)
             if not active.any():
                 break
@@ -62,5 +66,6 @@ def run_episodes(env, policy=None) -> dict[str, torch.Tensor]:
         "fell": fell, "reached_goal": end_dist < 0.1 + 1e-6, "return": ret, "end_pos": end_pos,
     }
     if ball_end is not None:
-        result |= {"ball_start": ball_start, "ball_end": ball_end, "ball_speed_max": ball_speed_max}
+        result |= {"ball_start": ball_start, "ball_end": ball_end, "ball_speed_max": ball_speed_max,
+                   "ball_goal_min_dist": ball_goal_min}
     return result

@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import json
+import math
 from collections.abc import Callable
 
+from bezlab.envs.terms.kick import direction_error
 from bezlab.evaluation.episodes import run_episodes
 
 
@@ -24,12 +26,36 @@ def walk_metrics(make_env: Callable, policy) -> dict[str, float]:
     }
 
 
-TASK_METRICS: dict[str, Callable] = {"walk": walk_metrics}
+def kick_metrics(make_env: Callable, policy) -> dict[str, float]:
+    """Kick: kick velocity (the ball's top speed, m/s, mean over attempts); accuracy, the
+    attempts whose ball came within task.params.goal_radius (0.1 m) of the goal (1, 0) while the
+    attempt lasted; pitch; fell. Also the ball's travel and, over the attempts whose ball moved
+    more than 5 cm, the angle between its path (start to end) and the goal direction."""
+    env = make_env([])
+    r = run_episodes(env, policy)
+    n = len(r["fell"])
+    start, end = r["ball_start"][:, :2], r["ball_end"][:, :2]
+    radius = float(env.task.cfg.get("goal_radius", 0.1))
+    moved = (end - start).norm(dim=-1) > 0.05
+    return {
+        "kick_velocity_m_s": float(r["ball_speed_max"].mean()),
+        f"accuracy_of_{n}": int((r["ball_goal_min_dist"] <= radius).sum()),
+        "pitch_deg": float(r["mean_abs_pitch_deg"].mean()),
+        f"fell_of_{n}": int(r["fell"].sum()),
+        "ball_travel_m": float((end - start).norm(dim=-1).mean()),
+        "ball_angle_error_deg": float(direction_error(start, end, env.goal_xy)[moved].mean()) * 180 / math.pi,
+        "episode_s": float(r["duration_s"].mean()),
+    }
+
+
+TASK_METRICS: dict[str, Callable] = {"walk": walk_metrics, "kick": kick_metrics}
 
 # The thesis's figures (trained / previous method) for the table's last columns.
 THESIS = {
     "walk": {"velocity_straight_m_s": (1.0, 0.1), "velocity_random_m_s": (0.55, 0.1),
              "pitch_deg": (6.0, 3.0), "fell_of_10": (2, 0)},
+    "kick": {"kick_velocity_m_s": (1.3, 0.3), "accuracy_of_10": (9, 4), "pitch_deg": (7.0, 3.0),
+             "fell_of_10": (2, 0)},
 }
 
 
@@ -49,9 +75,9 @@ def markdown_table(task: str, results: dict[str, float], label: str = "bezlab") 
     return "\n".join(lines)
 
 
-def write_reports(task: str, results: dict, out_prefix) -> None:
+def write_reports(task: str, results: dict, out_prefix, label: str = "bezlab") -> None:
     """eval.json and eval.md beside each other."""
     with open(f"{out_prefix}.json", "w") as f:
         json.dump({"task": task, **results}, f, indent=2)
     with open(f"{out_prefix}.md", "w") as f:
-        f.write(markdown_table(task, results) + "\n")
+        f.write(markdown_table(task, results, label) + "\n")

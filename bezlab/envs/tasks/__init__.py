@@ -1,8 +1,9 @@
 """Tasks by name: add one with a module here and a `conf/task/<name>.yaml`."""
 
 from bezlab.envs.tasks.base import Task
+from bezlab.envs.tasks.kick import KickTask
 from bezlab.envs.tasks.walk import WalkTask
 
-TASKS: dict[str, type[Task]] = {"walk": WalkTask}
+TASKS: dict[str, type[Task]] = {"walk": WalkTask, "kick": KickTask}
 
-__all__ = ["TASKS", "Task", "WalkTask"]
+__all__ = ["TASKS", "KickTask", "Task", "WalkTask"]
