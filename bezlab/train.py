@@ -41,8 +41,11 @@ def make_collector(cfg: DictConfig, env, actor, frames: int):
                          auto_register_policy_transforms=False)
     if kind == "multisync":
         workers = int(cfg.collector.workers)
-        make = EnvMaker(OmegaConf.to_container(cfg, resolve=True))
-        return MultiSyncCollector([make] * workers, actor, frames_per_batch=per_batch * workers,
+        if cfg.curriculum.get("stages") or cfg.curriculum.get("schedules"):
+            raise ValueError("a curriculum changes the env of this process only: use collector.kind=sync with it")
+        plain = OmegaConf.to_container(cfg, resolve=True)
+        makers = [EnvMaker(plain, seed=int(cfg.seed) + 1 + i) for i in range(workers)]
+        return MultiSyncCollector(makers, actor, frames_per_batch=per_batch * workers,
                                   total_frames=frames, auto_register_policy_transforms=False)
     raise ValueError(f"collector.kind must be one of ['sync', 'multisync'], got {kind!r}")
 
@@ -50,13 +53,13 @@ def make_collector(cfg: DictConfig, env, actor, frames: int):
 class EnvMaker:
     """Picklable env factory for worker processes; each worker gets its own seed."""
 
-    def __init__(self, cfg: dict):
-        self.cfg = cfg
+    def __init__(self, cfg: dict, seed: int):
+        self.cfg, self.seed = cfg, seed
 
     def __call__(self):
         torch.set_num_threads(1)
         cfg = OmegaConf.create(self.cfg)
-        env = env_from_config(cfg)
+        env = env_from_config(cfg, seed=self.seed)
         actor, _, _ = make_actor_critic(env.obs_dim, env.action_spec, cfg.algo)  # for an LSTM's primer
         return recurrent_env(env, actor)
 
@@ -109,7 +112,8 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
 
     logger = get_logger(cfg.logger.backend, logger_name=str(run_dir), experiment_name="train",
                         **({"project": cfg.logger.project} if cfg.logger.backend == "wandb" else {}))
-    tracker = EpisodeTracker(cfg.num_envs, [t.name for t in base_env.reward_terms],
+    workers = int(cfg.collector.workers) if cfg.collector.kind == "multisync" else 1
+    tracker = EpisodeTracker(cfg.num_envs * workers, [t.name for t in base_env.reward_terms],
                              [t.name for t in base_env.term_terms])
     curriculum = Curriculum(cfg.curriculum, base_env)
     if resume and "curriculum" in resume:
@@ -132,7 +136,7 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
         t_collected = time.perf_counter()
         frames_done += batch.numel()
         iteration += 1
-        episodes = tracker.update(batch)
+        episodes = tracker.update(batch.reshape(-1, batch.shape[-1]))  # [robots, T] over workers
         last_return = episodes.get("episode/return", last_return)
         for event in curriculum.update(frames_done, episodes):  # stage switches, schedules
             bar.write(f"curriculum: {event}")
@@ -145,8 +149,8 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
         with torch.no_grad():
             advantage(batch)
         # minibatches of single steps, or of whole robot rows [b, T] for a recurrent policy
-        data = batch if recurrent else batch.reshape(-1)
-        rows = max(1, cfg.algo.minibatch // batch.shape[-1]) if recurrent else cfg.algo.minibatch
+        data = batch.reshape(-1, batch.shape[-1]) if recurrent else batch.reshape(-1)
+        rows = max(1, cfg.algo.minibatch // data.shape[-1]) if recurrent else cfg.algo.minibatch
         kls = []
         for _ in range(cfg.algo.epochs):
             for idx in torch.randperm(data.shape[0]).split(rows):
@@ -212,6 +216,10 @@ def main(cfg: DictConfig) -> float:
     from bezlab.evaluation.metrics import markdown_table
 
     run_dir = run_dir_of(cfg)
+    if cfg.resume:  # the killed run's config, with this command line's overrides on top
+        saved = OmegaConf.create(checkpoint.load(cfg.resume)["config"])
+        cfg = OmegaConf.merge(saved, OmegaConf.from_dotlist(
+            [o.lstrip("+~") for o in HydraConfig.get().overrides.task if not o.startswith("~")]))
     metrics = train(cfg, run_dir)
     ckpt = run_dir / "checkpoint.pt"
     print(f"trained {metrics['frames']} frames in {metrics['minutes']:.1f} min; "

@@ -1,0 +1,107 @@
+"""Training frames/s of bezlab-train beside the env's own frames/s under the same collector.
+
+    python experiments/bench/train_throughput.py [--num-envs 128] [--frames 200000] [--json out.json]
+
+In one process, at the same number of robots N and the walk task as configured (conf/):
+  (a) env only: a TorchRL `Collector` over the walk env, batches of N x algo.horizon frames, with
+      a random policy (uniform actions) and with the untrained actor (the policy network's
+      forward pass and sampling, no updates);
+  (b) training: `bezlab.train.train` with the default algo config (collection, GAE, PPO epochs,
+      checkpoints, CSV logs), for `--frames` frames.
+Frames are robot control steps. The ratio training / env-with-actor is the share of the time
+left to collection once PPO's updates are added; 1 - ratio is what the updates cost.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import tempfile
+import time
+from pathlib import Path
+
+import torch
+from torchrl.collectors import Collector
+from torchrl.envs.utils import RandomPolicy
+
+from bezlab.envs.factory import compose_config, env_from_config
+from bezlab.train import train
+from bezlab.training.models import make_actor_critic
+
+
+def collector_frames_per_s(cfg, policy_kind: str, frames: int) -> float:
+    """Frames/s of a sync Collector stepping the env with `policy_kind` (random | actor);
+    the first batch (reset, warm-up) is not timed."""
+    env = env_from_config(cfg)
+    if policy_kind == "random":
+        policy = RandomPolicy(env.action_spec)
+    else:
+        policy, _, _ = make_actor_critic(env.obs_dim, env.action_spec, cfg.algo)
+    per_batch = cfg.num_envs * cfg.algo.horizon
+    batches = max(2, -(-frames // per_batch))
+    collector = Collector(env, policy, frames_per_batch=per_batch, total_frames=batches * per_batch,
+                          auto_register_policy_transforms=False)
+    timed, start = 0, None
+    for batch in collector:
+        if start is None:  # after the warm-up batch
+            start = time.perf_counter()
+            continue
+        timed += batch.numel()
+    elapsed = time.perf_counter() - start
+    collector.shutdown()
+    return timed / elapsed
+
+
+def train_frames_per_s(cfg, frames: int) -> dict:
+    """bezlab.train.train for `frames` frames in a temporary run directory."""
+    with tempfile.TemporaryDirectory(prefix="bezlab-bench-") as run_dir:
+        start = time.perf_counter()
+        metrics = train(cfg, Path(run_dir))
+        wall = time.perf_counter() - start
+    loop_s = metrics["minutes"] * 60  # the training loop alone, after env and model setup
+    return {"frames": int(metrics["frames"]), "frames_per_s": metrics["frames"] / loop_s,
+            "loop_s": loop_s, "wall_s": wall, "last_update_s": metrics["update_s"]}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--num-envs", type=int, default=128, help="robots N (default 128)")
+    parser.add_argument("--frames", type=int, default=196_608,
+                        help="frames for training and for each env-only measurement (default 196608 = 48 "
+                             "batches of 128 x 32)")
+    parser.add_argument("--overrides", nargs="*", default=[],
+                        help="extra Hydra overrides for both sides, e.g. algo=ppo_isaac")
+    parser.add_argument("--json", help="also write the figures to this file")
+    args = parser.parse_args()
+    torch.set_num_threads(1)  # as bezlab-train does: MuJoCo's batch threads use the cores
+
+    cfg = compose_config("train", [f"num_envs={args.num_envs}", f"frames={args.frames}",
+                                   "eval.episodes=0", "record.steps=0", *args.overrides])
+    per_batch = cfg.num_envs * cfg.algo.horizon
+    print(f"walk env, N={cfg.num_envs}, algo={cfg.algo.name} (hidden {list(cfg.algo.hidden)}, "
+          f"horizon {cfg.algo.horizon}, {cfg.algo.epochs} epochs, minibatch {cfg.algo.minibatch}), "
+          f"{per_batch} frames/batch, {args.frames} frames, torch threads {torch.get_num_threads()}")
+
+    random_fps = collector_frames_per_s(cfg, "random", args.frames)
+    print(f"(a) env only, random policy:   {random_fps:9.0f} frames/s")
+    actor_fps = collector_frames_per_s(cfg, "actor", args.frames)
+    print(f"(a) env only, untrained actor: {actor_fps:9.0f} frames/s")
+    trained = train_frames_per_s(cfg, args.frames)
+    print(f"(b) training (collect + PPO):  {trained['frames_per_s']:9.0f} frames/s "
+          f"({trained['frames']} frames in {trained['loop_s']:.1f} s; last update {trained['last_update_s']:.2f} s)")
+    ratio = trained["frames_per_s"] / actor_fps
+    print(f"ratio training / env with actor: {ratio:.2f}  (training / random policy: "
+          f"{trained['frames_per_s'] / random_fps:.2f})")
+
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump({"num_envs": cfg.num_envs, "frames_per_batch": per_batch,
+                       "algo": {k: cfg.algo[k] for k in ("name", "epochs", "minibatch", "horizon")}
+                       | {"hidden": list(cfg.algo.hidden)},
+                       "env_random_frames_per_s": random_fps, "env_actor_frames_per_s": actor_fps,
+                       "train": trained, "ratio_train_to_env_actor": ratio,
+                       "ratio_train_to_env_random": trained["frames_per_s"] / random_fps}, f, indent=2)
+
+
+if __name__ == "__main__":
+    main()
