@@ -99,3 +99,19 @@ def test_warm_start_loads_the_earlier_policy(tmp_path):
     train(compose_config("train", TINY + ["seed=2", "algo.lr=0", "algo.kl_target=null"]), tmp_path / "c")
     cold = checkpoint.load(tmp_path / "c")["actor"]
     assert any(not torch.equal(fresh[k], cold[k]) for k in fresh if "weight" in k)
+
+
+def test_a_schedule_bound_to_a_stage_stops_when_the_stage_ends():
+    env = walk_env()
+    cur = Curriculum({"stages": [{"name": "tighten"},
+                                 {"name": "relax", "when": {"frames": 200}, "set": {"task.params.distance": 2.5}}],
+                      "schedules": [{"param": "task.params.distance", "start": 1.0, "end": 0.5,
+                                     "frames": [0, 100], "stage": "tighten"}]}, env)
+    cur.update(100, {})
+    assert env.task.cfg["distance"] == pytest.approx(0.5)
+    cur.update(200, {})
+    cur.update(300, {})
+    assert cur.stage == "relax" and env.task.cfg["distance"] == pytest.approx(2.5)  # relaxed, held
+    with pytest.raises(ValueError, match="names stage 'nope'"):
+        Curriculum({"stages": [{"name": "a"}], "schedules": [{"param": "task.params.distance", "start": 1,
+                                                               "end": 2, "frames": [0, 1], "stage": "nope"}]}, env)

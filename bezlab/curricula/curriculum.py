@@ -5,7 +5,7 @@ a parameter linearly with the frame count. Configured under `curriculum:` (conf/
       - {name: straight, set: {task.params.goal_mode: fixed}}
       - {name: random_goal, when: {metric: episode/term_rate/goal_reached, above: 0.8},
          set: {task.params.goal_mode: random}}
-    schedules:
+    schedules:                  # `stage: <name>` limits a schedule to that stage
       - {param: task.params.bound, start: 1.57, end: 0.1, frames: [0, 5_000_000]}
 
 A trigger is `frames: N` (frames trained, counted over the whole run) or `metric: <logged
@@ -46,10 +46,13 @@ class Curriculum:
                 raise ValueError(f"curriculum.stages[{i}].when has unknown keys {sorted(bad)}; allowed: {sorted(TRIGGER_KEYS)}")
             if i > 0 and not ({"frames", "metric"} & set(stage.when)):
                 raise ValueError(f"curriculum.stages[{i}] ({stage.name}) needs a trigger: when.frames or when.metric")
+        names = [st.name for st in self.stages]
         for s in self.schedules:
             missing = {"param", "start", "end", "frames"} - set(s)
             if missing:
                 raise ValueError(f"curriculum.schedules entry {s} lacks {sorted(missing)}")
+            if s.get("stage") is not None and s["stage"] not in names:
+                raise ValueError(f"curriculum.schedules entry {s} names stage {s['stage']!r}; stages: {names}")
         self.index, self._held = 0, 0
         self.scheduled: dict[str, float] = {}
         if self.stages:
@@ -83,6 +86,8 @@ class Curriculum:
                 self._apply(nxt)
                 events.append(f"stage {self.index} '{nxt.name}' at {frames} frames ({nxt.when})")
         for s in self.schedules:
+            if s.get("stage") not in (None, self.stage):  # a schedule can belong to one stage
+                continue
             lo, hi = (int(x) for x in s["frames"])
             t = min(max((frames - lo) / max(hi - lo, 1), 0.0), 1.0)
             value = float(s["start"]) + t * (float(s["end"]) - float(s["start"]))

@@ -1,0 +1,16 @@
+# @package _global_
+# Kick experiment 10 (thesis appendix, "Kicking Motion Experiments"): 8 + new feet
+# Note in the table: (none)
+
+defaults:
+  - kick_8
+  - _self_
+
+experiment:
+  name: kick_10
+  parent: kick_8
+  change: "8 + new feet"
+  note: ""
+  changes: [robot.feet]
+robot:
+  feet: cleats

@@ -1,0 +1,17 @@
+# @package _global_
+# Kick experiment 17 (thesis appendix, "Kicking Motion Experiments"): 15 + scale feet 0.01 => 0.02
+# Note in the table: more stable
+
+defaults:
+  - kick_15
+  - _self_
+
+experiment:
+  name: kick_17
+  parent: kick_15
+  change: "15 + scale feet 0.01 => 0.02"
+  note: "more stable"
+  changes: [task.rewards.ground.weight]
+task:
+  rewards:
+    ground: {weight: 0.02}

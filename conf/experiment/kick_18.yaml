@@ -1,0 +1,16 @@
+# @package _global_
+# Kick experiment 18 (thesis appendix, "Kicking Motion Experiments"): 15 + old feet
+# Note in the table: cleats does not work
+
+defaults:
+  - kick_15
+  - _self_
+
+experiment:
+  name: kick_18
+  parent: kick_15
+  change: "15 + old feet"
+  note: "cleats does not work"
+  changes: [robot.feet]
+robot:
+  feet: flat

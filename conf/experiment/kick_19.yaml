@@ -1,0 +1,17 @@
+# @package _global_
+# Kick experiment 19 (thesis appendix, "Kicking Motion Experiments"): 13 + fall punishment 1 => 2.5
+# Note in the table: results in faster kicks
+
+defaults:
+  - kick_13
+  - _self_
+
+experiment:
+  name: kick_19
+  parent: kick_13
+  change: "13 + fall punishment 1 => 2.5"
+  note: "results in faster kicks"
+  changes: [task.rewards.death.scale]
+task:
+  rewards:
+    death: {scale: 2.5}

@@ -1,0 +1,18 @@
+# @package _global_
+# Kick experiment 21 (thesis appendix, "Kicking Motion Experiments"): 13 + new bound function for ball angle using vectors
+# Note in the table: much better
+
+defaults:
+  - kick_13
+  - _self_
+
+experiment:
+  name: kick_21
+  parent: kick_13
+  change: "13 + new bound function for ball angle using vectors"
+  note: "much better"
+  changes: [task.terminations.ball_out_of_bound.bound]
+# the ball's displacement within 0.5 rad of the goal vector
+task:
+  terminations:
+    ball_out_of_bound: {mode: vector, bound: 0.5}

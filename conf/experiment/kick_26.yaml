@@ -1,0 +1,18 @@
+# @package _global_
+# Kick experiment 26 (thesis appendix, "Kicking Motion Experiments"): 24 + new dist height + 10* death scale
+# Note in the table: too restricting
+
+defaults:
+  - kick_24
+  - _self_
+
+experiment:
+  name: kick_26
+  parent: kick_24
+  change: "24 + new dist height + 10* death scale"
+  note: "too restricting"
+  changes: [task.rewards.height.weight, task.rewards.death.scale]
+task:
+  rewards:
+    height: {weight: -1.0}   # "dist height": |torso z - 0.325|
+    death: {scale: 10.0}

@@ -1,0 +1,17 @@
+# @package _global_
+# Kick experiment 27 (thesis appendix, "Kicking Motion Experiments"): 25 + bound = 1.57
+# Note in the table: better but less accurate
+
+defaults:
+  - kick_25
+  - _self_
+
+experiment:
+  name: kick_27
+  parent: kick_25
+  change: "25 + bound = 1.57"
+  note: "better but less accurate"
+  changes: [task.terminations.ball_out_of_bound.bound]
+task:
+  terminations:
+    ball_out_of_bound: {mode: distance, bound: 1.57}

@@ -1,0 +1,13 @@
+# @package _global_
+# Base of the thesis's kick experiments: task=kick (the thesis's reward: VelocityForwardReward
+# toward the ball + BallVelocityForwardReward toward the goal, weight 1 each; fall termination).
+defaults:
+  - override /task: kick
+  - _self_
+
+experiment:
+  name: kick_base
+  parent: null
+  change: "the thesis's kick formulation"
+  note: ""
+  changes: []
