@@ -85,6 +85,11 @@ class Curriculum:
                 self.index, self._held = self.index + 1, 0
                 self._apply(nxt)
                 events.append(f"stage {self.index} '{nxt.name}' at {frames} frames ({nxt.when})")
+        self.apply_schedules(frames)
+        return events
+
+    def apply_schedules(self, frames: int) -> None:
+        """Set every scheduled parameter to its value at `frames` (in the current stage)."""
         for s in self.schedules:
             if s.get("stage") not in (None, self.stage):  # a schedule can belong to one stage
                 continue
@@ -93,7 +98,6 @@ class Curriculum:
             value = float(s["start"]) + t * (float(s["end"]) - float(s["start"]))
             self.env.set_param(s["param"], value)
             self.scheduled[s["param"]] = value
-        return events
 
     def values(self) -> dict[str, float]:
         """The stage index and scheduled parameters now, for logging."""

@@ -70,5 +70,5 @@ def foot_contacts(s: BezState) -> torch.Tensor:
 
 @observation
 def last_action(s: BezState) -> torch.Tensor:
-    """The previous action (18)."""
-    return s.prev_action
+    """The action just applied (18): the policy choosing the next one sees its last choice."""
+    return s.action
