@@ -1,6 +1,7 @@
 """bezlab-eval and bezlab-play: key=value command lines over a training checkpoint.
 
     bezlab-eval checkpoint=outputs/.../checkpoint.pt episodes=10
+    bezlab-eval checkpoint=... physics=low_friction      # + held-out physics and the gap
     bezlab-eval scripted=rightkick task=kick episodes=10   # a scripted keyframe motion instead
     bezlab-play checkpoint=... steps=600 out=walk.rrd  # then: rerun walk.rrd
 Any other `a.b=c` argument overrides the run's config (e.g. task.params.goal_mode=random).
@@ -16,8 +17,10 @@ from omegaconf import OmegaConf
 
 from bezlab.evaluation.metrics import evaluate, markdown_table, write_reports
 from bezlab.evaluation.policy import load_policy
+from bezlab.evaluation.transfer import gap_table, physics_overrides
 
-EVAL_KEYS = {"checkpoint": None, "episodes": 10, "out": None, "seed": 0, "scripted": None, "task": None}
+EVAL_KEYS = {"checkpoint": None, "episodes": 10, "out": None, "seed": 0, "scripted": None, "task": None,
+             "physics": None}
 PLAY_KEYS = {"checkpoint": None, "steps": 600, "out": None, "seed": 0, "robot": 0}
 
 
@@ -114,8 +117,17 @@ def eval_main(argv: list[str] | None = None) -> None:
         print(OmegaConf.to_yaml(OmegaConf.create({"json": results})))
         return
     task, results = run_eval(opts["checkpoint"], opts["episodes"], overrides, opts["out"], opts["seed"])
-    print(markdown_table(task, results))
-    print(OmegaConf.to_yaml(OmegaConf.create({"json": results})))
+    if opts["physics"] is None:
+        print(markdown_table(task, results))
+        print(OmegaConf.to_yaml(OmegaConf.create({"json": results})))
+        return
+    # held-out physics: the same attempts in a profile the policy never trained on, and the gap
+    profile = str(opts["physics"])
+    held_out_out = f"{opts['out']}_{profile}" if opts["out"] else None
+    _, held_out = run_eval(opts["checkpoint"], opts["episodes"], [*overrides, *physics_overrides(profile)],
+                           held_out_out, opts["seed"])
+    print(gap_table(results, held_out, profile))
+    print(OmegaConf.to_yaml(OmegaConf.create({"json": {"training": results, profile: held_out}})))
 
 
 def run_play(checkpoint: str, steps: int = 600, out: str | None = None, overrides: list[str] = (),

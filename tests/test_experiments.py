@@ -40,5 +40,6 @@ def test_experiment_composes_builds_an_env_and_states_its_change(name):
         return
     assert meta.parent in EXPERIMENTS, f"{name} names a parent {meta.parent!r} that does not exist"
     _, parent = composed(meta.parent)
-    differing = {k for k in values.keys() | parent.keys() if values.get(k) != parent.get(k)}
+    missing = object()
+    differing = {k for k in values.keys() | parent.keys() if values.get(k, missing) != parent.get(k, missing)}
     assert differing == set(meta.changes), f"{name} vs {meta.parent}: {sorted(differing)}"

@@ -95,10 +95,10 @@ def test_single_run_with_a_broken_checkpoint_and_no_eval(tmp_path):
 
 
 def test_report_of_a_real_tiny_multirun(tmp_path):
-    """bezlab-train -m over three seeds, then bezlab-report over the sweep (about 20 s)."""
+    """bezlab-train -m over three experiments, then bezlab-report over the sweep (about 20 s)."""
     sweep = tmp_path / "sweep"
     env = {**os.environ, "HYDRA_FULL_ERROR": "1", "RL_WARNINGS": "False"}
-    train = [str(BIN / "bezlab-train"), "-m", "seed=0,1,2", "num_envs=8", "frames=1024",
+    train = [str(BIN / "bezlab-train"), "-m", "+experiment=walk_1,walk_2,walk_3", "num_envs=8", "frames=1024",
              "algo.horizon=16", "algo.minibatch=128", "algo.hidden=[16,16]", "eval.episodes=2",
              "record.steps=0", "task.episode_length_s=0.5", f"hydra.sweep.dir={sweep}"]
     proc = subprocess.run(train, cwd=tmp_path, env=env, capture_output=True, text=True, timeout=120)
@@ -111,7 +111,8 @@ def test_report_of_a_real_tiny_multirun(tmp_path):
     header = next(ln for ln in md.splitlines() if ln.startswith("| experiment"))
     columns = [c.strip() for c in header.strip("|").split(" | ")]
     rows = [dict(zip(columns, r)) for r in md_rows(md)]
-    assert [r["experiment"] for r in rows] == ["seed=0", "seed=1", "seed=2"]
+    assert [r["experiment"] for r in rows] == ["walk_1", "walk_2", "walk_3"]
+    assert rows[2]["change"].startswith("1 velocity forward and change win state bounds")
     for row in rows:
         assert row["status"] == "ok" and row["frames"] == "1024"
         assert float(row["return"]) == float(row["return"])  # a number, not nan or empty

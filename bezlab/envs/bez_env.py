@@ -94,9 +94,13 @@ class BezEnv(EnvBase):
             raise ValueError(f"task.observations is empty; available terms: {sorted(OBSERVATIONS)}")
         self.obs_terms, self._noise_per_term = [], []
         for name, p in obs_cfg.items():
+            if p is None:  # `task.observations.<term>=null` switches a term off (ablations)
+                continue
             p = _params(p)
             self._noise_per_term.append(float(p.pop("noise", 0.0)))
             self.obs_terms.append(OBSERVATIONS.bind(name, p, "task.observations"))
+        if not self.obs_terms:
+            raise ValueError(f"task.observations switches every term off; available terms: {sorted(OBSERVATIONS)}")
         self.reward_terms, self.reward_weights = [], []
         for name, p in (task_cfg.get("rewards") or {}).items():
             p = _params(p)

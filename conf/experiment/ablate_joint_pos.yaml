@@ -1,0 +1,15 @@
+# @package _global_
+# Observation ablation: the default walk without the `joint_pos` observation term.
+defaults:
+  - ablate_base
+  - _self_
+
+experiment:
+  name: ablate_joint_pos
+  parent: ablate_base
+  change: "without joint_pos"
+  note: ""
+  changes: [task.observations.joint_pos, task.observations.joint_pos.noise]
+task:
+  observations:
+    joint_pos: null
