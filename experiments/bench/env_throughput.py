@@ -66,6 +66,8 @@ def main() -> None:
     parser.add_argument("--memory", type=int, nargs="*", default=[256, 4096])
     parser.add_argument("--repeats", type=int, default=6,
                         help="alternating physics/env measurements of seconds/repeats each; medians kept")
+    parser.add_argument("--task", default="walk", help="task config (walk: the CPU recipe's 15 terms; "
+                        "walk_thesis: the thesis's 5 observation terms and one reward)")
     parser.add_argument("--json", help="also write the figures to this file")
     args = parser.parse_args()
     torch.set_num_threads(1)  # MuJoCo's batch threads use the cores; torch would compete
@@ -73,7 +75,7 @@ def main() -> None:
     rows = []
     print(f"{'N':>6} {'physics steps/s':>16} {'env steps/s':>12} {'ratio':>6}")
     for n in args.sizes:
-        env = bezlab.make_env("walk", n, seed=0)
+        env = bezlab.make_env(args.task, n, seed=0)
         chunk = args.seconds / args.repeats
         physics_steps_per_s(env, 0.2), env_steps_per_s(env, 0.2)  # warm up
         # short alternating chunks, so that the machine's drifts hit both sides alike
@@ -86,6 +88,8 @@ def main() -> None:
                      "ratio": full / phys})
         print(f"{n:>6} {phys:>16.0f} {full:>12.0f} {full / phys:>6.2f}")
     cfg = env.sim.model.opt
+    print(f"task {args.task}: {len(env.obs_terms)} observation, {len(env.reward_terms)} reward, "
+          f"{len(env.term_terms)} termination terms")
     print(f"model: timestep {cfg.timestep:.5f} s, {env.sim.substeps} substeps/control step, "
           f"{env.sim.batch.nthread} threads")
     mem = {}
