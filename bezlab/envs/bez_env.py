@@ -18,7 +18,7 @@ from torchrl.envs import EnvBase
 
 from bezlab.envs.randomization import DomainRandomizer, imu_bias_columns
 from bezlab.envs.sim import BezSim, build_model
-from bezlab.envs.state import BezState, read_state, yaw_of
+from bezlab.envs.state import BezState, read_state
 from bezlab.envs.tasks import TASKS
 from bezlab.envs.terms import OBSERVATIONS, REWARDS, TERMINATIONS
 from bezlab.robot import constants as C

@@ -18,7 +18,6 @@ from collections.abc import Mapping
 import numpy as np
 import torch
 
-from bezlab.robot import constants as C
 
 DISTRIBUTIONS = ("gaussian", "uniform")
 # name -> (number of values per robot, the value that means "unchanged")
@@ -149,5 +148,3 @@ def imu_bias_columns(obs_terms, sizes) -> tuple[list[int], list[int]]:
         start += k
     return cols.get("ang_vel", []), cols.get("imu_accel", [])
 
-
-__all__ = ["DomainRandomizer", "PARAMS", "draw", "imu_bias_columns", "C"]
