@@ -17,7 +17,7 @@ from pathlib import Path
 import hydra
 import torch
 from hydra.core.hydra_config import HydraConfig
-from omegaconf import DictConfig, OmegaConf
+from omegaconf import DictConfig, OmegaConf, open_dict
 from torchrl.collectors import Collector, MultiSyncCollector
 from torchrl.modules import set_recurrent_mode
 from torchrl.objectives import ClipPPOLoss
@@ -28,6 +28,7 @@ from tqdm import tqdm
 from bezlab.curricula import Curriculum
 from bezlab.envs.factory import config_dir, env_from_config
 from bezlab.training import checkpoint
+from bezlab.training.amp import AMPStyle
 from bezlab.training.episodes import EpisodeTracker
 from bezlab.training.models import lstm_of, make_actor_critic, recurrent_env
 
@@ -84,6 +85,10 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
     torch.manual_seed(cfg.seed)
     resume = checkpoint.load(cfg.resume) if cfg.resume else None
 
+    amp_cfg = cfg.algo.get("amp")
+    if amp_cfg is not None:  # the discriminator reads ("amp_obs") from the env
+        with open_dict(cfg):
+            cfg.task.amp_observation = True
     base_env = env_from_config(cfg)
     actor, critic, norm = make_actor_critic(base_env.obs_dim, base_env.action_spec, cfg.algo)
     env = recurrent_env(base_env, actor)  # adds the LSTM's state to the env for an LSTM policy
@@ -98,6 +103,7 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
                           normalize_advantage=cfg.algo.normalize_advantage)
     advantage = GAE(gamma=cfg.algo.gamma, lmbda=cfg.algo.lmbda, value_network=critic)
     optim = torch.optim.Adam(loss_fn.parameters(), lr=cfg.algo.lr)
+    amp = AMPStyle(amp_cfg, base_env.sim.control_dt, cfg.seed) if amp_cfg is not None else None
 
     frames_done, iteration, minutes_before = 0, 0, 0.0
     if resume:  # same frame count, optimiser state and normalisation as when it stopped
@@ -106,6 +112,8 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
         optim.load_state_dict(resume["optim"])
         frames_done, iteration = resume["frames"], resume["iteration"]
         minutes_before = resume.get("minutes", 0.0)
+        if amp is not None:
+            amp.load_state_dict(resume["amp"])
     remaining = int(cfg.frames) - frames_done
     if remaining <= 0:
         raise ValueError(f"frames={cfg.frames} is already reached ({frames_done} done)")
@@ -127,6 +135,7 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
             "config": OmegaConf.to_container(cfg, resolve=True), "obs_dim": base_env.obs_dim,
             "curriculum": curriculum.state_dict(),
             "minutes": minutes_before + (time.perf_counter() - start_time) / 60,
+            **({"amp": amp.state_dict()} if amp is not None else {}),
         }, path)
 
     start_time, last_return, metrics = time.perf_counter(), float("nan"), {}
@@ -144,6 +153,7 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
             save(path=run_dir / f"stage_{curriculum.index - 1}_{curriculum.stages[curriculum.index - 1].name}.pt")
 
         # PPO update: normalisation statistics, GAE, then epochs of shuffled minibatches.
+        amp_metrics = amp.add_style_reward(batch) if amp is not None else {}  # style reward
         norm.update(batch["observation"])
         batch["next", "reward"] = batch["next", "reward"] * cfg.algo.reward_scale
         with torch.no_grad():
@@ -162,6 +172,8 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
                 grad_norm = torch.nn.utils.clip_grad_norm_(loss_fn.parameters(), cfg.algo.max_grad_norm)
                 optim.step()
                 kls.append(float(out["kl_approx"]))
+                if amp is not None:  # a discriminator step beside each PPO minibatch
+                    amp_metrics |= amp.update()
             lr = adapt_lr(optim, sum(kls[-3:]) / len(kls[-3:]), cfg.algo)
         collector.update_policy_weights_()
 
@@ -174,7 +186,7 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
             "kl": sum(kls) / len(kls), "lr": lr, "grad_norm": float(grad_norm),
             "policy_std": float(batch["scale"].mean()),
             "update_s": now - t_collected, "minutes": minutes_before + (now - start_time) / 60,
-            **curriculum.values(),
+            **curriculum.values(), **amp_metrics,
         }
         t_last = now
         for key, value in metrics.items():

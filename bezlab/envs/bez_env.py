@@ -16,6 +16,7 @@ from tensordict import TensorDict, TensorDictBase
 from torchrl.data import Bounded, Categorical, Composite, Unbounded
 from torchrl.envs import EnvBase
 
+from bezlab.amp.observations import AMP_OBS_DIM, amp_observation_from_sim
 from bezlab.envs.randomization import DomainRandomizer, imu_bias_columns
 from bezlab.envs.sim import BezSim, build_model
 from bezlab.envs.state import BezState, read_state
@@ -65,6 +66,8 @@ class BezEnv(EnvBase):
         # first-order low-pass on the action: y += alpha (a - y), alpha = 1 - exp(-2 pi fc dt)
         self.filter_alpha = None if cutoff is None else 1.0 - math.exp(-2 * math.pi * float(cutoff) * self.sim.control_dt)
         self.unstable_resets = 0  # robots reset because their physics blew up
+        # AMP: the discriminator's view of each robot state, beside the policy's observation
+        self.amp_observation = bool(task_cfg.get("amp_observation", False))
 
         n = num_envs
         self.ready_pose = torch.tensor(C.ready_pose_vector(), dtype=torch.float32)
@@ -130,6 +133,7 @@ class BezEnv(EnvBase):
             unstable=Unbounded((n, 1), dtype=torch.bool),
             randomization=Composite({k: Unbounded((n, v.shape[-1])) for k, v in self.randomizer.values.items()},
                                     shape=(n,)),
+            **({"amp_obs": Unbounded((n, AMP_OBS_DIM))} if self.amp_observation else {}),
             shape=(n,),
         )
         self.action_spec = Bounded(-1.0, 1.0, (n, C.NUM_JOINTS))
@@ -238,6 +242,8 @@ class BezEnv(EnvBase):
                "randomization": {k: v.clone() for k, v in self.randomizer.values.items()},
                "reward_terms": {t.name: v[:, None] for t, v in zip(self.reward_terms, values)},
                "termination_terms": {t.name: f[:, None] for t, f in zip(self.term_terms, fired)}}
+        if self.amp_observation:
+            out["amp_obs"] = amp_observation_from_sim(self.sim)
         if reset:
             zeros = torch.zeros(n, 1, dtype=torch.bool)
             out |= {"done": zeros, "terminated": zeros.clone(), "truncated": zeros.clone()}

@@ -48,7 +48,24 @@ def kick_metrics(make_env: Callable, policy) -> dict[str, float]:
     }
 
 
-TASK_METRICS: dict[str, Callable] = {"walk": walk_metrics, "kick": kick_metrics}
+def jump_metrics(make_env: Callable, policy) -> dict[str, float]:
+    """Jump: distance x and z (highest torso rise), top velocity x and z, jumps in a row (flight
+    phases per attempt), pitch, fell."""
+    ep = run_episodes(make_env([]), policy)
+    n = len(ep["fell"])
+    return {
+        "distance_x_m": float(ep["distance_x"].mean()),
+        "distance_z_m": float(ep["rise_z_max"].mean()),
+        "velocity_x_m_s": float(ep["velocity_x_max"].mean()),
+        "velocity_z_m_s": float(ep["velocity_z_max"].mean()),
+        "jumps_in_a_row": float(ep["flights"].mean()),
+        "pitch_deg": float(ep["mean_abs_pitch_deg"].mean()),
+        f"fell_of_{n}": int(ep["fell"].sum()),
+        "episode_s": float(ep["duration_s"].mean()),
+    }
+
+
+TASK_METRICS: dict[str, Callable] = {"walk": walk_metrics, "jump": jump_metrics, "kick": kick_metrics}
 
 # The thesis's figures (trained / previous method) for the table's last columns.
 THESIS = {
@@ -56,6 +73,9 @@ THESIS = {
              "pitch_deg": (6.0, 3.0), "fell_of_10": (2, 0)},
     "kick": {"kick_velocity_m_s": (1.3, 0.3), "accuracy_of_10": (9, 4), "pitch_deg": (7.0, 3.0),
              "fell_of_10": (2, 0)},
+    "jump": {"distance_x_m": (0.8, ""), "distance_z_m": (0.35, ""), "velocity_x_m_s": (1.82, ""),
+             "velocity_z_m_s": (1.51, ""), "jumps_in_a_row": (6, ""), "pitch_deg": (6.5, ""),
+             "fell_of_10": (1, "")},
 }
 
 

@@ -1,0 +1,60 @@
+"""The discriminator side of AMP inside bezlab-train (algo=amp): style rewards for each
+collected batch, a replay buffer of policy transitions, and discriminator updates that run
+beside the PPO minibatches. The losses are the `loss_*` of `AMPDiscriminatorLoss`, summed."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+import torch
+from tensordict import TensorDict, TensorDictBase
+
+from bezlab.amp.clip import TransitionSampler
+from bezlab.objectives.amp import (AMPDiscriminatorLoss, combine_rewards, make_discriminator,
+                                   make_policy_replay_buffer, transition_pairs)
+
+
+class AMPStyle:
+    """AMP for one training run: `add_style_reward(batch)` after collection, `update()` per PPO
+    minibatch."""
+
+    def __init__(self, cfg: Mapping, control_dt: float, seed: int = 0):
+        self.cfg = cfg
+        self.sampler = TransitionSampler(list(cfg["clips"]), dt=control_dt, k=2, seed=seed)
+        self.loss = AMPDiscriminatorLoss(
+            make_discriminator(self.sampler.observation_dim, tuple(cfg["hidden"])),
+            loss_type=cfg["loss_type"], gradient_penalty_coef=cfg["gradient_penalty_coef"],
+            logit_reg_coef=cfg["logit_reg_coef"], weight_decay_coef=cfg["weight_decay_coef"],
+            reward_scale=cfg["reward_scale"])
+        self.optim = torch.optim.Adam(self.loss.parameters(), lr=float(cfg["lr"]))
+        self.buffer = make_policy_replay_buffer(int(cfg["buffer_size"]))
+        self.batch_size = int(cfg["batch"])
+
+    @torch.no_grad()
+    def add_style_reward(self, batch: TensorDictBase) -> dict[str, float]:
+        """reward <- task_weight * task reward + style_weight * style reward; store the transitions."""
+        reward = batch["next", "reward"]
+        style = self.loss.style_reward(transition_pairs(batch, drop_unstable=False)).reshape(reward.shape)
+        style = style * (~batch["next", "unstable"]).to(style.dtype)  # a blown-up step earns nothing
+        batch["next", "reward"] = combine_rewards(reward, style, float(self.cfg["task_weight"]),
+                                                  float(self.cfg["style_weight"]))
+        pairs = transition_pairs(batch)
+        self.buffer.extend(TensorDict({"policy": pairs}, batch_size=[pairs.shape[0]]))
+        return {"amp/style_reward": float(style.mean()), "amp/task_reward": float(reward.mean())}
+
+    def update(self) -> dict[str, float]:
+        """One discriminator step on reference windows against replayed policy transitions."""
+        policy = self.buffer.sample(self.batch_size)["policy"]
+        out = self.loss(self.loss.make_batch(self.sampler.sample(self.batch_size), policy))
+        loss = sum(v for k, v in out.items() if k.startswith("loss_"))
+        self.optim.zero_grad()
+        loss.backward()
+        self.optim.step()
+        return {f"amp/{k}": float(out[k].detach()) for k in (*self.loss.DIAGNOSTIC_KEYS, "loss_discriminator")}
+
+    def state_dict(self) -> dict:
+        return {"loss": self.loss.state_dict(), "optim": self.optim.state_dict()}
+
+    def load_state_dict(self, state: Mapping) -> None:
+        self.loss.load_state_dict(state["loss"])
+        self.optim.load_state_dict(state["optim"])

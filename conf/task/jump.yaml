@@ -1,0 +1,25 @@
+# Jump (thesis §Jump): AMP only. No task reward: train with algo=amp, whose style reward comes
+# from a discriminator of the built-in jump clip (bezlab/amp/data/jump.npz). The clip's lowest
+# torso height is 0.294 m, so the fall termination at 0.275 m stays.
+name: jump
+episode_length_s: 5.0
+action_scale: 1.0          # the clip's knee moves 0.53 rad from the ready pose; room for servo lag
+frozen_joints: [head_motor_0, head_motor_1]
+contact_height: 0.004
+amp_observation: true      # ("amp_obs") [N, 61] for the discriminator (bezlab.amp.observations)
+reset:
+  joint_noise: 0.02
+  yaw_range: 0.0
+params:
+  goal_distance: 1.0
+observations:
+  joint_pos: {noise: 0.0}
+  joint_vel: {noise: 0.0}
+  ang_vel: {noise: 0.0702}      # 0.804 % of the 500 deg/s gyro full scale (LSM6DSOX)
+  imu_accel: {noise: 0.0398}    # 0.203 % of the 2 g accelerometer full scale
+  projected_gravity: {noise: 0.01}
+  last_action: {noise: 0.0}
+rewards:                        # none of its own: AMP's style reward is added by bezlab-train
+  alive: {weight: 0.0}
+terminations:
+  fall: {height: 0.275}
