@@ -6,7 +6,7 @@ import bezlab
 
 
 @pytest.mark.parametrize("args, kwargs, match", [
-    (("fly", 2), {}, r"unknown task 'fly'; available: \['kick', 'walk', 'walk_thesis'"),
+    (("fly", 2), {}, r"unknown task 'fly'; available: \['jump', 'kick', 'walk', 'walk_thesis'"),
     (("walk", 0), {}, "num_envs must be a positive integer"),
     (("walk", -3), {}, "num_envs must be a positive integer"),
     (("walk", 2), {"task": {"observations": {"x_ray": {}}}}, r"task.observations.x_ray.*available"),
