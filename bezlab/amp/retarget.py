@@ -54,17 +54,17 @@ import sys
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
-import mujoco
 import numpy as np
 
 from bezlab.amp import sources as S
 from bezlab.amp.clip import MotionClip
 from bezlab.amp.ik import IKError, LegIK
 from bezlab.amp.kinematics import BezKinematics, bez_model
+from bezlab.amp.retarget_ik import SIDES, make_ik, mink_available  # noqa: F401 (mink_available: public)
+from bezlab.amp.retarget_math import smoothstep, gaussian_filter, rotvec_to_mat, mat_to_rotvec, mat_to_quat, rot_z, rot_y, hermite_correction, runs, clean_runs, boundary_state
 from bezlab.amp.validate import GRAVITY, Tolerances, servo_speed_limits, validate_clip
 from bezlab.robot import constants as C
 
-SIDES = ("left", "right")
 
 
 # ----------------------------------------------------------------------------- options
@@ -116,125 +116,6 @@ class Retargeted:
 
 
 # ----------------------------------------------------------------------------- small maths
-def smoothstep(u):
-    u = np.clip(u, 0.0, 1.0)
-    return u ** 3 * (10 - 15 * u + 6 * u * u)
-
-
-def gaussian_filter(x: np.ndarray, sigma: float) -> np.ndarray:
-    """Zero-phase Gaussian low-pass along axis 0 (sigma in samples; edges held)."""
-    x = np.asarray(x, dtype=float)
-    if sigma <= 0.3 or len(x) < 3:
-        return x.copy()
-    r = int(math.ceil(3 * sigma))
-    k = np.exp(-0.5 * (np.arange(-r, r + 1) / sigma) ** 2)
-    k /= k.sum()
-    pad = np.concatenate([np.repeat(x[:1], r, 0), x, np.repeat(x[-1:], r, 0)], 0)
-    flat = pad.reshape(len(pad), -1)
-    out = np.stack([np.convolve(flat[:, c], k, mode="valid") for c in range(flat.shape[1])], 1)
-    return out.reshape(x.shape)
-
-
-def rotvec_to_mat(v: np.ndarray) -> np.ndarray:
-    v = np.atleast_2d(v)
-    th = np.linalg.norm(v, axis=1)
-    out = np.repeat(np.eye(3)[None], len(v), 0)
-    for i in np.flatnonzero(th > 1e-12):
-        k = v[i] / th[i]
-        K = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
-        out[i] = np.eye(3) + math.sin(th[i]) * K + (1 - math.cos(th[i])) * K @ K
-    return out
-
-
-def mat_to_rotvec(R: np.ndarray) -> np.ndarray:
-    R = np.atleast_3d(R).reshape(-1, 3, 3)
-    out = np.zeros((len(R), 3))
-    for i, M in enumerate(R):
-        c = np.clip((np.trace(M) - 1) / 2, -1, 1)
-        th = math.acos(c)
-        w = np.array([M[2, 1] - M[1, 2], M[0, 2] - M[2, 0], M[1, 0] - M[0, 1]])
-        if th < 1e-9:
-            out[i] = w / 2
-        elif th > math.pi - 1e-6:
-            k = np.sqrt(np.maximum(np.diag(M) + 1, 0) / 2)
-            k *= np.sign(w + 1e-30) if np.abs(w).max() > 1e-9 else 1.0
-            out[i] = k * th
-        else:
-            out[i] = w * th / (2 * math.sin(th))
-    return out
-
-
-def mat_to_quat(R: np.ndarray) -> np.ndarray:
-    q = np.zeros((len(R), 4))
-    for i, M in enumerate(R):
-        q[i] = np.zeros(4)
-        mujoco.mju_mat2Quat(q[i], M.reshape(-1))
-    return q
-
-
-def rot_z(psi) -> np.ndarray:
-    psi = np.atleast_1d(np.asarray(psi, dtype=float))
-    return S.axis_rotation("z", psi)
-
-
-def rot_y(phi) -> np.ndarray:
-    phi = np.atleast_1d(np.asarray(phi, dtype=float))
-    return S.axis_rotation("y", phi)
-
-
-def hermite_correction(n: int, d0, d1) -> np.ndarray:
-    """A quintic over n samples (index 0..n-1 maps to [0, 1]) from the boundary state d0 to d1,
-    each (value, first, second derivative per sample), in arrays [..]."""
-    if n <= 1:
-        return np.asarray([d0[0]])
-    T = n - 1
-    s = np.arange(n, dtype=float)
-    out = []
-    p0, v0, a0 = (np.asarray(x, float) for x in d0)
-    p1, v1, a1 = (np.asarray(x, float) for x in d1)
-    d = p1 - p0
-    c3 = (20 * d - (8 * v1 + 12 * v0) * T - (3 * a0 - a1) * T * T) / (2 * T ** 3)
-    c4 = (-30 * d + (14 * v1 + 16 * v0) * T + (3 * a0 - 2 * a1) * T * T) / (2 * T ** 4)
-    c5 = (12 * d - 6 * (v1 + v0) * T + (a1 - a0) * T * T) / (2 * T ** 5)
-    sh = (n,) + (1,) * p0.ndim
-    s = s.reshape(sh)
-    out = p0 + v0 * s + a0 / 2 * s ** 2 + c3 * s ** 3 + c4 * s ** 4 + c5 * s ** 5
-    return out
-
-
-def runs(mask: np.ndarray) -> list[tuple[int, int]]:
-    """[(start, end_inclusive)] of the True runs of a boolean array."""
-    m = np.concatenate([[False], np.asarray(mask, bool), [False]])
-    d = np.diff(m.astype(int))
-    return list(zip(np.flatnonzero(d == 1), np.flatnonzero(d == -1) - 1))
-
-
-def clean_runs(mask: np.ndarray, min_len: int) -> np.ndarray:
-    """Fill False gaps and drop True runs shorter than min_len (gaps first; the clip ends are kept)."""
-    m = np.asarray(mask, bool).copy()
-    for a, b in runs(~m):
-        if b - a + 1 < min_len and a > 0 and b < len(m) - 1:
-            m[a:b + 1] = True
-    for a, b in runs(m):
-        if b - a + 1 < min_len:
-            m[a:b + 1] = False
-    return m
-
-
-def boundary_state(x: np.ndarray, i: int, direction: int) -> tuple:
-    """(value, velocity, acceleration) per sample of series x at index i, by one-sided differences
-    into the side `direction` (-1: frames before i, +1: after)."""
-    n = len(x)
-    j1, j2 = i + direction, i + 2 * direction
-    v = np.zeros_like(x[i])
-    a = np.zeros_like(x[i])
-    if 0 <= j1 < n:
-        v = (x[i] - x[j1]) * (-direction)
-        if 0 <= j2 < n:
-            a = x[i] - 2 * x[j1] + x[j2]
-    return x[i], v, a
-
-
 # ----------------------------------------------------------------------------- Bez geometry
 @dataclass
 class BezGeometry:
@@ -384,118 +265,6 @@ def analyse_human(h: S.HumanMotion, opts: RetargetOptions) -> HumanAnalysis:
 
 
 # ----------------------------------------------------------------------------- IK backends
-def mink_available() -> bool:
-    try:
-        import mink  # noqa: F401
-        import qpsolvers
-        return "daqp" in qpsolvers.available_solvers or bool(qpsolvers.available_solvers)
-    except Exception:
-        return False
-
-
-class _MinkIK:
-    """Whole-body IK with mink: torso and feet FrameTasks, a posture task, joint limits."""
-
-    name = "mink"
-
-    def __init__(self, model, iterations: int):
-        import mink
-        import qpsolvers
-        self.mink = mink
-        self.model = model
-        self.conf = mink.Configuration(model)
-        self.torso = mink.FrameTask("torso", "body", position_cost=1.0, orientation_cost=0.3)
-        self.feet = {s: mink.FrameTask(f"{s}_foot", "body", position_cost=30.0, orientation_cost=3.0) for s in SIDES}
-        self.posture = mink.PostureTask(model, cost=1e-3)
-        self.limits = [mink.ConfigurationLimit(model)]
-        self.solver = "daqp" if "daqp" in qpsolvers.available_solvers else qpsolvers.available_solvers[0]
-        self.iterations = iterations
-
-    def solve(self, q0, torso_pos, torso_quat, feet, posture_q):
-        mink = self.mink
-        self.conf.update(q0)
-        self.torso.set_target(mink.SE3.from_rotation_and_translation(mink.SO3(np.asarray(torso_quat, float)), torso_pos))
-        for s, (p, qq) in feet.items():
-            self.feet[s].set_target(mink.SE3.from_rotation_and_translation(mink.SO3(np.asarray(qq, float)), p))
-        self.posture.set_target(posture_q)
-        tasks = [self.torso, self.posture] + [self.feet[s] for s in SIDES]
-        for _ in range(self.iterations):
-            v = mink.solve_ik(self.conf, tasks, 1.0, self.solver, damping=1e-6, limits=self.limits)
-            self.conf.integrate_inplace(v, 1.0)
-            if np.abs(v).max() < 1e-9:
-                break
-        return self.conf.q.copy()
-
-
-class _DlsIK:
-    """The same tasks by damped least squares on MuJoCo Jacobians (no extra packages)."""
-
-    name = "dls"
-
-    def __init__(self, model, iterations: int):
-        self.model = model
-        self.data = mujoco.MjData(model)
-        self.iterations = iterations
-        self.torso = model.body("torso").id
-        self.feet = {s: model.body(f"{s}_foot").id for s in SIDES}
-        lo, hi = model.jnt_range[:, 0], model.jnt_range[:, 1]
-        self.limited = [(model.jnt_qposadr[j], lo[j], hi[j]) for j in range(model.njnt)
-                        if model.jnt_type[j] == mujoco.mjtJoint.mjJNT_HINGE and model.jnt_limited[j]]
-        self.jacp = np.zeros((3, model.nv))
-        self.jacr = np.zeros((3, model.nv))
-
-    def _err_jac(self, body, p_t, q_t, wp, wr):
-        d = self.data
-        e_p = p_t - d.xpos[body]
-        qe = np.zeros(4)
-        qc = np.zeros(4)
-        mujoco.mju_negQuat(qc, d.xquat[body])
-        mujoco.mju_mulQuat(qe, np.asarray(q_t, float), qc)
-        e_r = np.zeros(3)
-        mujoco.mju_quat2Vel(e_r, qe, 1.0)
-        mujoco.mj_jacBody(self.model, d, self.jacp, self.jacr, body)
-        return np.concatenate([wp * e_p, wr * e_r]), np.vstack([wp * self.jacp, wr * self.jacr])
-
-    def solve(self, q0, torso_pos, torso_quat, feet, posture_q):
-        m, d = self.model, self.data
-        q = np.array(q0, dtype=float)
-        w_post = 1e-3  # weights as mink applies its costs (residual times cost)
-        for _ in range(self.iterations):
-            d.qpos[:] = q
-            mujoco.mj_kinematics(m, d)
-            mujoco.mj_comPos(m, d)
-            es, Js = [], []
-            e, J = self._err_jac(self.torso, torso_pos, torso_quat, 1.0, 0.3)
-            es.append(e), Js.append(J)
-            for s, (p, qq) in feet.items():
-                e, J = self._err_jac(self.feet[s], p, qq, 30.0, 3.0)
-                es.append(e), Js.append(J)
-            dq_post = np.zeros(m.nv)
-            mujoco.mj_differentiatePos(m, dq_post, 1.0, q, posture_q)
-            es.append(w_post * dq_post), Js.append(w_post * np.eye(m.nv))
-            e, J = np.concatenate(es), np.vstack(Js)
-            dv = np.linalg.solve(J.T @ J + 1e-12 * np.eye(m.nv), J.T @ e)
-            mujoco.mj_integratePos(m, q, dv, 1.0)
-            for adr, lo, hi in self.limited:
-                q[adr] = min(max(q[adr], lo), hi)
-            if np.abs(dv).max() < 1e-9:
-                break
-        return q
-
-
-def make_ik(model, backend: str, iterations: int):
-    if backend == "auto":
-        backend = "mink" if mink_available() else "dls"
-    if backend == "mink":
-        if not mink_available():
-            raise RuntimeError("mink is not installed: pip install -e '.[retarget]' (or use backend 'dls')")
-        return _MinkIK(model, iterations)
-    if backend == "dls":
-        return _DlsIK(model, iterations)
-    raise ValueError(f"unknown IK backend {backend!r}; use mink, dls or auto")
-
-
-# ----------------------------------------------------------------------------- the build
 def _interp(series: np.ndarray, x: np.ndarray) -> np.ndarray:
     """Linear interpolation of a per-frame series [T, ...] at fractional frame indices x."""
     series = np.asarray(series, dtype=float)

@@ -1,0 +1,123 @@
+"""Whole-body IK backends for retargeting: mink (if installed) or damped least squares on
+MuJoCo Jacobians. Both solve torso, feet and hands targets with a posture task toward the ready
+pose and the joint limits."""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+
+SIDES = ("left", "right")
+
+def mink_available() -> bool:
+    try:
+        import mink  # noqa: F401
+        import qpsolvers
+        return "daqp" in qpsolvers.available_solvers or bool(qpsolvers.available_solvers)
+    except Exception:
+        return False
+
+
+class _MinkIK:
+    """Whole-body IK with mink: torso and feet FrameTasks, a posture task, joint limits."""
+
+    name = "mink"
+
+    def __init__(self, model, iterations: int):
+        import mink
+        import qpsolvers
+        self.mink = mink
+        self.model = model
+        self.conf = mink.Configuration(model)
+        self.torso = mink.FrameTask("torso", "body", position_cost=1.0, orientation_cost=0.3)
+        self.feet = {s: mink.FrameTask(f"{s}_foot", "body", position_cost=30.0, orientation_cost=3.0) for s in SIDES}
+        self.posture = mink.PostureTask(model, cost=1e-3)
+        self.limits = [mink.ConfigurationLimit(model)]
+        self.solver = "daqp" if "daqp" in qpsolvers.available_solvers else qpsolvers.available_solvers[0]
+        self.iterations = iterations
+
+    def solve(self, q0, torso_pos, torso_quat, feet, posture_q):
+        mink = self.mink
+        self.conf.update(q0)
+        self.torso.set_target(mink.SE3.from_rotation_and_translation(mink.SO3(np.asarray(torso_quat, float)), torso_pos))
+        for s, (p, qq) in feet.items():
+            self.feet[s].set_target(mink.SE3.from_rotation_and_translation(mink.SO3(np.asarray(qq, float)), p))
+        self.posture.set_target(posture_q)
+        tasks = [self.torso, self.posture] + [self.feet[s] for s in SIDES]
+        for _ in range(self.iterations):
+            v = mink.solve_ik(self.conf, tasks, 1.0, self.solver, damping=1e-6, limits=self.limits)
+            self.conf.integrate_inplace(v, 1.0)
+            if np.abs(v).max() < 1e-9:
+                break
+        return self.conf.q.copy()
+
+
+class _DlsIK:
+    """The same tasks by damped least squares on MuJoCo Jacobians (no extra packages)."""
+
+    name = "dls"
+
+    def __init__(self, model, iterations: int):
+        self.model = model
+        self.data = mujoco.MjData(model)
+        self.iterations = iterations
+        self.torso = model.body("torso").id
+        self.feet = {s: model.body(f"{s}_foot").id for s in SIDES}
+        lo, hi = model.jnt_range[:, 0], model.jnt_range[:, 1]
+        self.limited = [(model.jnt_qposadr[j], lo[j], hi[j]) for j in range(model.njnt)
+                        if model.jnt_type[j] == mujoco.mjtJoint.mjJNT_HINGE and model.jnt_limited[j]]
+        self.jacp = np.zeros((3, model.nv))
+        self.jacr = np.zeros((3, model.nv))
+
+    def _err_jac(self, body, p_t, q_t, wp, wr):
+        d = self.data
+        e_p = p_t - d.xpos[body]
+        qe = np.zeros(4)
+        qc = np.zeros(4)
+        mujoco.mju_negQuat(qc, d.xquat[body])
+        mujoco.mju_mulQuat(qe, np.asarray(q_t, float), qc)
+        e_r = np.zeros(3)
+        mujoco.mju_quat2Vel(e_r, qe, 1.0)
+        mujoco.mj_jacBody(self.model, d, self.jacp, self.jacr, body)
+        return np.concatenate([wp * e_p, wr * e_r]), np.vstack([wp * self.jacp, wr * self.jacr])
+
+    def solve(self, q0, torso_pos, torso_quat, feet, posture_q):
+        m, d = self.model, self.data
+        q = np.array(q0, dtype=float)
+        w_post = 1e-3  # weights as mink applies its costs (residual times cost)
+        for _ in range(self.iterations):
+            d.qpos[:] = q
+            mujoco.mj_kinematics(m, d)
+            mujoco.mj_comPos(m, d)
+            es, Js = [], []
+            e, J = self._err_jac(self.torso, torso_pos, torso_quat, 1.0, 0.3)
+            es.append(e), Js.append(J)
+            for s, (p, qq) in feet.items():
+                e, J = self._err_jac(self.feet[s], p, qq, 30.0, 3.0)
+                es.append(e), Js.append(J)
+            dq_post = np.zeros(m.nv)
+            mujoco.mj_differentiatePos(m, dq_post, 1.0, q, posture_q)
+            es.append(w_post * dq_post), Js.append(w_post * np.eye(m.nv))
+            e, J = np.concatenate(es), np.vstack(Js)
+            dv = np.linalg.solve(J.T @ J + 1e-12 * np.eye(m.nv), J.T @ e)
+            mujoco.mj_integratePos(m, q, dv, 1.0)
+            for adr, lo, hi in self.limited:
+                q[adr] = min(max(q[adr], lo), hi)
+            if np.abs(dv).max() < 1e-9:
+                break
+        return q
+
+
+def make_ik(model, backend: str, iterations: int):
+    if backend == "auto":
+        backend = "mink" if mink_available() else "dls"
+    if backend == "mink":
+        if not mink_available():
+            raise RuntimeError("mink is not installed: pip install -e '.[retarget]' (or use backend 'dls')")
+        return _MinkIK(model, iterations)
+    if backend == "dls":
+        return _DlsIK(model, iterations)
+    raise ValueError(f"unknown IK backend {backend!r}; use mink, dls or auto")
+
+
+# ----------------------------------------------------------------------------- the build
