@@ -15,6 +15,7 @@ import pytest
 
 from bezlab.amp import sources as S
 from bezlab.amp.clip import MotionClip
+from bezlab.amp.make_clips import hermite5
 from bezlab.amp.retarget import RetargetOptions, main, mink_available, retarget
 from bezlab.amp.validate import validate_clip
 from bezlab.robot import constants as C
@@ -63,14 +64,7 @@ def deepmimic_hop(**kw) -> tuple[dict, dict]:
     n = int(round(t_end * fps)) + 1
     t = np.arange(n) / fps
 
-    def quintic(tt, ta, tb, y0, v0, a0, y1, v1, a1):
-        T = tb - ta
-        s = np.clip(tt - ta, 0, T)
-        d = y1 - y0
-        c3 = (20 * d - (8 * v1 + 12 * v0) * T - (3 * a0 - a1) * T * T) / (2 * T ** 3)
-        c4 = (-30 * d + (14 * v1 + 16 * v0) * T + (3 * a0 - 2 * a1) * T * T) / (2 * T ** 4)
-        c5 = (12 * d - 6 * (v1 + v0) * T + (a1 - a0) * T * T) / (2 * T ** 5)
-        return y0 + v0 * s + a0 / 2 * s ** 2 + c3 * s ** 3 + c4 * s ** 4 + c5 * s ** 5
+    quintic = hermite5
 
     h = np.empty(n)
     a = np.empty(n)

@@ -21,6 +21,7 @@ from omegaconf import OmegaConf
 from bezlab.envs.factory import compose_config, env_from_config
 from bezlab.evaluation.episodes import run_episodes
 from bezlab.train import train
+from bezlab.report import read_scalar
 from bezlab.training import checkpoint
 from bezlab.training.models import make_actor_critic
 
@@ -42,13 +43,6 @@ def run_bezlab_train(args: list[str], cwd: Path, timeout: float = 120) -> subpro
     proc = subprocess.run(cmd, timeout=timeout, **kw)
     assert proc.returncode == 0, f"bezlab-train failed ({proc.returncode}):\n{proc.stdout}\n{proc.stderr[-4000:]}"
     return proc
-
-
-def read_scalar(run_dir: Path, name: str) -> list[tuple[float, float]]:
-    """(step, value) rows of one scalar from TorchRL's CSVLogger: <run>/train/scalars/<name>.csv."""
-    path = run_dir / "train" / "scalars" / f"{name}.csv"
-    rows = [line.split(",") for line in path.read_text().splitlines() if line.strip()]
-    return [(float(step), float(value)) for step, value in rows]
 
 
 def norm_count(actor_state: dict) -> float:

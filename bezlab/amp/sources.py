@@ -36,6 +36,8 @@ from pathlib import Path
 
 import numpy as np
 
+from bezlab.amp.kinematics import quat_to_mat
+
 # Key points of a HumanMotion. Optional ones (heels, toes, head) may be missing.
 SIDES = ("left", "right")
 LEG_POINTS = ("hip", "knee", "ankle", "toe", "heel")
@@ -124,13 +126,7 @@ def resample_uniform(times: np.ndarray, points: dict[str, np.ndarray], fps: floa
 def quat_to_matrix(q: np.ndarray) -> np.ndarray:
     """Rotation matrices [..., 3, 3] of quaternions (w, x, y, z) [..., 4] (normalised here)."""
     q = np.asarray(q, dtype=float)
-    q = q / np.linalg.norm(q, axis=-1, keepdims=True)
-    w, x, y, z = np.moveaxis(q, -1, 0)
-    return np.stack([
-        np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)], -1),
-        np.stack([2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)], -1),
-        np.stack([2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)], -1),
-    ], -2)
+    return quat_to_mat(q / np.linalg.norm(q, axis=-1, keepdims=True))
 
 
 def axis_rotation(axis: str, angle: np.ndarray) -> np.ndarray:

@@ -11,20 +11,19 @@ replay buffer, a discriminator step per PPO minibatch). Prints the mean update t
 from __future__ import annotations
 
 import argparse
-import csv
 import tempfile
 from pathlib import Path
 
 import torch
 
 from bezlab.envs.factory import compose_config
+from bezlab.report import read_scalar
 from bezlab.train import train
 
 
 def mean_scalar(run_dir: Path, name: str, skip: int = 2) -> float:
     """Mean of a logged scalar, leaving out the first `skip` iterations (warm-up)."""
-    with open(run_dir / "train" / "scalars" / f"{name}.csv") as f:
-        values = [float(row[1]) for row in csv.reader(f)][skip:]
+    values = [value for _, value in read_scalar(run_dir, name)][skip:]
     return sum(values) / len(values)
 
 
