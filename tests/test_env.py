@@ -131,3 +131,13 @@ def test_action_is_ready_pose_plus_scaled_action_clipped_to_limits():
     knee = bezlab.robot.constants.joint_index("left_leg_motor_3")
     assert ctrl[1, knee] == 0.0  # -1.176 + 3 is past the knee's upper limit 0
     assert ctrl[0, knee] == pytest.approx(-1.176 + 0.3)
+
+
+def test_a_state_read_after_the_batch_stepped_refuses_its_derived_fields(walk_env):
+    td = walk_env.reset()
+    old = walk_env.state
+    assert old.foot_contact.shape == (walk_env.num_envs, 8)  # read in its own step: fine
+    zero_step(walk_env, td)
+    assert old.joint_pos.shape[-1] == 18  # qpos/qvel fields are copies, always valid
+    with pytest.raises(RuntimeError, match="older than the batch"):
+        old.joint_torque

@@ -5,7 +5,7 @@ import math
 import pytest
 import torch
 
-from bezlab.envs.state import BezState, quat_rotate, quat_rotate_inverse
+from bezlab.envs.state import BezState, quat_rotate, quat_rotate_inverse, rotation_matrix, to_body
 from bezlab.envs.terms import OBSERVATIONS, REWARDS, TERMINATIONS
 from bezlab.envs.factory import env_config
 from bezlab.robot import constants as C
@@ -73,6 +73,18 @@ def test_quaternion_rotations_are_inverse():
     q = torch.nn.functional.normalize(torch.tensor([[0.9, 0.1, -0.3, 0.2]]), dim=-1)
     v = torch.tensor([[0.3, -1.0, 2.0]])
     assert torch.allclose(quat_rotate_inverse(q, quat_rotate(q, v)), v, atol=1e-6)
+
+
+def test_rotation_matrix_agrees_with_quaternion_rotation():
+    q = torch.nn.functional.normalize(torch.randn(64, 4, generator=torch.Generator().manual_seed(0)), dim=-1)
+    v = torch.randn(64, 3, generator=torch.Generator().manual_seed(1))
+    rot = rotation_matrix(q)
+    assert torch.allclose(torch.bmm(rot, v[:, :, None])[:, :, 0], quat_rotate(q, v), atol=1e-5)
+    assert torch.allclose(to_body(rot, v), quat_rotate_inverse(q, v), atol=1e-5)
+    s = BezState(torso_quat=q)  # gravity and heading follow from the quaternion alone
+    assert torch.allclose(s.gravity, quat_rotate_inverse(q, torch.tensor([[0, 0, -1.0]]).expand(64, 3)), atol=1e-5)
+    w, x, y, z = q.unbind(-1)
+    assert torch.allclose(s.heading, torch.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z)), atol=1e-5)
 
 
 def test_imu_noise_in_config_is_the_thesis_percentage_of_full_scale():

@@ -49,10 +49,12 @@ class BezEnv(EnvBase):
         self.num_envs = num_envs
         self.task = TASKS[task_cfg["name"]](task_cfg)
         self._configure_terms(task_cfg)
+        self.frozen = [C.joint_index(j) for j in task_cfg.get("frozen_joints", []) or []]
+        self._free = torch.ones(C.NUM_JOINTS)  # 0 for frozen joints: their target is the ready pose
+        self._free[self.frozen] = 0.0
         self.action_scale = float(task_cfg["action_scale"])
         if not 0 < self.action_scale <= np.pi:
             raise ValueError(f"task.action_scale must lie in (0, pi], got {self.action_scale}")
-        self.frozen = [C.joint_index(j) for j in task_cfg.get("frozen_joints", []) or []]
         self.contact_height = float(task_cfg["contact_height"])
         self.reset_cfg = dict(task_cfg["reset"])
         self.sim = BezSim(build_model(robot_cfg, sim_cfg, with_ball=self.task.uses_ball), num_envs,
@@ -91,6 +93,16 @@ class BezEnv(EnvBase):
             self.set_seed(seed)
 
     # ---------------------------------------------------------------- configuration
+    @property
+    def action_scale(self) -> float:
+        """Joint target = ready pose + action_scale * action (frozen joints stay at the ready pose)."""
+        return self._action_scale
+
+    @action_scale.setter
+    def action_scale(self, value: float) -> None:
+        self._action_scale = float(value)
+        self._action_gain = self._action_scale * self._free
+
     def _configure_terms(self, task_cfg: Mapping) -> None:
         obs_cfg = task_cfg.get("observations") or {}
         if not obs_cfg:
@@ -114,6 +126,7 @@ class BezEnv(EnvBase):
             if weight != 0.0:  # a zero weight costs nothing
                 self.reward_terms.append(term)
                 self.reward_weights.append(weight)
+        self._reward_w = torch.tensor(self.reward_weights)  # [terms], multiplies the stacked values
         self.term_terms = [TERMINATIONS.bind(name, _params(p), "task.terminations")
                            for name, p in (task_cfg.get("terminations") or {}).items()]
 
@@ -121,9 +134,8 @@ class BezEnv(EnvBase):
         n = self.num_envs
         sizes = [term(self.state).shape[-1] for term in self.obs_terms]
         self.obs_dim = sum(sizes)
-        noise = torch.cat([torch.full((k,), std) for k, std in zip(sizes, self._noise_per_term)])
-        self.noisy_columns = noise.nonzero().squeeze(-1)  # noise is drawn for these entries only
-        self.obs_noise = noise[self.noisy_columns]
+        self._noisy_sizes = [k for k, std in zip(sizes, self._noise_per_term) if std != 0.0]
+        self._noisy, self._noisy_width = bool(self._noisy_sizes), sum(self._noisy_sizes)
         self.gyro_columns, self.accel_columns = imu_bias_columns(self.obs_terms, sizes)
         self.observation_spec = Composite(
             observation=Unbounded((n, self.obs_dim)),
@@ -159,6 +171,7 @@ class BezEnv(EnvBase):
             i = names.index(parts[2])
             if parts[3] == "weight" and parts[1] == "rewards":
                 self.reward_weights[i] = float(value)
+                self._reward_w = torch.tensor(self.reward_weights)
             else:
                 registry = REWARDS if parts[1] == "rewards" else TERMINATIONS
                 terms[i] = registry.bind(parts[2], {**terms[i].params, parts[3]: value}, f"task.{parts[1]}")
@@ -169,19 +182,26 @@ class BezEnv(EnvBase):
                              "task.terminations.<term>.<param> or task.action_scale")
 
     # ---------------------------------------------------------------- state
+    def _keep(self, **values) -> None:
+        """Set per-step attributes directly: nn.Module.__setattr__ costs ~10 µs a call, and these
+        tensors are plain state, never buffers or parameters."""
+        self.__dict__.update(values)
+
     def _read(self) -> BezState:
         s = read_state(self.sim, self.prev_lin_vel, self.contact_height, goal_xy=self.goal_xy,
                        start_xy=self.start_xy, action=self.action, prev_action=self.prev_action,
                        episode_step=self.episode_step, ball_start_xy=self.ball_start_xy)
         s.extras["ready_pose"] = self.ready_pose
-        self.prev_lin_vel = s.lin_vel_world
+        self._keep(prev_lin_vel=s.lin_vel_world)
         return s
 
     def _observe(self, s: BezState, noise: bool = True) -> torch.Tensor:
-        obs = torch.cat([term(s) for term in self.obs_terms], dim=-1)
-        if noise and len(self.noisy_columns):
-            cols = self.noisy_columns
-            obs[:, cols] += self.obs_noise * torch.randn(obs.shape[0], len(cols), generator=self.gen)
+        parts = [term(s) for term in self.obs_terms]
+        if noise and self._noisy:  # sensor noise: one draw for the noisy terms, split between them
+            draws = iter(torch.randn(self.num_envs, self._noisy_width, generator=self.gen).split(self._noisy_sizes, -1))
+            parts = [x if std == 0.0 else torch.add(x, next(draws), alpha=std)
+                     for x, std in zip(parts, self._noise_per_term)]
+        obs = torch.cat(parts, dim=-1)
         bias = self.randomizer.imu_bias()
         if noise and bias is not None:  # a per-episode IMU bias (domain randomisation)
             if self.gyro_columns:
@@ -230,65 +250,65 @@ class BezEnv(EnvBase):
         ids = torch.arange(self.num_envs) if mask is None else mask.reshape(-1).nonzero().squeeze(-1)
         self._reset_robots(ids)
         self.state = self._read()
-        return self._output(self.state, torch.zeros(self.num_envs, dtype=torch.bool), reset=True)
+        return self._output(self.state, torch.zeros(self.num_envs, dtype=torch.bool))
 
-    def _output(self, s: BezState, unstable: torch.Tensor, reset: bool = False,
-                values: list | None = None, fired: list | None = None) -> TensorDict:
+    def _output(self, s: BezState, unstable: torch.Tensor, values: torch.Tensor | None = None,
+                fired: torch.Tensor | None = None, **done_and_reward) -> TensorDict:
+        """The step's TensorDict; `values` [N, reward terms] and `fired` [N, terminations]."""
         n = self.num_envs
-        if values is None:
-            values = [torch.zeros(n)] * len(self.reward_terms)
-            fired = [torch.zeros(n, dtype=torch.bool)] * len(self.term_terms)
+        if values is None:  # a reset: no reward yet, nothing done
+            values = torch.zeros(n, len(self.reward_terms))
+            fired = torch.zeros(n, len(self.term_terms), dtype=torch.bool)
+            zeros = torch.zeros(n, 1, dtype=torch.bool)
+            done_and_reward = {"done": zeros, "terminated": zeros.clone(), "truncated": zeros.clone()}
+        group = lambda d: TensorDict._new_unsafe(d, batch_size=self.batch_size)  # noqa: E731
         out = {"observation": self._observe(s), "unstable": unstable[:, None],
-               "randomization": {k: v.clone() for k, v in self.randomizer.values.items()},
-               "reward_terms": {t.name: v[:, None] for t, v in zip(self.reward_terms, values)},
-               "termination_terms": {t.name: f[:, None] for t, f in zip(self.term_terms, fired)}}
+               "randomization": group({k: v.clone() for k, v in self.randomizer.values.items()}),
+               "reward_terms": group({t.name: values[:, i:i + 1] for i, t in enumerate(self.reward_terms)}),
+               "termination_terms": group({t.name: fired[:, i:i + 1] for i, t in enumerate(self.term_terms)}),
+               **done_and_reward}
         if self.amp_observation:
             out["amp_obs"] = amp_observation_from_sim(self.sim)
-        if reset:
-            zeros = torch.zeros(n, 1, dtype=torch.bool)
-            out |= {"done": zeros, "terminated": zeros.clone(), "truncated": zeros.clone()}
-        return TensorDict(out, batch_size=[n])
+        # the values are fresh tensors of the specs' shapes: skip TensorDict's per-entry checks
+        return TensorDict._new_unsafe(out, batch_size=self.batch_size)
 
     def _step(self, tensordict: TensorDictBase) -> TensorDictBase:
         action = tensordict.get("action").clamp(-1.0, 1.0)
-        self.prev_action, self.action = self.action, action
+        self._keep(prev_action=self.action, action=action)
         if self.filter_alpha is not None:
-            self.filtered_action = self.filtered_action + self.filter_alpha * (action - self.filtered_action)
+            self._keep(filtered_action=self.filtered_action + self.filter_alpha * (action - self.filtered_action))
             action = self.filtered_action
-        target = self.ready_pose + self.action_scale * action
-        if self.frozen:
-            target[:, self.frozen] = self.ready_pose[self.frozen]
+        target = torch.addcmul(self.ready_pose, action, self._action_gain)
         target = self.randomizer.delayed(target, self._target_history)
-        self.sim.ctrl[:] = torch.minimum(torch.maximum(target, self.lower), self.upper).numpy()
+        self.sim.ctrl[:] = target.clamp(self.lower, self.upper).numpy()
         failed = self.sim.step()
-        self.episode_step += 1
+        self.episode_step.add_(1)
         self.randomizer.maybe_push(self.episode_step)
+        # NaN, inf or an exploding speed: max() propagates NaN, and NaN < x is False
+        sane = np.abs(self.sim.qvel).max(axis=1) < MAX_SPEED
+        any_unstable = len(failed) > 0 or not sane.all()
+        if any_unstable:
+            sane[failed] = False
+        unstable = torch.from_numpy(~sane)
         s = self._read()
-        # NaN, inf or an exploding speed: amax() propagates NaN, and NaN < x is False
-        unstable = ~(s._qvel.abs().amax(-1) < MAX_SPEED)
-        unstable[torch.from_numpy(failed)] = True
-        any_unstable = bool(unstable.any())
         if any_unstable:  # reset blown-up robots now so that nothing non-finite leaves the env
             self.unstable_resets += int(unstable.sum())
             self._reset_robots(unstable.nonzero().squeeze(-1))
             s = self._read()
-        self.state = s
-        values = [w * t(s) for t, w in zip(self.reward_terms, self.reward_weights)]
-        reward = torch.stack(values, -1).sum(-1) if values else torch.zeros(self.num_envs)
-        fired = [t(s) for t in self.term_terms]
-        terminated = torch.stack(fired, -1).any(-1) if fired else torch.zeros(self.num_envs, dtype=torch.bool)
-        truncated = (self.episode_step >= self.max_steps) | unstable
+        self._keep(state=s)
+        n = self.num_envs
+        # [N, terms]: each term's weighted value in one tensor, its column views go to the output
+        values = (torch.stack([t(s) for t in self.reward_terms], -1) * self._reward_w
+                  if self.reward_terms else torch.zeros(n, 0))
+        fired = (torch.stack([t(s) for t in self.term_terms], -1) if self.term_terms
+                 else torch.zeros(n, 0, dtype=torch.bool))
         if any_unstable:  # their transition is not the policy's doing: no reward, no terminal
-            reward = torch.where(unstable, 0.0, reward)
-            values = [torch.where(unstable, 0.0, v) for v in values]
-            terminated &= ~unstable
-            fired = [f & ~unstable for f in fired]
-        out = self._output(s, unstable, values=values, fired=fired)
-        out["reward"] = reward[:, None]
-        out["terminated"] = terminated[:, None]
-        out["truncated"] = truncated[:, None]
-        out["done"] = (terminated | truncated)[:, None]
-        return out
+            values = values.masked_fill(unstable[:, None], 0.0)
+            fired = fired & ~unstable[:, None]
+        terminated = fired.any(-1, keepdim=True)
+        truncated = ((self.episode_step >= self.max_steps) | unstable)[:, None]
+        return self._output(s, unstable, values=values, fired=fired, reward=values.sum(-1, keepdim=True),
+                            terminated=terminated, truncated=truncated, done=terminated | truncated)
 
     def _set_seed(self, seed: int | None) -> None:
         self.gen.manual_seed(0 if seed is None else int(seed))

@@ -19,6 +19,8 @@ INTEGRATORS = {"implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST,
                "implicit": mujoco.mjtIntegrator.mjINT_IMPLICIT}
 BAD_STATE_WARNINGS = [int(mujoco.mjtWarning.mjWARN_BADQPOS), int(mujoco.mjtWarning.mjWARN_BADQVEL),
                       int(mujoco.mjtWarning.mjWARN_BADQACC)]
+assert BAD_STATE_WARNINGS == list(range(BAD_STATE_WARNINGS[0], BAD_STATE_WARNINGS[-1] + 1))
+_BAD = slice(BAD_STATE_WARNINGS[0], BAD_STATE_WARNINGS[-1] + 1)  # a slice: a view, not a copy
 CONES = {"pyramidal": mujoco.mjtCone.mjCONE_PYRAMIDAL, "elliptic": mujoco.mjtCone.mjCONE_ELLIPTIC}
 
 
@@ -51,6 +53,7 @@ class BezSim:
     def __init__(self, model: mujoco.MjModel, num_envs: int, substeps: int, nthread: int = 0):
         self.model, self.num_envs, self.substeps = model, num_envs, substeps
         self.control_dt = model.opt.timestep * substeps
+        self.steps = 0  # control steps and resets so far: a BezState knows when its snapshot is stale
         self.batch = mujoco.batch.Batch(model, num_envs, nthread)
         b = self.batch
         self.qpos, self.qvel, self.ctrl, self.mocap_pos = b.qpos, b.qvel, b.ctrl, b.mocap_pos
@@ -89,7 +92,8 @@ class BezSim:
     def step(self) -> np.ndarray:
         """Advance every robot one control step; return the ids whose physics went bad: MuJoCo
         raised, or warned of a bad qpos/qvel/qacc (it then resets that data on its own)."""
-        before = self.batch.warning[:, BAD_STATE_WARNINGS, 0].sum(-1)
+        self.steps += 1
+        before = self.batch.warning[:, _BAD, 0].sum(-1)
         try:
             self.batch.step(nstep=self.substeps)
         except mujoco.batch.SimulationError as err:
@@ -97,10 +101,11 @@ class BezSim:
         return np.flatnonzero(self._bad_since(before))
 
     def _bad_since(self, before: np.ndarray) -> np.ndarray:
-        return self.batch.warning[:, BAD_STATE_WARNINGS, 0].sum(-1) > before
+        return self.batch.warning[:, _BAD, 0].sum(-1) > before
 
     def reset(self, ids: np.ndarray, qpos: np.ndarray, qvel: np.ndarray) -> None:
         """Reset robots `ids` to the given state, with feet placed on the floor."""
+        self.steps += 1
         self.batch.reset(ids, stage=mujoco.mjtStage.mjSTAGE_NONE)
         self.qpos[ids] = qpos
         self.qvel[ids] = qvel

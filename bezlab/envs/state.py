@@ -2,17 +2,41 @@
 
 Fields a term does not ask for are never computed (lazy properties): a zero-weight reward or an
 unused observation costs nothing. A BezState describes one control step; the env makes a new one
-after each step.
+after each step. Its qpos/qvel fields are copies and stay valid; the fields MuJoCo derives (foot
+contacts, servo targets and torques, head orientation) are copied when first read, and refuse to be
+read once the batch has stepped again.
+
+Every torch op here costs several µs on the CPU right after MuJoCo has run (its working set has
+pushed torch's out of the caches), so the fields are written for few ops: one rotation matrix
+per step, shared by the IMU terms and the heading.
 """
 
 from __future__ import annotations
-
-from functools import cached_property
 
 import numpy as np
 import torch
 
 GRAVITY = torch.tensor([0.0, 0.0, -9.81])
+
+# R(q) of a unit quaternion is quadratic in q: R.flatten() = (q q^T).flatten() @ _QUAT_TO_ROT.
+# One outer product and one matmul give every robot's rotation matrix (a few µs for N = 256).
+_QUAT_TO_ROT = torch.zeros(16, 9)
+for _row, _terms in enumerate([
+        [(0, 0, 1), (1, 1, 1), (2, 2, -1), (3, 3, -1)], [(1, 2, 2), (0, 3, -2)], [(1, 3, 2), (0, 2, 2)],
+        [(1, 2, 2), (0, 3, 2)], [(0, 0, 1), (1, 1, -1), (2, 2, 1), (3, 3, -1)], [(2, 3, 2), (0, 1, -2)],
+        [(1, 3, 2), (0, 2, -2)], [(2, 3, 2), (0, 1, 2)], [(0, 0, 1), (1, 1, -1), (2, 2, -1), (3, 3, 1)]]):
+    for _a, _b, _c in _terms:
+        _QUAT_TO_ROT[4 * _a + _b, _row] = _c
+
+
+def rotation_matrix(q: torch.Tensor) -> torch.Tensor:
+    """Body-to-world rotation matrices [N,3,3] of unit quaternions q [N,4] (w, x, y, z)."""
+    return ((q[:, :, None] * q[:, None, :]).reshape(-1, 16) @ _QUAT_TO_ROT).view(-1, 3, 3)
+
+
+def to_body(rot: torch.Tensor, v: torch.Tensor) -> torch.Tensor:
+    """World vectors v [N,3] in the body frames of rotations rot [N,3,3]: R^T v."""
+    return torch.bmm(v[:, None, :], rot)[:, 0]
 
 
 def quat_rotate_inverse(q: torch.Tensor, v: torch.Tensor) -> torch.Tensor:
@@ -35,8 +59,23 @@ def yaw_of(q: torch.Tensor) -> torch.Tensor:
     return torch.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
 
 
-def _t(a: np.ndarray) -> torch.Tensor:
-    return torch.from_numpy(np.asarray(a, dtype=np.float32))  # a float32 copy
+class lazy:
+    """A field computed on first use and then stored on the instance (like functools.cached_property,
+    without its per-access lock: a BezState is built, read and dropped within one control step)."""
+
+    def __init__(self, fn):
+        self.fn, self.name, self.__doc__ = fn, fn.__name__, fn.__doc__
+
+    def __get__(self, obj, owner=None):
+        if obj is None:
+            return self
+        value = obj.__dict__[self.name] = self.fn(obj)
+        return value
+
+
+def _block(a: np.ndarray, start: int, k: int) -> torch.Tensor:
+    # a contiguous copy: torch's small ops are several times slower on strided views
+    return torch.from_numpy(np.ascontiguousarray(a[:, start:start + k]))
 
 
 class BezState:
@@ -50,6 +89,8 @@ class BezState:
     ball_pos: torch.Tensor | None = None  # world, m (tasks with a ball)
     ball_vel: torch.Tensor | None = None
     ball_start_xy: torch.Tensor | None = None
+    _sim = None  # the batch a snapshot reads its derived fields from, and its step count then
+    _sim_step = 0
 
     def __init__(self, **fields):
         self.extras: dict = {}
@@ -62,76 +103,94 @@ class BezState:
         """Snapshot the batch: qpos/qvel now, the derived fields (one substep behind) on demand."""
         s = cls(dt=sim.control_dt, **task)
         s._contact_height = contact_height
-        s._qpos, s._qvel = _t(sim.qpos), _t(sim.qvel)
+        qpos, qvel = sim.qpos.astype(np.float32), sim.qvel.astype(np.float32)
+        s._qpos, s._qvel = torch.from_numpy(qpos), torch.from_numpy(qvel)
         s._prev_v = prev_lin_vel_world
+        s._sim, s._sim_step = sim, sim.steps
         r, d = sim.root_qpos, sim.root_dof
-        s.torso_pos = s._qpos[:, r:r + 3]  # world, m
-        s.torso_quat = s._qpos[:, r + 3:r + 7]  # world, (w, x, y, z)
-        s.lin_vel_world = s._qvel[:, d:d + 3]  # torso origin, world frame, m/s
-        s.ang_vel = s._qvel[:, d + 3:d + 6]  # gyro: a free joint's angular velocity is in the body frame
-        s.joint_pos = s._qpos[:, sim.joint_qpos]  # JOINT_NAMES order, rad
-        s.joint_vel = s._qvel[:, sim.joint_dof]
+        s.torso_pos = _block(qpos, r, 3)  # world, m
+        s.torso_quat = _block(qpos, r + 3, 4)  # world, (w, x, y, z)
+        s.lin_vel_world = _block(qvel, d, 3)  # torso origin, world frame, m/s
+        s.ang_vel = _block(qvel, d + 3, 3)  # gyro: a free joint's angular velocity is in the body frame
+        s.joint_pos = torch.from_numpy(qpos[:, sim.joint_qpos])  # JOINT_NAMES order, rad
+        s.joint_vel = torch.from_numpy(qvel[:, sim.joint_dof])
         if sim.has_ball:
-            s.ball_pos = s._qpos[:, sim.ball_qpos:sim.ball_qpos + 3]
-            s.ball_vel = s._qvel[:, sim.ball_dof:sim.ball_dof + 3]
-        # derived fields are copied now: the batch's views change at the next step
-        s._corner_z = _t(sim.site_xpos[:, sim.corner_sites, 2])
-        s._ctrl, s._force = _t(sim.ctrl), _t(sim.actuator_force)
-        s._head_quat = _t(sim.xquat[:, sim.head_body])
+            s.ball_pos = _block(qpos, sim.ball_qpos, 3)
+            s.ball_vel = _block(qvel, sim.ball_dof, 3)
         return s
+
+    def _derived(self, array: np.ndarray) -> torch.Tensor:
+        """A float32 copy of one of the batch's derived fields, valid until the batch steps again."""
+        if self._sim.steps != self._sim_step:
+            raise RuntimeError("this BezState is older than the batch: read derived fields (foot contacts, "
+                               "targets, torques, head orientation) in the control step the state was made")
+        return torch.from_numpy(array.astype(np.float32))
 
     @property
     def num_envs(self) -> int:
         return self.torso_pos.shape[0]
 
-    @cached_property
+    @lazy
+    def torso_rot(self) -> torch.Tensor:
+        """Torso-to-world rotation matrices [N,3,3]; its columns are the torso axes in the world."""
+        return rotation_matrix(self.torso_quat)
+
+    @lazy
     def lin_vel(self) -> torch.Tensor:
         """Torso linear velocity in the torso frame."""
-        return quat_rotate_inverse(self.torso_quat, self.lin_vel_world)
+        return to_body(self.torso_rot, self.lin_vel_world)
 
-    @cached_property
+    @lazy
     def accel(self) -> torch.Tensor:
         """Accelerometer: finite difference of the torso velocity minus gravity, torso frame."""
         prev = self.lin_vel_world if self._prev_v is None else self._prev_v
-        return quat_rotate_inverse(self.torso_quat, (self.lin_vel_world - prev) / self.dt - GRAVITY)
+        return to_body(self.torso_rot, (self.lin_vel_world - prev) / self.dt - GRAVITY)
 
-    @cached_property
+    @lazy
     def gravity(self) -> torch.Tensor:
-        """Unit gravity direction in the torso frame."""
-        return quat_rotate_inverse(self.torso_quat, (GRAVITY / 9.81).expand_as(self.lin_vel_world))
+        """Unit gravity direction in the torso frame: minus the world z axis seen from the torso."""
+        return -self.torso_rot[:, 2]
 
-    @cached_property
+    @lazy
     def foot_contact(self) -> torch.Tensor:
         """+1 touching, -1 not, for the 8 sole corners."""
-        return torch.where(self._corner_z < self._contact_height, 1.0, -1.0)
+        corner_z = self._derived(self._sim.site_xpos[:, self._sim.corner_sites, 2])
+        return torch.where(corner_z < self._contact_height, 1.0, -1.0)
 
-    @cached_property
+    @lazy
     def joint_target(self) -> torch.Tensor:
-        return self._ctrl
+        """The servos' position targets, rad."""
+        return self._derived(self._sim.ctrl)
 
-    @cached_property
+    @lazy
     def joint_torque(self) -> torch.Tensor:
         """Actuator (servo) torque, N·m."""
-        return self._force
+        return self._derived(self._sim.actuator_force)
 
-    @cached_property
+    @lazy
     def head_quat(self) -> torch.Tensor:
         """Head orientation in the world (w, x, y, z): its pitch is the thesis's lean metric."""
-        return self._head_quat
+        return self._derived(self._sim.xquat[:, self._sim.head_body])
 
-    @cached_property
+    @lazy
+    def heading_axis(self) -> torch.Tensor:
+        """The torso's x axis projected on the floor [N,2], not normalised: its angle is the heading."""
+        return self.torso_rot[:, :2, 0]
+
+    @lazy
     def heading(self) -> torch.Tensor:
-        return yaw_of(self.torso_quat)
+        """Yaw of the torso about the world z axis, rad."""
+        return torch.atan2(self.heading_axis[:, 1], self.heading_axis[:, 0])
 
-    @cached_property
+    @lazy
     def to_goal(self) -> torch.Tensor:
         """Vector from the torso to the goal in the floor plane, [N,2]."""
         return self.goal_xy - self.torso_pos[:, :2]
 
-    @cached_property
+    @lazy
     def goal_distance(self) -> torch.Tensor:
         """Distance from the torso to the goal in the floor plane, [N]."""
-        return self.to_goal.norm(dim=-1)
+        return torch.linalg.vector_norm(self.to_goal, dim=-1)
 
 
 def read_state(sim, prev_lin_vel_world, contact_height: float, **task) -> BezState:

@@ -11,6 +11,13 @@ OBSERVATIONS = Registry("observation")
 observation = OBSERVATIONS.register
 
 
+def _in_heading_frame(s: BezState, xy: torch.Tensor) -> torch.Tensor:
+    """Floor-plane world vectors [N,2] in the robot's heading frame, scaled by the length of
+    `s.heading_axis`: (h . xy, h x xy)."""
+    h = s.heading_axis
+    return torch.stack([(h * xy).sum(-1), (h.flip(-1) * xy).diff(dim=-1)[:, 0]], dim=-1)
+
+
 @observation
 def joint_pos(s: BezState) -> torch.Tensor:
     """Joint positions relative to the ready pose (18)."""
@@ -50,16 +57,15 @@ def projected_gravity(s: BezState) -> torch.Tensor:
 @observation
 def goal_dir(s: BezState) -> torch.Tensor:
     """Unit vector to the goal in the robot's heading frame (2): (1, 0) is straight ahead."""
-    angle = torch.atan2(s.to_goal[:, 1], s.to_goal[:, 0]) - s.heading
-    return torch.stack([torch.cos(angle), torch.sin(angle)], dim=-1)
+    d = _in_heading_frame(s, s.to_goal)
+    return d / torch.linalg.vector_norm(d, dim=-1, keepdim=True).clamp_min(1e-12)
 
 
 @observation
 def ball_pos(s: BezState) -> torch.Tensor:
     """Ball position relative to the torso in the heading frame, xy (2)."""
-    rel = s.ball_pos[:, :2] - s.torso_pos[:, :2]
-    c, si = torch.cos(s.heading), torch.sin(s.heading)
-    return torch.stack([c * rel[:, 0] + si * rel[:, 1], -si * rel[:, 0] + c * rel[:, 1]], dim=-1)
+    rel = _in_heading_frame(s, s.ball_pos[:, :2] - s.torso_pos[:, :2])
+    return rel / torch.linalg.vector_norm(s.heading_axis, dim=-1, keepdim=True).clamp_min(1e-9)
 
 
 @observation
