@@ -164,3 +164,30 @@ def test_replay_buffer_and_transition_pairs():
     assert pairs[-1].tolist() == [8.0, 9.0, 108.0, 109.0]
     style = torch.ones(6, 1)
     assert torch.allclose(combine_rewards(torch.full((6, 1), 2.0), style, 0.5, 2.0), torch.full((6, 1), 3.0))
+
+
+def test_judge_scores_reference_motion_above_a_shaken_copy_of_it():
+    """A fresh judge trained on the jump clip against two sets of transitions ranks the clip's
+    own transitions above the same transitions with joint-velocity noise."""
+    from bezlab.amp.clip import TransitionSampler
+    from bezlab.amp.judge import judge_style
+    from bezlab.amp.observations import AMP_OBS_SLICES
+
+    clip = TransitionSampler(["jump"], dt=1 / 120, k=2, seed=3).sample(2048)
+    shaken = clip.clone()
+    for offset in (0, clip.shape[-1] // 2):  # both frames of each (s, s') pair
+        vel = AMP_OBS_SLICES["joint_vel"]
+        shaken[:, offset + vel.start:offset + vel.stop] += 3.0 * torch.randn(2048, vel.stop - vel.start)
+    scores = judge_style(["jump"], {"clip": clip, "shaken": shaken}, dt=1 / 120, steps=150)
+    assert scores["clip"] > scores["shaken"] + 0.2, scores
+
+
+def test_discriminator_from_needs_an_amp_checkpoint(tmp_path):
+    from bezlab.training import checkpoint
+    from bezlab.training.amp import AMPStyle
+    from bezlab.envs.factory import compose_config
+
+    checkpoint.save_atomic({"actor": {}}, tmp_path / "checkpoint.pt")
+    cfg = compose_config("train", ["algo=amp", f"algo.amp.discriminator_from={tmp_path}"]).algo.amp
+    with pytest.raises(ValueError, match="not an AMP run's checkpoint"):
+        AMPStyle(cfg, 1 / 120)

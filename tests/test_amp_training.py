@@ -1,10 +1,15 @@
 """AMP composed with PPO in bezlab-train (algo=amp): the env serves AMP observations, the
 discriminator trains beside PPO on the same batches, its diagnostics are logged and its state is
-checkpointed. (Whether a short run raises the style reward is not asserted: in 40k frames the
-discriminator wins, as AMP's does early on; see the issue notes.)"""
+checkpointed; and PPO raises the style reward of a discriminator held fixed.
+
+With the discriminator training alongside, a run this short does not raise the logged style
+reward: the discriminator learns faster than the policy (accuracy ~1 within a few iterations),
+as in AMP's early phase. Held fixed, the reward is stationary and the policy must climb it."""
 
 import math
 
+import numpy as np
+import pytest
 import torch
 
 from bezlab.envs.factory import compose_config
@@ -16,8 +21,14 @@ TINY = ["task=jump", "algo=amp", "num_envs=16", "algo.horizon=16", "algo.minibat
         "task.episode_length_s=1.0"]
 
 
-def test_amp_run_trains_the_discriminator_beside_ppo(tmp_path):
-    metrics = train(compose_config("train", TINY + ["frames=16384"]), tmp_path)
+@pytest.fixture(scope="module")
+def amp_run(tmp_path_factory):
+    run = tmp_path_factory.mktemp("amp_run")
+    return run, train(compose_config("train", TINY + ["frames=16384"]), run)
+
+
+def test_amp_run_trains_the_discriminator_beside_ppo(amp_run):
+    tmp_path, metrics = amp_run
     for key in ("amp/accuracy", "amp/score_expert", "amp/score_policy", "amp/gradient_penalty",
                 "amp/style_reward", "amp/loss_discriminator"):
         assert key in metrics and math.isfinite(metrics[key]), key
@@ -47,3 +58,20 @@ def test_amp_style_reward_replaces_the_task_reward_for_the_jump(tmp_path):
     assert (reward >= 0).all() and (reward <= 1).all() and reward.sum() > 0
     assert stats["amp/style_reward"] == float(reward.mean())
     assert len(amp.buffer) == 16 * 8 - int(batch["next", "unstable"].sum())
+
+
+def style_curve(run) -> np.ndarray:
+    return np.loadtxt(run / "train" / "scalars" / "amp" / "style_reward.csv", delimiter=",", ndmin=2)[:, 1]
+
+
+def test_ppo_raises_the_style_reward_of_a_fixed_discriminator(amp_run, tmp_path):
+    """A fresh policy against the first run's discriminator, held fixed: its style reward, the
+    only reward of the jump, rises (logged per batch; the first tenth against the last quarter)."""
+    judge_run, _ = amp_run
+    train(compose_config("train", TINY + ["frames=49152", "num_envs=32", "algo.horizon=32",
+                                          f"algo.amp.discriminator_from={judge_run}",
+                                          "algo.amp.train_discriminator=false"]), tmp_path)
+    curve = style_curve(tmp_path)
+    first, last = curve[: len(curve) // 10].mean(), curve[-len(curve) // 4:].mean()
+    # seeds 0-2 measured +0.13 to +0.18; with algo.lr=0 (the policy never changes) -0.01
+    assert last > first + 0.08, (first, last)

@@ -1,6 +1,11 @@
 """The discriminator side of AMP inside bezlab-train (algo=amp): style rewards for each
 collected batch, a replay buffer of policy transitions, and discriminator updates that run
-beside the PPO minibatches. The losses are the `loss_*` of `AMPDiscriminatorLoss`, summed."""
+beside the PPO minibatches. The losses are the `loss_*` of `AMPDiscriminatorLoss`, summed.
+
+`algo.amp.discriminator_from=<run or checkpoint>` starts from that run's discriminator;
+`algo.amp.train_discriminator=false` then holds it fixed, so that the style reward is one
+stationary reward for PPO to raise (a check of the policy side, and a way to fine-tune a policy
+against a trained judge)."""
 
 from __future__ import annotations
 
@@ -29,6 +34,16 @@ class AMPStyle:
         self.optim = torch.optim.Adam(self.loss.parameters(), lr=float(cfg["lr"]))
         self.buffer = make_policy_replay_buffer(int(cfg["buffer_size"]))
         self.batch_size = int(cfg["batch"])
+        if cfg.get("discriminator_from"):
+            from bezlab.training import checkpoint
+
+            saved = checkpoint.load(cfg["discriminator_from"])
+            if "amp" not in saved:
+                raise ValueError(f"algo.amp.discriminator_from={cfg['discriminator_from']} is not an AMP run's checkpoint")
+            self.loss.load_state_dict(saved["amp"]["loss"])
+        self.trains = bool(cfg.get("train_discriminator", True))
+        if not self.trains:
+            self.loss.eval()  # fixed weights and fixed input statistics
 
     @torch.no_grad()
     def add_style_reward(self, batch: TensorDictBase) -> dict[str, float]:
@@ -44,6 +59,8 @@ class AMPStyle:
 
     def update(self) -> dict[str, float]:
         """One discriminator step on reference windows against replayed policy transitions."""
+        if not self.trains:
+            return {}
         policy = self.buffer.sample(self.batch_size)["policy"]
         out = self.loss(self.loss.make_batch(self.sampler.sample(self.batch_size), policy))
         loss = sum(v for k, v in out.items() if k.startswith("loss_"))

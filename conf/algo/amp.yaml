@@ -20,3 +20,5 @@ amp:
   batch: 512
   task_weight: 0.0
   style_weight: 1.0
+  discriminator_from: null    # a run dir or checkpoint: start from its discriminator
+  train_discriminator: true   # false: hold the discriminator fixed (a stationary style reward)

@@ -1,0 +1,56 @@
+"""Style scores that no policy trained against: how much like the reference motion each policy moves.
+
+The discriminator a policy trained with is a biased judge of it: it was fitted to reject that
+very policy's recent transitions, so its style reward falls while the policy improves (AMP's
+early phase). `judge_style` trains a fresh discriminator on the reference clips against the
+transitions of several policies at once, in equal numbers, and returns each policy's mean style
+reward under it. A policy whose motion is closer to the reference scores higher.
+
+    pairs = {"start": policy_transitions(env, untrained, 64), "end": policy_transitions(env, trained, 64)}
+    scores = judge_style(["jump"], pairs, dt=env.sim.control_dt)       # {"start": 0.1, "end": 0.4}
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+
+import torch
+from torchrl.envs.utils import ExplorationType, set_exploration_type
+
+from bezlab.amp.clip import TransitionSampler
+from bezlab.objectives.amp import AMPDiscriminatorLoss, make_discriminator, transition_pairs
+
+
+@torch.no_grad()
+def policy_transitions(env, actor, steps: int) -> torch.Tensor:
+    """(amp_obs, next amp_obs) pairs [num_envs * steps, 2 * D] of `actor` acting in `env` (which
+    must serve ("amp_obs")), sampled as in training (the policy's exploration noise included)."""
+    with set_exploration_type(ExplorationType.RANDOM):
+        return transition_pairs(env.rollout(steps, actor, break_when_any_done=False))
+
+
+def judge_style(clips: Sequence, policies: Mapping[str, torch.Tensor], dt: float, steps: int = 400,
+                batch: int = 512, hidden: Sequence[int] = (128, 128), lr: float = 3e-4,
+                gradient_penalty_coef: float = 5.0, seed: int = 0) -> dict[str, float]:
+    """Mean style reward max(0, 1 - 0.25 (D - 1)^2) of each policy's transitions under a fresh
+    least-squares discriminator trained for `steps` on `clips` against all `policies` equally."""
+    if len(policies) < 1 or any(len(p) == 0 for p in policies.values()):
+        raise ValueError(f"judge_style needs at least one policy with transitions, got "
+                         f"{ {k: len(v) for k, v in policies.items()} }")
+    gen = torch.Generator().manual_seed(seed)
+    torch.manual_seed(seed)  # the discriminator's initial weights
+    sampler = TransitionSampler(list(clips), dt=dt, k=2, seed=seed)
+    loss = AMPDiscriminatorLoss(make_discriminator(sampler.observation_dim, tuple(hidden)),
+                                gradient_penalty_coef=gradient_penalty_coef)
+    optim = torch.optim.Adam(loss.parameters(), lr=lr)
+    names = list(policies)
+    share = max(1, batch // len(names))
+    for _ in range(steps):
+        drawn = [policies[k][torch.randint(len(policies[k]), (share,), generator=gen)] for k in names]
+        out = loss(loss.make_batch(sampler.sample(share * len(names)), torch.cat(drawn)))
+        total = sum(v for k, v in out.items() if k.startswith("loss_"))
+        optim.zero_grad()
+        total.backward()
+        optim.step()
+    loss.eval()
+    return {k: float(loss.style_reward(policies[k]).mean()) for k in names}
