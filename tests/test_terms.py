@@ -53,6 +53,11 @@ def test_upright_posture_height_fall_goal():
     assert TERMINATIONS["too_far"](far, distance=3.0).tolist() == [True, False]
 
 
+def test_airborne_only_when_no_corner_touches():
+    s = state(n=3, foot_contact=torch.tensor([[-1.0] * 8, [-1.0] * 7 + [1.0], [1.0] * 8]))
+    assert REWARDS["airborne"](s).tolist() == [1.0, 0.0, 0.0]
+
+
 def test_action_rate_and_torque():
     s = state(action=torch.tensor([[1.0] * 18, [0.0] * 18]), joint_torque=torch.full((2, 18), 0.5))
     assert REWARDS["action_rate"](s).tolist() == pytest.approx([18.0, 0.0])

@@ -21,5 +21,6 @@ observations:
   last_action: {noise: 0.0}
 rewards:                        # none of its own: AMP's style reward is added by bezlab-train
   alive: {weight: 0.0}
+  airborne: {weight: 0.0}       # e.g. 1.0 with algo.amp.task_weight=0.5: pay the flight phase
 terminations:
   fall: {height: 0.275}

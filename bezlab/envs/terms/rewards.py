@@ -72,3 +72,9 @@ def torque(s: BezState) -> torch.Tensor:
 def yaw_rate(s: BezState) -> torch.Tensor:
     """Squared torso angular velocity about z; weight it negative."""
     return s.ang_vel[:, 2] ** 2
+
+
+@reward
+def airborne(s: BezState) -> torch.Tensor:
+    """1 when no sole corner touches the floor (both feet in the air): a jump's flight phase."""
+    return (s.foot_contact < 0).all(-1).float()
