@@ -65,6 +65,16 @@ class EnvMaker:
         return recurrent_env(env, actor)
 
 
+def drop_logged_after(log_dir: Path, frames: int) -> None:
+    """Remove CSV metric rows logged after `frames` (a killed run's batches past its last
+    checkpoint): the resumed run logs those frames again, and each step should appear once."""
+    for path in log_dir.rglob("*.csv"):
+        lines = path.read_text().splitlines(keepends=True)
+        kept = [line for line in lines if not line.strip() or float(line.split(",", 1)[0]) <= frames]
+        if len(kept) != len(lines):
+            path.write_text("".join(kept))
+
+
 def adapt_lr(optim, kl: float, algo) -> float:
     """rl_games' adaptive rule: shrink lr when KL overshoots 2x the target, grow it below half."""
     lr = optim.param_groups[0]["lr"]
@@ -118,6 +128,8 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
     if remaining <= 0:
         raise ValueError(f"frames={cfg.frames} is already reached ({frames_done} done)")
 
+    if resume and cfg.logger.backend == "csv":
+        drop_logged_after(run_dir / "train", frames_done)
     logger = get_logger(cfg.logger.backend, logger_name=str(run_dir), experiment_name="train",
                         **({"project": cfg.logger.project} if cfg.logger.backend == "wandb" else {}))
     workers = int(cfg.collector.workers) if cfg.collector.kind == "multisync" else 1

@@ -138,6 +138,9 @@ def test_resume_after_kill_continues_from_saved_frames(tmp_path):
     before, after = adam_steps(killed["optim"]), adam_steps(final["optim"])
     assert before and set(after) == set(before)
     assert all(s == saved_iteration * steps_per_iteration for s in before.values())
+    # the batches the killed run logged after its last checkpoint are logged once, by the resumed run
+    steps = [int(float(line.split(",")[0])) for line in (run / "train" / "scalars" / "kl.csv").read_text().split()]
+    assert steps == sorted(set(steps)) and steps[-1] == total
     new_steps = (final["iteration"] - saved_iteration) * steps_per_iteration
     assert after == {i: s + new_steps for i, s in before.items()}
     # the CSV logs of both processes land in the same files, covering every batch up to `total`
@@ -195,3 +198,14 @@ def test_multisync_collector_trains_over_two_worker_processes(tmp_path):
     assert ckpt["frames"] == 2048 and ckpt["iteration"] == 2048 // (2 * PER_BATCH)
     # each worker's robots are counted by the normaliser: 2 workers x 16 robots x 16 steps a batch
     assert norm_count(ckpt["actor"]) == 2048
+
+
+def test_resume_drops_metric_rows_logged_after_the_checkpoint(tmp_path):
+    from bezlab.train import drop_logged_after
+
+    (tmp_path / "scalars" / "loss").mkdir(parents=True)
+    (tmp_path / "scalars" / "kl.csv").write_text("256,0.1\n512,0.2\n768,0.3\n")
+    (tmp_path / "scalars" / "loss" / "critic.csv").write_text("256,1.0\n512,2.0\n")
+    drop_logged_after(tmp_path, 512)  # the checkpoint held 512 frames; 768 is logged again
+    assert (tmp_path / "scalars" / "kl.csv").read_text() == "256,0.1\n512,0.2\n"
+    assert (tmp_path / "scalars" / "loss" / "critic.csv").read_text() == "256,1.0\n512,2.0\n"
