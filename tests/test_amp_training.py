@@ -75,3 +75,12 @@ def test_ppo_raises_the_style_reward_of_a_fixed_discriminator(amp_run, tmp_path)
     first, last = curve[: len(curve) // 10].mean(), curve[-len(curve) // 4:].mean()
     # seeds 0-2 measured +0.13 to +0.18; with algo.lr=0 (the policy never changes) -0.01
     assert last > first + 0.08, (first, last)
+
+
+def test_eval_style_judges_the_run_against_an_untrained_policy(amp_run, capsys):
+    from bezlab.cli import eval_main
+
+    run, _ = amp_run
+    eval_main([f"checkpoint={run}", "episodes=2", "style=true"])
+    out = capsys.readouterr().out
+    assert "style under a fresh judge" in out and "style_trained" in out

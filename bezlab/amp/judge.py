@@ -54,3 +54,21 @@ def judge_style(clips: Sequence, policies: Mapping[str, torch.Tensor], dt: float
         optim.step()
     loss.eval()
     return {k: float(loss.style_reward(policies[k]).mean()) for k in names}
+
+
+def judge_checkpoint(checkpoint: str, clips: Sequence | None = None, robots: int = 32, steps: int = 120,
+                     seed: int = 0) -> dict[str, float]:
+    """`judge_style` of a run's policy against an untrained one of the same architecture, on the
+    run's AMP clips (or `clips`): {"trained": ..., "untrained": ...}. `bezlab-eval ... style=true`."""
+    from bezlab.evaluation.policy import load_policy
+    from bezlab.training.models import make_actor_critic
+
+    env, actor, cfg = load_policy(checkpoint, robots, ["task.amp_observation=true"], seed)
+    amp = cfg.algo.get("amp")
+    clips = list(clips or (amp.clips if amp is not None else []))
+    if not clips:
+        raise ValueError("this run trained without AMP: name the reference clips, e.g. clips=[walk]")
+    torch.manual_seed(seed)
+    untrained, _, _ = make_actor_critic(env.obs_dim, env.action_spec, cfg.algo)
+    pairs = {"trained": policy_transitions(env, actor, steps), "untrained": policy_transitions(env, untrained, steps)}
+    return judge_style(clips, pairs, dt=env.sim.control_dt, seed=seed)
