@@ -139,5 +139,8 @@ def test_a_state_read_after_the_batch_stepped_refuses_its_derived_fields(walk_en
     assert old.foot_contact.shape == (walk_env.num_envs, 8)  # read in its own step: fine
     zero_step(walk_env, td)
     assert old.joint_pos.shape[-1] == 18  # qpos/qvel fields are copies, always valid
-    with pytest.raises(RuntimeError, match="older than the batch"):
+    with pytest.raises(RuntimeError, match="joint_torque: this state is older than the batch"):
         old.joint_torque
+    from bezlab.envs.state import BezState
+    with pytest.raises(AttributeError, match="pass foot_contact=... when building it by hand"):
+        BezState(torso_pos=old.torso_pos).foot_contact

@@ -17,10 +17,8 @@ SOLVERS = {"newton": mujoco.mjtSolver.mjSOL_NEWTON, "cg": mujoco.mjtSolver.mjSOL
 INTEGRATORS = {"implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST,
                "euler": mujoco.mjtIntegrator.mjINT_EULER, "rk4": mujoco.mjtIntegrator.mjINT_RK4,
                "implicit": mujoco.mjtIntegrator.mjINT_IMPLICIT}
-BAD_STATE_WARNINGS = [int(mujoco.mjtWarning.mjWARN_BADQPOS), int(mujoco.mjtWarning.mjWARN_BADQVEL),
-                      int(mujoco.mjtWarning.mjWARN_BADQACC)]
-assert BAD_STATE_WARNINGS == list(range(BAD_STATE_WARNINGS[0], BAD_STATE_WARNINGS[-1] + 1))
-_BAD = slice(BAD_STATE_WARNINGS[0], BAD_STATE_WARNINGS[-1] + 1)  # a slice: a view, not a copy
+# mjWARN_BADQPOS, BADQVEL, BADQACC are consecutive: a slice of the warning counters is a view
+BAD_STATE_WARNINGS = slice(int(mujoco.mjtWarning.mjWARN_BADQPOS), int(mujoco.mjtWarning.mjWARN_BADQACC) + 1)
 CONES = {"pyramidal": mujoco.mjtCone.mjCONE_PYRAMIDAL, "elliptic": mujoco.mjtCone.mjCONE_ELLIPTIC}
 
 
@@ -93,7 +91,7 @@ class BezSim:
         """Advance every robot one control step; return the ids whose physics went bad: MuJoCo
         raised, or warned of a bad qpos/qvel/qacc (it then resets that data on its own)."""
         self.steps += 1
-        before = self.batch.warning[:, _BAD, 0].sum(-1)
+        before = self.batch.warning[:, BAD_STATE_WARNINGS, 0].sum(-1)
         try:
             self.batch.step(nstep=self.substeps)
         except mujoco.batch.SimulationError as err:
@@ -101,7 +99,7 @@ class BezSim:
         return np.flatnonzero(self._bad_since(before))
 
     def _bad_since(self, before: np.ndarray) -> np.ndarray:
-        return self.batch.warning[:, _BAD, 0].sum(-1) > before
+        return self.batch.warning[:, BAD_STATE_WARNINGS, 0].sum(-1) > before
 
     def reset(self, ids: np.ndarray, qpos: np.ndarray, qvel: np.ndarray) -> None:
         """Reset robots `ids` to the given state, with feet placed on the floor."""

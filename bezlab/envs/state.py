@@ -119,12 +119,15 @@ class BezState:
             s.ball_vel = _block(qvel, sim.ball_dof, 3)
         return s
 
-    def _derived(self, array: np.ndarray) -> torch.Tensor:
-        """A float32 copy of one of the batch's derived fields, valid until the batch steps again."""
+    def _derived(self, name: str, read) -> torch.Tensor:
+        """A float32 copy of `read(sim)`, one of the batch's derived fields, valid until it steps again."""
+        if self._sim is None:
+            raise AttributeError(f"BezState.{name}: this state was not read from a batch; pass {name}=... "
+                                 "when building it by hand")
         if self._sim.steps != self._sim_step:
-            raise RuntimeError("this BezState is older than the batch: read derived fields (foot contacts, "
-                               "targets, torques, head orientation) in the control step the state was made")
-        return torch.from_numpy(array.astype(np.float32))
+            raise RuntimeError(f"BezState.{name}: this state is older than the batch: read derived fields (foot "
+                               "contacts, targets, torques, head orientation) in the control step the state was made")
+        return torch.from_numpy(read(self._sim).astype(np.float32))
 
     @property
     def num_envs(self) -> int:
@@ -154,23 +157,23 @@ class BezState:
     @lazy
     def foot_contact(self) -> torch.Tensor:
         """+1 touching, -1 not, for the 8 sole corners."""
-        corner_z = self._derived(self._sim.site_xpos[:, self._sim.corner_sites, 2])
+        corner_z = self._derived("foot_contact", lambda sim: sim.site_xpos[:, sim.corner_sites, 2])
         return torch.where(corner_z < self._contact_height, 1.0, -1.0)
 
     @lazy
     def joint_target(self) -> torch.Tensor:
         """The servos' position targets, rad."""
-        return self._derived(self._sim.ctrl)
+        return self._derived("joint_target", lambda sim: sim.ctrl)
 
     @lazy
     def joint_torque(self) -> torch.Tensor:
         """Actuator (servo) torque, N·m."""
-        return self._derived(self._sim.actuator_force)
+        return self._derived("joint_torque", lambda sim: sim.actuator_force)
 
     @lazy
     def head_quat(self) -> torch.Tensor:
         """Head orientation in the world (w, x, y, z): its pitch is the thesis's lean metric."""
-        return self._derived(self._sim.xquat[:, self._sim.head_body])
+        return self._derived("head_quat", lambda sim: sim.xquat[:, sim.head_body])
 
     @lazy
     def heading_axis(self) -> torch.Tensor:
