@@ -4,6 +4,7 @@
     bezlab-eval checkpoint=... physics=low_friction      # + held-out physics and the gap
     bezlab-eval scripted=rightkick task=kick episodes=10   # a scripted keyframe motion instead
     bezlab-eval checkpoint=... style=true   # + an AMP run's style: a fresh judge, trained vs untrained
+    bezlab-eval checkpoint=... style=true clips=[walk]   # the same for a run without AMP
     bezlab-play checkpoint=... steps=600 out=walk.rrd  # then: rerun walk.rrd
 Any other `a.b=c` argument overrides the run's config (e.g. task.params.goal_mode=random).
 """
@@ -21,7 +22,7 @@ from bezlab.evaluation.policy import load_policy
 from bezlab.evaluation.transfer import gap_table, physics_overrides
 
 EVAL_KEYS = {"checkpoint": None, "episodes": 10, "out": None, "seed": 0, "scripted": None, "task": None,
-             "physics": None, "style": False}
+             "physics": None, "style": False, "clips": None}
 PLAY_KEYS = {"checkpoint": None, "steps": 600, "out": None, "seed": 0, "robot": 0}
 
 
@@ -117,11 +118,13 @@ def eval_main(argv: list[str] | None = None) -> None:
         print(markdown_table(task, results, label=f"scripted {opts['scripted']}"))
         print(OmegaConf.to_yaml(OmegaConf.create({"json": results})))
         return
+    if opts["style"]:  # the clips to judge against, checked before any episode runs
+        from bezlab.amp.judge import judge_checkpoint, reference_clips
+
+        clips = reference_clips(opts["checkpoint"], opts["clips"])
     task, results = run_eval(opts["checkpoint"], opts["episodes"], overrides, opts["out"], opts["seed"])
     if opts["style"]:
-        from bezlab.amp.judge import judge_checkpoint
-
-        scores = judge_checkpoint(opts["checkpoint"], seed=opts["seed"])
+        scores = judge_checkpoint(opts["checkpoint"], clips=clips, seed=opts["seed"])
         print(f"style under a fresh judge (1 = like the clips): trained {scores['trained']:.3f}, "
               f"untrained {scores['untrained']:.3f}")
         results = {**results, "style_trained": scores["trained"], "style_untrained": scores["untrained"]}

@@ -84,3 +84,13 @@ def test_eval_style_judges_the_run_against_an_untrained_policy(amp_run, capsys):
     eval_main([f"checkpoint={run}", "episodes=2", "style=true"])
     out = capsys.readouterr().out
     assert "style under a fresh judge" in out and "style_trained" in out
+
+
+def test_eval_style_of_a_run_without_amp_needs_clips(tmp_path):
+    from bezlab.amp.judge import reference_clips
+    from bezlab.training import checkpoint
+
+    checkpoint.save_atomic({"config": {"algo": {"name": "ppo"}}}, tmp_path / "checkpoint.pt")
+    with pytest.raises(ValueError, match=r"style=true clips=\[walk\]"):
+        reference_clips(str(tmp_path))
+    assert reference_clips(str(tmp_path), ["walk"]) == ["walk"]

@@ -56,6 +56,18 @@ def judge_style(clips: Sequence, policies: Mapping[str, torch.Tensor], dt: float
     return {k: float(loss.style_reward(policies[k]).mean()) for k in names}
 
 
+def reference_clips(checkpoint: str, clips: Sequence | None = None) -> list:
+    """The clips to judge a run against: `clips`, else the run's AMP clips (a clear error if neither)."""
+    from bezlab.training import checkpoint as ckpt
+
+    amp = ckpt.load(checkpoint)["config"]["algo"].get("amp")
+    chosen = list(clips or (amp["clips"] if amp else []))
+    if not chosen:
+        raise ValueError("this run trained without AMP: name the reference clips to judge it against, "
+                         "e.g. bezlab-eval ... style=true clips=[walk]")
+    return chosen
+
+
 def judge_checkpoint(checkpoint: str, clips: Sequence | None = None, robots: int = 32, steps: int = 120,
                      seed: int = 0) -> dict[str, float]:
     """`judge_style` of a run's policy against an untrained one of the same architecture, on the
@@ -63,11 +75,8 @@ def judge_checkpoint(checkpoint: str, clips: Sequence | None = None, robots: int
     from bezlab.evaluation.policy import load_policy
     from bezlab.training.models import make_actor_critic
 
+    clips = reference_clips(checkpoint, clips)
     env, actor, cfg = load_policy(checkpoint, robots, ["task.amp_observation=true"], seed)
-    amp = cfg.algo.get("amp")
-    clips = list(clips or (amp.clips if amp is not None else []))
-    if not clips:
-        raise ValueError("this run trained without AMP: name the reference clips, e.g. clips=[walk]")
     torch.manual_seed(seed)
     untrained, _, _ = make_actor_critic(env.obs_dim, env.action_spec, cfg.algo)
     pairs = {"trained": policy_transitions(env, actor, steps), "untrained": policy_transitions(env, untrained, steps)}
