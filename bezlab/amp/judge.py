@@ -19,6 +19,7 @@ from torchrl.envs.utils import ExplorationType, set_exploration_type
 
 from bezlab.amp.clip import TransitionSampler
 from bezlab.objectives.amp import AMPDiscriminatorLoss, make_discriminator, transition_pairs
+from bezlab.training.amp import discriminator_step
 
 
 @torch.no_grad()
@@ -47,11 +48,7 @@ def judge_style(clips: Sequence, policies: Mapping[str, torch.Tensor], dt: float
     share = max(1, batch // len(names))
     for _ in range(steps):
         drawn = [policies[k][torch.randint(len(policies[k]), (share,), generator=gen)] for k in names]
-        out = loss(loss.make_batch(sampler.sample(share * len(names)), torch.cat(drawn)))
-        total = sum(v for k, v in out.items() if k.startswith("loss_"))
-        optim.zero_grad()
-        total.backward()
-        optim.step()
+        discriminator_step(loss, optim, sampler.sample(share * len(names)), torch.cat(drawn))
     loss.eval()
     return {k: float(loss.style_reward(policies[k]).mean()) for k in names}
 
@@ -60,8 +57,10 @@ def reference_clips(checkpoint: str, clips: Sequence | None = None) -> list:
     """The clips to judge a run against: `clips`, else the run's AMP clips (a clear error if neither)."""
     from bezlab.training import checkpoint as ckpt
 
+    if clips:
+        return list(clips)
     amp = ckpt.load(checkpoint)["config"]["algo"].get("amp")
-    chosen = list(clips or (amp["clips"] if amp else []))
+    chosen = list(amp["clips"] if amp else [])
     if not chosen:
         raise ValueError("this run trained without AMP: name the reference clips to judge it against, "
                          "e.g. bezlab-eval ... style=true clips=[walk]")

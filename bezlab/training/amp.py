@@ -19,6 +19,17 @@ from bezlab.objectives.amp import (AMPDiscriminatorLoss, combine_rewards, make_d
                                    make_policy_replay_buffer, transition_pairs)
 
 
+def discriminator_step(loss: AMPDiscriminatorLoss, optim: torch.optim.Optimizer, expert: torch.Tensor,
+                       policy: torch.Tensor) -> TensorDictBase:
+    """One optimiser step on the summed `loss_*` of reference against policy transitions."""
+    out = loss(loss.make_batch(expert, policy))
+    total = sum(v for k, v in out.items() if k.startswith("loss_"))
+    optim.zero_grad()
+    total.backward()
+    optim.step()
+    return out
+
+
 class AMPStyle:
     """AMP for one training run: `add_style_reward(batch)` after collection, `update()` per PPO
     minibatch."""
@@ -62,11 +73,7 @@ class AMPStyle:
         if not self.trains:
             return {}
         policy = self.buffer.sample(self.batch_size)["policy"]
-        out = self.loss(self.loss.make_batch(self.sampler.sample(self.batch_size), policy))
-        loss = sum(v for k, v in out.items() if k.startswith("loss_"))
-        self.optim.zero_grad()
-        loss.backward()
-        self.optim.step()
+        out = discriminator_step(self.loss, self.optim, self.sampler.sample(self.batch_size), policy)
         return {f"amp/{k}": float(out[k].detach()) for k in (*self.loss.DIAGNOSTIC_KEYS, "loss_discriminator")}
 
     def state_dict(self) -> dict:
