@@ -150,12 +150,14 @@ def test_resume_after_kill_continues_from_saved_frames(tmp_path):
 
 # ---------------------------------------------------------------- PPO learns something
 # The walk task's forward-velocity reward alone, episodes of 1 s that a fall ends. The untrained
-# policy (actions ~0) stands still: its deterministic return is ~-1.6. After 40960 frames (~8 s)
-# the policy moves toward the goal (by lunging at it): 29.3 / 22.8 / 25.4 for seeds 0 / 1 / 2;
-# the training episodes' mean return (first 5 vs last 5 logged) rose -7.7 -> 28.3, -16.6 -> 20.8,
-# -13.8 -> 20.2. With algo.lr=0 both stay put (-1.6 -> -1.6; -16.2 -> -18.1), failing the test.
+# policy (actions ~0) stands still: its deterministic return is ~-1.6. After 61440 frames (~12 s)
+# the policy moves toward the goal (by lunging at it): 25.3 / 19.7 / 23.3 / 25.1 for seeds 0-3;
+# the training episodes' mean return (first 5 vs last 5 logged) rose -6.3 -> 22.4, -15.5 -> 18.8,
+# -16.4 -> 7.2, -13.7 -> 24.4. With algo.lr=0 both stay put (-1.6 -> -1.6; -16.2 -> -18.1), failing
+# the test. At 40960 frames 1 seed in 8 had not found the lunge yet (-1.6 -> -0.8), so the run is
+# longer than the least that usually works.
 # (alive + upright rewards show no such rise: the untrained deterministic policy already stands.)
-LEARN = ["num_envs=32", "frames=40960", "algo.horizon=16", "algo.minibatch=512", "algo.hidden=[64,64]",
+LEARN = ["num_envs=32", "frames=61440", "algo.horizon=16", "algo.minibatch=512", "algo.hidden=[64,64]",
          "algo.lr=3e-4", "task.episode_length_s=1.0", "checkpoint_every=1000", "eval.episodes=0",
          "record.steps=0", "seed=0"]
 MARGIN = 5.0
@@ -177,7 +179,7 @@ def test_learning_raises_return(tmp_path):
     before = deterministic_return(cfg, initial)
 
     metrics = train(cfg, tmp_path / "run")
-    assert metrics["frames"] == 40960
+    assert metrics["frames"] == 61440
     ckpt = checkpoint.load(tmp_path / "run")
     trained, _, _ = make_actor_critic(ckpt["obs_dim"], env.action_spec, cfg.algo)
     trained.load_state_dict(ckpt["actor"])

@@ -80,7 +80,8 @@ class BezEnv(EnvBase):
         self.ball_start_xy = torch.zeros(n, 2)
         self.action = torch.zeros(n, C.NUM_JOINTS)
         self.prev_action = torch.zeros(n, C.NUM_JOINTS)
-        self.episode_step = torch.zeros(n, dtype=torch.long)
+        self._episode_step = torch.zeros(n, 1, dtype=torch.long)  # [N, 1]: truncation in one compare
+        self.episode_step = self._episode_step[:, 0]  # a view: terms and tasks read [N]
         self.filtered_action = torch.zeros(n, C.NUM_JOINTS)
         self.prev_lin_vel: torch.Tensor | None = None
         self.state: BezState | None = None
@@ -129,13 +130,17 @@ class BezEnv(EnvBase):
         self._reward_w = torch.tensor(self.reward_weights)  # [terms], multiplies the stacked values
         self.term_terms = [TERMINATIONS.bind(name, _params(p), "task.terminations")
                            for name, p in (task_cfg.get("terminations") or {}).items()]
+        self._reward_names = [t.name for t in self.reward_terms]
+        self._term_names = [t.name for t in self.term_terms]
 
     def _make_specs(self) -> None:
         n = self.num_envs
         sizes = [term(self.state).shape[-1] for term in self.obs_terms]
         self.obs_dim = sum(sizes)
-        self._noisy_sizes = [k for k, std in zip(sizes, self._noise_per_term) if std != 0.0]
-        self._noisy, self._noisy_width = bool(self._noisy_sizes), sum(self._noisy_sizes)
+        # sensor noise: the observation columns of the noisy terms and each column's std
+        stds = torch.cat([torch.full((k,), std) for k, std in zip(sizes, self._noise_per_term)])
+        self._noisy_cols = stds.nonzero().squeeze(-1)
+        self._noisy_std = stds[self._noisy_cols]
         self.gyro_columns, self.accel_columns = imu_bias_columns(self.obs_terms, sizes)
         self.observation_spec = Composite(
             observation=Unbounded((n, self.obs_dim)),
@@ -196,12 +201,10 @@ class BezEnv(EnvBase):
         return s
 
     def _observe(self, s: BezState, noise: bool = True) -> torch.Tensor:
-        parts = [term(s) for term in self.obs_terms]
-        if noise and self._noisy:  # sensor noise: one draw for the noisy terms, split between them
-            draws = iter(torch.randn(self.num_envs, self._noisy_width, generator=self.gen).split(self._noisy_sizes, -1))
-            parts = [x if std == 0.0 else torch.add(x, next(draws), alpha=std)
-                     for x, std in zip(parts, self._noise_per_term)]
-        obs = torch.cat(parts, dim=-1)
+        obs = torch.cat([term(s) for term in self.obs_terms], dim=-1)
+        if noise and len(self._noisy_cols):  # one draw for all noisy columns, added in one op
+            draw = torch.randn(self.num_envs, len(self._noisy_cols), generator=self.gen)
+            obs.index_add_(1, self._noisy_cols, draw * self._noisy_std)
         bias = self.randomizer.imu_bias()
         if noise and bias is not None:  # a per-episode IMU bias (domain randomisation)
             if self.gyro_columns:
@@ -264,8 +267,8 @@ class BezEnv(EnvBase):
         group = lambda d: TensorDict._new_unsafe(d, batch_size=self.batch_size)  # noqa: E731
         out = {"observation": self._observe(s), "unstable": unstable[:, None],
                "randomization": group({k: v.clone() for k, v in self.randomizer.values.items()}),
-               "reward_terms": group({t.name: values[:, i:i + 1] for i, t in enumerate(self.reward_terms)}),
-               "termination_terms": group({t.name: fired[:, i:i + 1] for i, t in enumerate(self.term_terms)}),
+               "reward_terms": group(dict(zip(self._reward_names, values.split(1, -1)))),
+               "termination_terms": group(dict(zip(self._term_names, fired.split(1, -1)))),
                **done_and_reward}
         if self.amp_observation:
             out["amp_obs"] = amp_observation_from_sim(self.sim)
@@ -284,17 +287,19 @@ class BezEnv(EnvBase):
         failed = self.sim.step()
         self.episode_step.add_(1)
         self.randomizer.maybe_push(self.episode_step)
-        # NaN, inf or an exploding speed: max() propagates NaN, and NaN < x is False
-        sane = np.abs(self.sim.qvel).max(axis=1) < MAX_SPEED
-        any_unstable = len(failed) > 0 or not sane.all()
-        if any_unstable:
-            sane[failed] = False
-        unstable = torch.from_numpy(~sane)
         s = self._read()
+        # NaN, inf or an exploding speed anywhere: aminmax propagates NaN, and NaN < x is False
+        low, high = torch.aminmax(s._qvel)
+        any_unstable = len(failed) > 0 or not (-MAX_SPEED < low and high < MAX_SPEED)
         if any_unstable:  # reset blown-up robots now so that nothing non-finite leaves the env
+            sane = s._qvel.abs().amax(dim=1) < MAX_SPEED
+            sane[failed] = False
+            unstable = ~sane
             self.unstable_resets += int(unstable.sum())
             self._reset_robots(unstable.nonzero().squeeze(-1))
             s = self._read()
+        else:
+            unstable = torch.zeros(self.num_envs, dtype=torch.bool)
         self._keep(state=s)
         n = self.num_envs
         # [N, terms]: each term's weighted value in one tensor, its column views go to the output
@@ -302,11 +307,12 @@ class BezEnv(EnvBase):
                   if self.reward_terms else torch.zeros(n, 0))
         fired = (torch.stack([t(s) for t in self.term_terms], -1) if self.term_terms
                  else torch.zeros(n, 0, dtype=torch.bool))
+        truncated = self._episode_step >= self.max_steps
         if any_unstable:  # their transition is not the policy's doing: no reward, no terminal
             values = values.masked_fill(unstable[:, None], 0.0)
             fired = fired & ~unstable[:, None]
+            truncated = truncated | unstable[:, None]
         terminated = fired.any(-1, keepdim=True)
-        truncated = ((self.episode_step >= self.max_steps) | unstable)[:, None]
         return self._output(s, unstable, values=values, fired=fired, reward=values.sum(-1, keepdim=True),
                             terminated=terminated, truncated=truncated, done=terminated | truncated)
 

@@ -19,6 +19,7 @@ INTEGRATORS = {"implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST,
                "implicit": mujoco.mjtIntegrator.mjINT_IMPLICIT}
 # mjWARN_BADQPOS, BADQVEL, BADQACC are consecutive: a slice of the warning counters is a view
 BAD_STATE_WARNINGS = slice(int(mujoco.mjtWarning.mjWARN_BADQPOS), int(mujoco.mjtWarning.mjWARN_BADQACC) + 1)
+NO_IDS = np.zeros(0, dtype=np.int64)
 CONES = {"pyramidal": mujoco.mjtCone.mjCONE_PYRAMIDAL, "elliptic": mujoco.mjtCone.mjCONE_ELLIPTIC}
 
 
@@ -59,6 +60,7 @@ class BezSim:
         # substep behind qpos/qvel, which is what bezlab reads for the robot's own state.
         self.site_xpos, self.xpos, self.xquat = b.bind("site_xpos"), b.bind("xpos"), b.bind("xquat")
         self.actuator_force = b.bind("actuator_force")
+        self._bad_state_warnings = b.warning[:, BAD_STATE_WARNINGS, 0]  # a view: counts per robot
         self.joint_qpos = np.array([model.joint(j).qposadr[0] for j in C.JOINT_NAMES])
         self.joint_dof = np.array([model.joint(j).dofadr[0] for j in C.JOINT_NAMES])
         self.actuators = np.array([model.actuator(j).id for j in C.JOINT_NAMES])
@@ -91,15 +93,17 @@ class BezSim:
         """Advance every robot one control step; return the ids whose physics went bad: MuJoCo
         raised, or warned of a bad qpos/qvel/qacc (it then resets that data on its own)."""
         self.steps += 1
-        before = self.batch.warning[:, BAD_STATE_WARNINGS, 0].sum(-1)
         try:
             self.batch.step(nstep=self.substeps)
         except mujoco.batch.SimulationError as err:
-            return np.union1d(err.ids, np.flatnonzero(self._bad_since(before)))
-        return np.flatnonzero(self._bad_since(before))
+            return np.union1d(err.ids, self._take_warned())
+        # one check in the common case; the counters are cleared once read, so any count is new
+        return self._take_warned() if self._bad_state_warnings.any() else NO_IDS
 
-    def _bad_since(self, before: np.ndarray) -> np.ndarray:
-        return self.batch.warning[:, BAD_STATE_WARNINGS, 0].sum(-1) > before
+    def _take_warned(self) -> np.ndarray:
+        ids = np.flatnonzero(self._bad_state_warnings.any(axis=1))
+        self._bad_state_warnings[ids] = 0
+        return ids
 
     def reset(self, ids: np.ndarray, qpos: np.ndarray, qvel: np.ndarray) -> None:
         """Reset robots `ids` to the given state, with feet placed on the floor."""

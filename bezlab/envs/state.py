@@ -181,6 +181,12 @@ class BezState:
         return self.torso_rot[:, :2, 0]
 
     @lazy
+    def heading_conj(self) -> torch.Tensor:
+        """The heading axis as the complex conjugate hx - i hy [N]: multiplying a floor-plane vector
+        x + iy by it turns the vector into the heading frame (scaled by the axis's length)."""
+        return torch.view_as_complex(self.heading_axis.contiguous()).conj()
+
+    @lazy
     def heading(self) -> torch.Tensor:
         """Yaw of the torso about the world z axis, rad."""
         return torch.atan2(self.heading_axis[:, 1], self.heading_axis[:, 0])

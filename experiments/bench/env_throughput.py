@@ -5,8 +5,10 @@
 For each N: the physics-only limit is `mujoco.batch.Batch.step(nstep=substeps)` on the env's
 own compiled model (same timestep, sub-steps, threads), with the ready-pose targets held; the env
 figure is `BezEnv.step` with zero actions (TorchRL's step, observation, reward and done terms
-included). The ratio env/physics is the overhead the env adds. Peak memory is the resident-set
-high-water mark of a fresh process that builds the env and steps it.
+included). The ratio env/physics is the overhead the env adds. The floor column is the same loop
+on the smallest TorchRL env that steps the same batch (joint targets in, zeros out): what TorchRL's
+`step`/`step_mdp` and a TensorDict cost by themselves, the best ratio any EnvBase could reach here.
+Peak memory is the resident-set high-water mark of a fresh process that builds the env and steps it.
 """
 
 from __future__ import annotations
@@ -19,6 +21,43 @@ import time
 
 import numpy as np
 import torch
+from tensordict import TensorDict
+from torchrl.data import Composite, Unbounded
+from torchrl.envs import EnvBase
+
+
+class FloorEnv(EnvBase):
+    """The least a TorchRL env can do with the batch: write the targets, step, return zeros."""
+
+    batch_locked = True
+
+    def __init__(self, env):
+        super().__init__(batch_size=env.batch_size)
+        self._run_type_checks = False
+        self.sim, self.ready, self.obs_dim, self.num_envs = env.sim, env.sim.ready_joints, env.obs_dim, env.num_envs
+        n = env.num_envs
+        self.observation_spec = Composite(observation=Unbounded((n, self.obs_dim)), shape=(n,))
+        self.action_spec = env.action_spec.clone()
+        self.reward_spec = env.reward_spec.clone()
+        self.done_spec = env.done_spec.clone()
+
+    def _output(self, reward: bool) -> TensorDict:
+        n = self.batch_size[0]
+        done = torch.zeros(n, 1, dtype=torch.bool)
+        out = {"observation": torch.zeros(n, self.obs_dim), "done": done, "terminated": done.clone(),
+               "truncated": done.clone(), **({"reward": torch.zeros(n, 1)} if reward else {})}
+        return TensorDict._new_unsafe(out, batch_size=self.batch_size)
+
+    def _reset(self, tensordict=None, **kwargs):
+        return self._output(reward=False)
+
+    def _step(self, tensordict):
+        self.sim.ctrl[:] = self.ready + tensordict.get("action").numpy()
+        self.sim.batch.step(nstep=self.sim.substeps)
+        return self._output(reward=True)
+
+    def _set_seed(self, seed):
+        pass
 
 
 def physics_steps_per_s(env, seconds: float) -> float:
@@ -32,6 +71,7 @@ def physics_steps_per_s(env, seconds: float) -> float:
 
 
 def env_steps_per_s(env, seconds: float) -> float:
+    """`env` is a BezEnv or a FloorEnv; its batch is reset through the BezEnv beforehand."""
     td = env.reset()
     td["action"] = torch.zeros(env.num_envs, 18)
     n, start = 0, time.perf_counter()
@@ -73,20 +113,23 @@ def main() -> None:
     torch.set_num_threads(1)  # MuJoCo's batch threads use the cores; torch would compete
 
     rows = []
-    print(f"{'N':>6} {'physics steps/s':>16} {'env steps/s':>12} {'ratio':>6}")
+    print(f"{'N':>6} {'physics steps/s':>16} {'env steps/s':>12} {'ratio':>6} {'floor ratio':>12}")
     for n in args.sizes:
         env = bezlab.make_env(args.task, n, seed=0)
+        floor = FloorEnv(env)
         chunk = args.seconds / args.repeats
-        physics_steps_per_s(env, 0.2), env_steps_per_s(env, 0.2)  # warm up
-        # short alternating chunks, so that the machine's drifts hit both sides alike
-        phys_runs, env_runs = [], []
+        physics_steps_per_s(env, 0.2), env_steps_per_s(env, 0.2), env_steps_per_s(floor, 0.2)  # warm up
+        # short alternating chunks, so that the machine's drifts hit all three alike
+        phys_runs, env_runs, floor_runs = [], [], []
         for _ in range(args.repeats):
             phys_runs.append(physics_steps_per_s(env, chunk))
             env_runs.append(env_steps_per_s(env, chunk))
-        phys, full = float(np.median(phys_runs)), float(np.median(env_runs))
+            env.reset()
+            floor_runs.append(env_steps_per_s(floor, chunk))
+        phys, full, bare = (float(np.median(r)) for r in (phys_runs, env_runs, floor_runs))
         rows.append({"num_envs": n, "physics_steps_per_s": phys, "env_steps_per_s": full,
-                     "ratio": full / phys})
-        print(f"{n:>6} {phys:>16.0f} {full:>12.0f} {full / phys:>6.2f}")
+                     "ratio": full / phys, "floor_steps_per_s": bare, "floor_ratio": bare / phys})
+        print(f"{n:>6} {phys:>16.0f} {full:>12.0f} {full / phys:>6.2f} {bare / phys:>12.2f}")
     cfg = env.sim.model.opt
     print(f"task {args.task}: {len(env.obs_terms)} observation, {len(env.reward_terms)} reward, "
           f"{len(env.term_terms)} termination terms")

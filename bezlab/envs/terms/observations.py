@@ -12,10 +12,10 @@ observation = OBSERVATIONS.register
 
 
 def _in_heading_frame(s: BezState, xy: torch.Tensor) -> torch.Tensor:
-    """Floor-plane world vectors [N,2] in the robot's heading frame, scaled by the length of
-    `s.heading_axis`: (h . xy, h x xy)."""
-    h = s.heading_axis
-    return torch.stack([(h * xy).sum(-1), (h.flip(-1) * xy).diff(dim=-1)[:, 0]], dim=-1)
+    """Floor-plane world vectors [N,2] in the robot's heading frame, as complex numbers x + iy [N],
+    scaled by the length of `s.heading_axis`. One complex product is the 2-D rotation: fewer torch
+    ops than writing out the dot and cross products (each op costs µs right after the physics)."""
+    return torch.view_as_complex(xy.contiguous()) * s.heading_conj
 
 
 @observation
@@ -57,15 +57,14 @@ def projected_gravity(s: BezState) -> torch.Tensor:
 @observation
 def goal_dir(s: BezState) -> torch.Tensor:
     """Unit vector to the goal in the robot's heading frame (2): (1, 0) is straight ahead."""
-    d = _in_heading_frame(s, s.to_goal)
-    return d / torch.linalg.vector_norm(d, dim=-1, keepdim=True).clamp_min(1e-12)
+    return torch.view_as_real(_in_heading_frame(s, s.to_goal).sgn())  # sgn(z) = z / |z|, 0 at 0
 
 
 @observation
 def ball_pos(s: BezState) -> torch.Tensor:
     """Ball position relative to the torso in the heading frame, xy (2)."""
     rel = _in_heading_frame(s, s.ball_pos[:, :2] - s.torso_pos[:, :2])
-    return rel / torch.linalg.vector_norm(s.heading_axis, dim=-1, keepdim=True).clamp_min(1e-9)
+    return torch.view_as_real(rel / s.heading_conj.abs().clamp_min(1e-9))
 
 
 @observation

@@ -29,7 +29,8 @@ def upright(s: BezState) -> torch.Tensor:
 @reward
 def posture(s: BezState) -> torch.Tensor:
     """Squared distance of the joints from the ready pose (rad^2); weight it negative."""
-    return ((s.joint_pos - s.extras["ready_pose"]) ** 2).sum(-1)
+    d = s.joint_pos - s.extras["ready_pose"]
+    return (d * d).sum(-1)
 
 
 @reward
@@ -59,7 +60,8 @@ def goal_reached(s: BezState, distance: float = 0.1) -> torch.Tensor:
 @reward
 def action_rate(s: BezState) -> torch.Tensor:
     """Squared change of the action since the last step; weight it negative."""
-    return ((s.action - s.prev_action) ** 2).sum(-1)
+    d = s.action - s.prev_action
+    return (d * d).sum(-1)
 
 
 @reward
