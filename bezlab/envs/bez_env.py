@@ -80,8 +80,10 @@ class BezEnv(EnvBase):
         self.ball_start_xy = torch.zeros(n, 2)
         self.action = torch.zeros(n, C.NUM_JOINTS)
         self.prev_action = torch.zeros(n, C.NUM_JOINTS)
-        self._episode_step = torch.zeros(n, 1, dtype=torch.long)  # [N, 1]: truncation in one compare
-        self.episode_step = self._episode_step[:, 0]  # a view: terms and tasks read [N]
+        # control steps since each robot's reset, counted in numpy (cheaper per op right after the
+        # physics); terms and tasks read the torch view `episode_step` [N] of the same memory
+        self._episode_np = np.zeros((n, 1), dtype=np.int64)
+        self.episode_step = torch.from_numpy(self._episode_np)[:, 0]
         self.filtered_action = torch.zeros(n, C.NUM_JOINTS)
         self.prev_lin_vel: torch.Tensor | None = None
         self.state: BezState | None = None
@@ -148,8 +150,8 @@ class BezEnv(EnvBase):
             termination_terms=Composite(
                 {t.name: Categorical(2, (n, 1), dtype=torch.bool) for t in self.term_terms}, shape=(n,)),
             unstable=Unbounded((n, 1), dtype=torch.bool),
-            randomization=Composite({k: Unbounded((n, v.shape[-1])) for k, v in self.randomizer.values.items()},
-                                    shape=(n,)),
+            **({"randomization": Composite({k: Unbounded((n, v.shape[-1])) for k, v in self.randomizer.values.items()},
+                                           shape=(n,))} if self.randomizer.values else {}),
             **({"amp_obs": Unbounded((n, AMP_OBS_DIM))} if self.amp_observation else {}),
             shape=(n,),
         )
@@ -266,10 +268,11 @@ class BezEnv(EnvBase):
             done_and_reward = {"done": zeros, "terminated": zeros.clone(), "truncated": zeros.clone()}
         group = lambda d: TensorDict._new_unsafe(d, batch_size=self.batch_size)  # noqa: E731
         out = {"observation": self._observe(s), "unstable": unstable[:, None],
-               "randomization": group({k: v.clone() for k, v in self.randomizer.values.items()}),
                "reward_terms": group(dict(zip(self._reward_names, values.split(1, -1)))),
                "termination_terms": group(dict(zip(self._term_names, fired.split(1, -1)))),
                **done_and_reward}
+        if self.randomizer.values:  # what each robot's episode was drawn with (absent when off)
+            out["randomization"] = group({k: v.clone() for k, v in self.randomizer.values.items()})
         if self.amp_observation:
             out["amp_obs"] = amp_observation_from_sim(self.sim)
         # the values are fresh tensors of the specs' shapes: skip TensorDict's per-entry checks
@@ -285,12 +288,12 @@ class BezEnv(EnvBase):
         target = self.randomizer.delayed(target, self._target_history)
         self.sim.ctrl[:] = target.clamp(self.lower, self.upper).numpy()
         failed = self.sim.step()
-        self.episode_step.add_(1)
+        self._episode_np += 1
         self.randomizer.maybe_push(self.episode_step)
         s = self._read()
-        # NaN, inf or an exploding speed anywhere: aminmax propagates NaN, and NaN < x is False
-        low, high = torch.aminmax(s._qvel)
-        any_unstable = len(failed) > 0 or not (-MAX_SPEED < low and high < MAX_SPEED)
+        # NaN, inf or an exploding speed anywhere: numpy's min and max propagate NaN, NaN < x is False
+        qvel = s._qvel.numpy()
+        any_unstable = len(failed) > 0 or not (-MAX_SPEED < qvel.min() and qvel.max() < MAX_SPEED)
         if any_unstable:  # reset blown-up robots now so that nothing non-finite leaves the env
             sane = s._qvel.abs().amax(dim=1) < MAX_SPEED
             sane[failed] = False
@@ -307,7 +310,7 @@ class BezEnv(EnvBase):
                   if self.reward_terms else torch.zeros(n, 0))
         fired = (torch.stack([t(s) for t in self.term_terms], -1) if self.term_terms
                  else torch.zeros(n, 0, dtype=torch.bool))
-        truncated = self._episode_step >= self.max_steps
+        truncated = torch.from_numpy(self._episode_np >= self.max_steps)
         if any_unstable:  # their transition is not the policy's doing: no reward, no terminal
             values = values.masked_fill(unstable[:, None], 0.0)
             fired = fired & ~unstable[:, None]
