@@ -73,12 +73,13 @@ def physics_steps_per_s(env, seconds: float) -> float:
 def env_steps_per_s(env, seconds: float) -> float:
     """`env` is a BezEnv or a FloorEnv; its batch is reset through the BezEnv beforehand."""
     td = env.reset()
-    td["action"] = torch.zeros(env.num_envs, 18)
+    action = torch.zeros(env.num_envs, 18)  # a fixed policy: the loop times the env, not the action
+    td["action"] = action
     n, start = 0, time.perf_counter()
     while time.perf_counter() - start < seconds:
         out = env.step(td)
         td = env.step_mdp(out)
-        td["action"] = torch.zeros(env.num_envs, 18)
+        td["action"] = action
         n += 1
     return n * env.num_envs / (time.perf_counter() - start)
 
