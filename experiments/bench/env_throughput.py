@@ -1,6 +1,7 @@
 """Env steps/s of BezEnv beside MuJoCo's own stepping of the same model, in the same run.
 
     python experiments/bench/env_throughput.py [--seconds 3] [--sizes 1 64 256] [--memory 256 4096]
+                                               [--task walk_thesis] [--free-terms]
 
 For each N: the physics-only limit is `mujoco.batch.Batch.step(nstep=substeps)` on the env's
 own compiled model (same timestep, sub-steps, threads), with the ready-pose targets held; the env
@@ -60,6 +61,22 @@ class FloorEnv(EnvBase):
         pass
 
 
+class _Precomputed:
+    """A term replaced by its value at reset: the env does everything but compute its terms."""
+
+    def __init__(self, term, state):
+        self.name, self.value = term.name, term(state)
+
+    def __call__(self, state):
+        return self.value
+
+
+def precompute_terms(env) -> None:
+    """--free-terms: how fast the env would be if every term cost nothing."""
+    for group in ("obs_terms", "reward_terms", "term_terms"):
+        setattr(env, group, [_Precomputed(t, env.state) for t in getattr(env, group)])
+
+
 def physics_steps_per_s(env, seconds: float) -> float:
     batch, substeps = env.sim.batch, env.sim.substeps
     env.reset()
@@ -109,6 +126,8 @@ def main() -> None:
                         help="alternating physics/env measurements of seconds/repeats each; medians kept")
     parser.add_argument("--task", default="walk", help="task config (walk: the CPU recipe's 15 terms; "
                         "walk_thesis: the thesis's 5 observation terms and one reward)")
+    parser.add_argument("--free-terms", action="store_true",
+                        help="replace every term by its value at reset (a diagnostic: the cost of all but the terms)")
     parser.add_argument("--json", help="also write the figures to this file")
     args = parser.parse_args()
     torch.set_num_threads(1)  # MuJoCo's batch threads use the cores; torch would compete
@@ -117,6 +136,8 @@ def main() -> None:
     print(f"{'N':>6} {'physics steps/s':>16} {'env steps/s':>12} {'ratio':>6} {'floor ratio':>12}")
     for n in args.sizes:
         env = bezlab.make_env(args.task, n, seed=0)
+        if args.free_terms:
+            precompute_terms(env)
         floor = FloorEnv(env)
         chunk = args.seconds / args.repeats
         physics_steps_per_s(env, 0.2), env_steps_per_s(env, 0.2), env_steps_per_s(floor, 0.2)  # warm up
