@@ -71,6 +71,22 @@ def test_unstable_robot_is_flagged_done_and_truncated():
     assert not nxt["terminated"].any()
 
 
+def test_each_blow_up_is_caught_once():
+    """A robot whose physics blew up is flagged on that step only (its reset clears MuJoCo's
+    warnings), and a later blow-up of another robot is caught."""
+    env = bezlab.make_env("walk", 3, seed=0)
+    td = env.reset()
+    env.sim.qpos[0, 2] = np.nan  # MuJoCo warns (bad qpos) and resets that data itself
+    flagged = []
+    for step in range(4):
+        if step == 2:
+            env.sim.qvel[2, 7] = np.nan
+        out, td = zero_step(env, td)
+        flagged.append(out["next", "unstable"].view(-1).tolist())
+    assert flagged == [[True, False, False], [False] * 3, [False, False, True], [False] * 3]
+    assert env.unstable_resets == 2
+
+
 def test_partial_reset_resets_only_masked_robots():
     env = bezlab.make_env("walk", 3, seed=0)
     gen = torch.Generator().manual_seed(0)
