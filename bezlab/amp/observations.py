@@ -29,6 +29,7 @@ import numpy as np
 import torch
 
 from bezlab.amp.kinematics import KEY_NAMES, kinematics_for
+from bezlab.envs.state import yaw_of
 from bezlab.robot import constants as C
 
 NUM_KEY_POINTS = len(KEY_NAMES)
@@ -84,8 +85,7 @@ def amp_observation(root_pos, root_quat, root_lin_vel, root_ang_vel, joint_pos, 
     q = q / q.norm(dim=-1, keepdim=True)
     R = _quat_to_mat(q)
     # heading: yaw of the body x axis; Rz(-yaw) takes world vectors into the heading frame
-    qw, qx, qy, qz = q.unbind(-1)
-    yaw = torch.atan2(2 * (qw * qz + qx * qy), 1 - 2 * (qy * qy + qz * qz))
+    yaw = yaw_of(q)
     c, s = torch.cos(yaw), torch.sin(yaw)
     zero, one = torch.zeros_like(c), torch.ones_like(c)
     Rh_T = torch.stack([torch.stack([c, s, zero], -1), torch.stack([-s, c, zero], -1),
