@@ -11,6 +11,7 @@ Any other `a.b=c` argument overrides the run's config (e.g. task.params.goal_mod
 
 from __future__ import annotations
 
+import functools
 import sys
 from pathlib import Path
 
@@ -24,6 +25,19 @@ from bezlab.evaluation.transfer import gap_table, physics_overrides
 EVAL_KEYS = {"checkpoint": None, "episodes": 10, "out": None, "seed": 0, "scripted": None, "task": None,
              "physics": None, "style": False, "clips": None}
 PLAY_KEYS = {"checkpoint": None, "steps": 600, "out": None, "seed": 0, "robot": 0}
+
+
+def clear_errors(command: str):
+    """A bad input to a command-line tool is one line naming the field, not a traceback."""
+    def wrap(fn):
+        @functools.wraps(fn)
+        def run(*args, **kwargs):
+            try:
+                return fn(*args, **kwargs)
+            except (ValueError, FileNotFoundError) as err:
+                raise SystemExit(f"{command}: {err}") from None
+        return run
+    return wrap
 
 
 def parse(argv: list[str], defaults: dict, command: str) -> tuple[dict, list[str]]:
@@ -65,6 +79,9 @@ def run_eval(checkpoint: str, episodes: int = 10, overrides: list[str] = (), out
         return load_policy(checkpoint, int(episodes), [*overrides, *extra], seed)[0]
 
     results = evaluate(cfg.task.name, make_env, actor)
+    unstable = {k: v for k, v in results.items() if k.startswith("unstable") and v}
+    if unstable:
+        print(f"warning: attempts whose physics went unstable are not scored: {unstable}", file=sys.stderr)
     if out:
         write_reports(cfg.task.name, results, out)
     return cfg.task.name, results
@@ -108,6 +125,7 @@ def run_scripted_eval(motion: str, task: str, episodes: int = 10, overrides: lis
     return task, results
 
 
+@clear_errors("bezlab-eval")
 def eval_main(argv: list[str] | None = None) -> None:
     opts, overrides = parse(sys.argv[1:] if argv is None else argv, EVAL_KEYS, "bezlab-eval")
     if opts["scripted"] is not None:
@@ -156,6 +174,7 @@ def run_play(checkpoint: str, steps: int = 600, out: str | None = None, override
         return record_rollout(env, actor, str(path), steps=int(steps), env_index=int(robot))
 
 
+@clear_errors("bezlab-play")
 def play_main(argv: list[str] | None = None) -> None:
     opts, overrides = parse(sys.argv[1:] if argv is None else argv, PLAY_KEYS, "bezlab-play")
     summary = run_play(opts["checkpoint"], opts["steps"], opts["out"], overrides, opts["seed"], opts["robot"])

@@ -60,15 +60,13 @@ def load_checkpoint(path: Path) -> tuple[dict | None, str | None]:
     """(checkpoint dict, None) or (None, why it could not be read)."""
     if not path.exists():
         return None, "failed: no checkpoint"
-    try:
-        import torch
+    from bezlab.training import checkpoint
 
-        ckpt = torch.load(path, map_location="cpu", weights_only=False)
-        if not isinstance(ckpt, dict):
-            raise TypeError(f"a {type(ckpt).__name__}, not a dict")
-        return ckpt, None
-    except Exception as err:
-        return None, f"failed: unreadable checkpoint ({type(err).__name__})"
+    try:  # weights_only: a crafted checkpoint is refused, never run
+        return checkpoint.load(path), None
+    except ValueError as err:
+        reason = str(err).replace(f"{path} is ", "", 1)
+        return None, f"failed: unreadable checkpoint ({reason[:160]})"
 
 
 def read_run(run: Path) -> dict:

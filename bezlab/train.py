@@ -11,7 +11,9 @@ iterations and at the end), CSV/TensorBoard/W&B metrics, eval.json/eval.md and r
 
 from __future__ import annotations
 
+import logging
 import time
+from datetime import datetime
 from pathlib import Path
 
 import hydra
@@ -26,11 +28,38 @@ from torchrl.record.loggers import get_logger
 from tqdm import tqdm
 
 from bezlab.curricula import Curriculum
-from bezlab.envs.factory import config_dir, env_from_config
+from bezlab.envs.factory import compose_config, config_dir, env_from_config
+from bezlab.schema import check_train
 from bezlab.training import checkpoint
+from bezlab.training.run_dir import (RunLock, check_resume_source, drop_logged_after, resumed_config,
+                                      run_overrides)
 from bezlab.training.amp import AMPStyle
 from bezlab.training.episodes import EpisodeTracker
 from bezlab.training.models import lstm_of, make_actor_critic, recurrent_env
+
+log = logging.getLogger("bezlab.train")
+# Above this share of unstable robot-steps in a batch, warn; above UNSTABLE_STOP for
+# UNSTABLE_PATIENCE batches running, stop: nothing is learned from physics that keeps blowing up.
+UNSTABLE_WARN, UNSTABLE_STOP, UNSTABLE_PATIENCE = 0.01, 0.5, 3
+
+
+def _resume_run_dir(resume, default: str) -> str:
+    """hydra.run.dir: a resumed run goes on in its own directory, not in a new empty one."""
+    if resume in (None, "", "None", "null"):
+        return default
+    path = Path(str(resume))
+    return str(path.parent if path.suffix == ".pt" else path)
+
+
+def _resume_subdir(resume) -> str:
+    """hydra.output_subdir: a resume keeps the run's first .hydra/ and adds its own beside it."""
+    if resume in (None, "", "None", "null"):
+        return ".hydra"
+    return f".hydra/resume_{datetime.now():%Y-%m-%d_%H-%M-%S}"
+
+
+OmegaConf.register_new_resolver("bezlab_run_dir", _resume_run_dir, replace=True)
+OmegaConf.register_new_resolver("bezlab_output_subdir", _resume_subdir, replace=True)
 
 
 def make_collector(cfg: DictConfig, env, actor, frames: int):
@@ -65,16 +94,6 @@ class EnvMaker:
         return recurrent_env(env, actor)
 
 
-def drop_logged_after(log_dir: Path, frames: int) -> None:
-    """Remove CSV metric rows logged after `frames` (a killed run's batches past its last
-    checkpoint): the resumed run logs those frames again, and each step should appear once."""
-    for path in log_dir.rglob("*.csv"):
-        lines = path.read_text().splitlines(keepends=True)
-        kept = [line for line in lines if not line.strip() or float(line.split(",", 1)[0]) <= frames]
-        if len(kept) != len(lines):
-            path.write_text("".join(kept))
-
-
 def adapt_lr(optim, kl: float, algo) -> float:
     """rl_games' adaptive rule: shrink lr when KL overshoots 2x the target, grow it below half."""
     lr = optim.param_groups[0]["lr"]
@@ -88,12 +107,41 @@ def adapt_lr(optim, kl: float, algo) -> float:
     return lr
 
 
-def train(cfg: DictConfig, run_dir: Path) -> dict:
-    """Run PPO as configured; return the final metrics. Used by the Hydra app and the tests."""
-    run_dir.mkdir(parents=True, exist_ok=True)
+def train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None = None) -> dict:
+    """Run PPO as configured; return the final metrics. Used by the Hydra app and the tests.
+    `overrides` (the command line that made the run) is saved with each checkpoint, so that a
+    resume can recompose the same config. The config is checked before anything runs, and the
+    run directory is held by one writer at a time."""
+    check_train(cfg)
+    run_dir = Path(run_dir)
+    with RunLock(run_dir):
+        return _train(cfg, run_dir, overrides)
+
+
+def load_weights(module: torch.nn.Module, state: dict, source: str) -> None:
+    """load_state_dict with an error that says what to keep when the shapes differ."""
+    try:
+        module.load_state_dict(state)
+    except RuntimeError as err:
+        raise ValueError(f"{source}: its networks do not fit this config ({str(err).splitlines()[0]}...); "
+                         "keep algo.hidden, algo.lstm_hidden and task.observations as they were") from None
+
+
+def check_finite(what: str, value: torch.Tensor, iteration: int, run_dir: Path) -> None:
+    """Stop at the first non-finite loss or gradient: the last checkpoint on disk stays the last good one."""
+    if not torch.isfinite(value).all():
+        raise FloatingPointError(
+            f"non-finite {what} ({float(value):.3g}) at iteration {iteration}: training stopped before "
+            f"the policy was changed by it; the last good checkpoint is {run_dir / 'checkpoint.pt'}. "
+            "Look for a reward term or weight that overflows, or a learning rate that is too high.")
+
+
+def _train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None) -> dict:
     torch.set_num_threads(int(cfg.torch_threads))
     torch.manual_seed(cfg.seed)
     resume = checkpoint.load(cfg.resume) if cfg.resume else None
+    if resume:  # never replace a later checkpoint, nor shorten the run's logs, unless told to
+        check_resume_source(cfg.resume, resume, run_dir, bool(cfg.resume_force))
 
     amp_cfg = cfg.algo.get("amp")
     if amp_cfg is not None:  # the discriminator reads ("amp_obs") from the env
@@ -105,8 +153,8 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
     recurrent = lstm_of(actor) is not None
     if cfg.init_from and not resume:  # warm start: an earlier stage's policy and normalisation
         start = checkpoint.load(cfg.init_from)
-        actor.load_state_dict(start["actor"])
-        critic.load_state_dict(start["critic"])
+        load_weights(actor, start["actor"], f"init_from={cfg.init_from}")
+        load_weights(critic, start["critic"], f"init_from={cfg.init_from}")
     loss_fn = ClipPPOLoss(actor, critic, clip_epsilon=cfg.algo.clip_epsilon,
                           entropy_coeff=cfg.algo.entropy_coef, critic_coeff=cfg.algo.critic_coef,
                           loss_critic_type=cfg.algo.loss_critic_type,
@@ -117,8 +165,8 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
 
     frames_done, iteration, minutes_before = 0, 0, 0.0
     if resume:  # same frame count, optimiser state and normalisation as when it stopped
-        actor.load_state_dict(resume["actor"])
-        critic.load_state_dict(resume["critic"])
+        load_weights(actor, resume["actor"], f"resume={cfg.resume}")
+        load_weights(critic, resume["critic"], f"resume={cfg.resume}")
         optim.load_state_dict(resume["optim"])
         frames_done, iteration = resume["frames"], resume["iteration"]
         minutes_before = resume.get("minutes", 0.0)
@@ -139,81 +187,124 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
     if resume and "curriculum" in resume:
         curriculum.load_state_dict(resume["curriculum"])
     collector = make_collector(cfg, env, actor, remaining)
+    plain_cfg = OmegaConf.to_container(cfg, resolve=True)  # plain containers: loads with weights_only
+    if overrides is None and resume is not None:
+        overrides = resume.get("overrides")
 
     def save(final: bool = False, path: Path = run_dir / "checkpoint.pt") -> None:
+        for name, module in (("actor", actor), ("critic", critic)):  # never write a broken policy
+            params = torch.cat([p.detach().reshape(-1) for p in module.parameters()])
+            check_finite(f"{name} parameter", params.abs().max(), iteration, run_dir)
         checkpoint.save_atomic({
             "actor": actor.state_dict(), "critic": critic.state_dict(), "optim": optim.state_dict(),
             "frames": frames_done, "iteration": iteration, "final": final,
-            "config": OmegaConf.to_container(cfg, resolve=True), "obs_dim": base_env.obs_dim,
+            "config": plain_cfg, "overrides": overrides, "obs_dim": base_env.obs_dim,
             "curriculum": curriculum.state_dict(),
             "minutes": minutes_before + (time.perf_counter() - start_time) / 60,
             **({"amp": amp.state_dict()} if amp is not None else {}),
         }, path)
 
-    start_time, last_return, metrics = time.perf_counter(), float("nan"), {}
+    log.info("run %s: task %s, algo %s, %d robots, %d of %d frames to go%s", run_dir, cfg.task.name,
+             cfg.algo.name, cfg.num_envs, remaining, int(cfg.frames),
+             f" (resumed from {cfg.resume} at {frames_done})" if resume else "")
+    progress = progress_logger()
+    start_time, last_return, metrics, unstable_run = time.perf_counter(), float("nan"), {}, 0
     t_last = start_time
     bar = tqdm(total=int(cfg.frames), initial=frames_done, unit="frames", dynamic_ncols=True)
-    for batch in collector:
-        t_collected = time.perf_counter()
-        frames_done += batch.numel()
-        iteration += 1
-        episodes = tracker.update(batch.reshape(-1, batch.shape[-1]))  # [robots, T] over workers
-        last_return = episodes.get("episode/return", last_return)
-        for event in curriculum.update(frames_done, episodes):  # stage switches, schedules
-            bar.write(f"curriculum: {event}")
-            logger.log_scalar("curriculum/stage_switch", float(curriculum.index), step=frames_done)
-            save(path=run_dir / f"stage_{curriculum.index - 1}_{curriculum.stages[curriculum.index - 1].name}.pt")
+    try:
+        for batch in collector:
+            t_collected = time.perf_counter()
+            frames_done += batch.numel()
+            iteration += 1
+            episodes = tracker.update(batch.reshape(-1, batch.shape[-1]))  # [robots, T] over workers
+            last_return = episodes.get("episode/return", last_return)
+            for event in curriculum.update(frames_done, episodes):  # stage switches, schedules
+                bar.write(f"curriculum: {event}")
+                log.info("curriculum: %s", event)
+                logger.log_scalar("curriculum/stage_switch", float(curriculum.index), step=frames_done)
+                save(path=run_dir / f"stage_{curriculum.index - 1}_{curriculum.stages[curriculum.index - 1].name}.pt")
 
-        # PPO update: normalisation statistics, GAE, then epochs of shuffled minibatches.
-        amp_metrics = amp.add_style_reward(batch) if amp is not None else {}  # style reward
-        norm.update(batch["observation"])
-        batch["next", "reward"] = batch["next", "reward"] * cfg.algo.reward_scale
-        with torch.no_grad():
-            advantage(batch)
-        # minibatches of single steps, or of whole robot rows [b, T] for a recurrent policy
-        data = batch.reshape(-1, batch.shape[-1]) if recurrent else batch.reshape(-1)
-        rows = max(1, cfg.algo.minibatch // data.shape[-1]) if recurrent else cfg.algo.minibatch
-        kls = []
-        for _ in range(cfg.algo.epochs):
-            for idx in torch.randperm(data.shape[0]).split(rows):
-                with set_recurrent_mode(recurrent):
-                    out = loss_fn(data[idx])
-                loss = sum(v for k, v in out.items() if k.startswith("loss_"))
-                optim.zero_grad()
-                loss.backward()
-                grad_norm = torch.nn.utils.clip_grad_norm_(loss_fn.parameters(), cfg.algo.max_grad_norm)
-                optim.step()
-                kls.append(float(out["kl_approx"]))
-                if amp is not None:  # a discriminator step beside each PPO minibatch
-                    amp_metrics |= amp.update()
-            lr = adapt_lr(optim, sum(kls[-3:]) / len(kls[-3:]), cfg.algo)
-        collector.update_policy_weights_()
+            # Physics that blew up (reset by the env, never rewarded): say so, stop if it persists.
+            unstable_rate = float(batch["next", "unstable"].float().mean())
+            logger.log_scalar("unstable/rate", unstable_rate, step=frames_done)  # logged even if it stops here
+            unstable_run = unstable_run + 1 if unstable_rate > UNSTABLE_STOP else 0
+            if unstable_rate > UNSTABLE_WARN:
+                message = (f"{unstable_rate:.1%} of the robot-steps of iteration {iteration} were physically "
+                           "unstable (reset, unscored): check the robot/sim config")
+                bar.write(f"warning: {message}")
+                log.warning(message)
+            if unstable_run >= UNSTABLE_PATIENCE:
+                raise RuntimeError(f"stopped: over {UNSTABLE_STOP:.0%} of the robot-steps were unstable in "
+                                   f"{UNSTABLE_PATIENCE} iterations running; the physics config blows up")
 
-        now = time.perf_counter()
-        metrics = {
-            **episodes, "frames": frames_done, "iteration": iteration,
-            "fps": batch.numel() / (now - t_last),  # collection and update together
-            "loss/objective": float(out["loss_objective"].detach()),
-            "loss/critic": float(out["loss_critic"].detach()),
-            "kl": sum(kls) / len(kls), "lr": lr, "grad_norm": float(grad_norm),
-            "policy_std": float(batch["scale"].mean()),
-            "update_s": now - t_collected, "minutes": minutes_before + (now - start_time) / 60,
-            **curriculum.values(), **amp_metrics,
-        }
-        t_last = now
-        for key, value in metrics.items():
-            logger.log_scalar(key, float(value), step=frames_done)
-        bar.update(batch.numel())
-        bar.set_postfix(fps=f"{metrics['fps']:.0f}", ret=f"{last_return:.2f}", kl=f"{metrics['kl']:.4f}")
-        if iteration % cfg.checkpoint_every == 0:
-            save()
-        if cfg.record.every and iteration % cfg.record.every == 0:
-            record_during_training(cfg, actor, run_dir / f"rollout_{iteration:05d}.rrd")
-    collector.shutdown()
-    bar.close()
+            # PPO update: normalisation statistics, GAE, then epochs of shuffled minibatches.
+            amp_metrics = amp.add_style_reward(batch) if amp is not None else {}  # style reward
+            norm.update(batch["observation"])
+            batch["next", "reward"] = batch["next", "reward"] * cfg.algo.reward_scale
+            with torch.no_grad():
+                advantage(batch)
+            # minibatches of single steps, or of whole robot rows [b, T] for a recurrent policy
+            data = batch.reshape(-1, batch.shape[-1]) if recurrent else batch.reshape(-1)
+            rows = max(1, cfg.algo.minibatch // data.shape[-1]) if recurrent else cfg.algo.minibatch
+            kls = []
+            for _ in range(cfg.algo.epochs):
+                for idx in torch.randperm(data.shape[0]).split(rows):
+                    with set_recurrent_mode(recurrent):
+                        out = loss_fn(data[idx])
+                    loss = sum(v for k, v in out.items() if k.startswith("loss_"))
+                    check_finite("loss", loss.detach(), iteration, run_dir)
+                    optim.zero_grad()
+                    loss.backward()
+                    grad_norm = torch.nn.utils.clip_grad_norm_(loss_fn.parameters(), cfg.algo.max_grad_norm)
+                    check_finite("gradient norm", grad_norm, iteration, run_dir)
+                    optim.step()
+                    kls.append(float(out["kl_approx"]))
+                    if amp is not None:  # a discriminator step beside each PPO minibatch
+                        amp_metrics |= amp.update()
+                        check_finite("AMP discriminator loss",
+                                     torch.tensor(amp_metrics.get("amp/loss_discriminator", 0.0)), iteration, run_dir)
+                lr = adapt_lr(optim, sum(kls[-3:]) / len(kls[-3:]), cfg.algo)
+            collector.update_policy_weights_()
+
+            now = time.perf_counter()
+            metrics = {
+                **episodes, "frames": frames_done, "iteration": iteration,
+                "fps": batch.numel() / (now - t_last),  # collection and update together
+                "loss/objective": float(out["loss_objective"].detach()),
+                "loss/critic": float(out["loss_critic"].detach()),
+                "kl": sum(kls) / len(kls), "lr": lr, "grad_norm": float(grad_norm),
+                "policy_std": float(batch["scale"].mean()),
+                "update_s": now - t_collected, "minutes": minutes_before + (now - start_time) / 60,
+                **curriculum.values(), **amp_metrics,
+            }
+            t_last = now
+            for key, value in metrics.items():
+                logger.log_scalar(key, float(value), step=frames_done)
+            progress.info("iteration %d: %d frames, return %.3f, fps %.0f, kl %.4f, unstable %.2f%%", iteration,
+                          frames_done, last_return, metrics["fps"], metrics["kl"], 100 * unstable_rate)
+            bar.update(batch.numel())
+            bar.set_postfix(fps=f"{metrics['fps']:.0f}", ret=f"{last_return:.2f}", kl=f"{metrics['kl']:.4f}")
+            if iteration % cfg.checkpoint_every == 0:
+                save()
+            if cfg.record.every and iteration % cfg.record.every == 0:
+                record_during_training(cfg, actor, run_dir / f"rollout_{iteration:05d}.rrd")
+    finally:
+        collector.shutdown()
+        bar.close()
     save(final=True)
+    log.info("finished: %d frames, %d iterations, last episode return %.3f", frames_done, iteration, last_return)
     metrics["return"] = last_return
     return metrics
+
+
+def progress_logger() -> logging.Logger:
+    """A line per iteration into the run's log file (Hydra's train.log) and not onto the console,
+    where the progress bar already shows it."""
+    progress = logging.getLogger("bezlab.train.progress")
+    progress.propagate = False
+    progress.setLevel(logging.INFO)
+    progress.handlers = [h for h in logging.getLogger().handlers if isinstance(h, logging.FileHandler)]
+    return progress
 
 
 def record_during_training(cfg: DictConfig, actor, path: Path) -> None:
@@ -240,11 +331,15 @@ def main(cfg: DictConfig) -> float:
     from bezlab.evaluation.metrics import markdown_table
 
     run_dir = run_dir_of(cfg)
-    if cfg.resume:  # the killed run's config, with this command line's overrides on top
-        saved = OmegaConf.create(checkpoint.load(cfg.resume)["config"])
-        cfg = OmegaConf.merge(saved, OmegaConf.from_dotlist(
-            [o.lstrip("+~") for o in HydraConfig.get().overrides.task if not o.startswith("~")]))
-    metrics = train(cfg, run_dir)
+    overrides = list(HydraConfig.get().overrides.task)
+    if cfg.resume:  # recompose the run's config: its own command line, then this one's on top
+        cfg, overrides = resumed_config(cfg.resume, checkpoint.load(cfg.resume), overrides,
+                                        lambda o: compose_config("train", o))
+    try:
+        metrics = train(cfg, run_dir, run_overrides(overrides) if overrides is not None else None)
+    except Exception as err:  # the run's log says why it ended (bezlab-report shows the last line)
+        log.error("training stopped: %s: %s", type(err).__name__, err)
+        raise
     ckpt = run_dir / "checkpoint.pt"
     print(f"trained {metrics['frames']} frames in {metrics['minutes']:.1f} min; "
           f"last episode return {metrics['return']:.3f}; checkpoint {ckpt}")

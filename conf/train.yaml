@@ -12,6 +12,7 @@ seed: 0
 frames: 3_000_000        # total environment steps (robots x control steps)
 torch_threads: 1         # MuJoCo's batch threads take the cores while collecting
 resume: null             # a run directory or checkpoint.pt to continue from
+resume_force: false      # resume from an older checkpoint than the run's latest (replacing it)
 init_from: null          # a checkpoint whose policy (and normalisation) starts this run
 checkpoint_every: 20     # iterations between checkpoints (and one at the end)
 collector:
@@ -22,3 +23,7 @@ eval:
 record:
   steps: 600             # Rerun recording of one robot at the end (0: none)
   every: 0               # also record every this many iterations (0: only at the end)
+hydra:
+  run:                   # a resume goes on in the run's own directory (no new empty one)
+    dir: ${bezlab_run_dir:${resume},outputs/${now:%Y-%m-%d}/${now:%H-%M-%S}}
+  output_subdir: ${bezlab_output_subdir:${resume}}   # .hydra, or .hydra/resume_<time> for a resume

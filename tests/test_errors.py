@@ -18,7 +18,7 @@ import bezlab
     (("walk", 2), {"task": {"params": {"goal_mode": "anywhere"}}}, r"goal_mode must be one of \['fixed', 'random'\]"),
     (("walk", 2), {"task": {"params": {"goal_mod": "random"}}}, r"goal_mod"),
     (("walk", 2), {"sim": {"solver": "magic"}}, r"sim.solver must be one of"),
-    (("walk", 2), {"task": {"action_scale": 5.0}}, r"action_scale must lie in \(0, pi\]"),
+    (("walk", 2), {"task": {"action_scale": 5.0}}, r"action_scale must be in \(0, pi\]"),
     (("walk", 2), {"robot": {"servo": {"legs": {"model": "mx106"}}}}, r"robot.servo.legs.model must be one of"),
 ])
 def test_bad_input_is_a_clear_error(args, kwargs, match):

@@ -87,7 +87,8 @@ def test_single_run_with_a_broken_checkpoint_and_no_eval(tmp_path):
     (tmp_path / "run" / "checkpoint.pt").write_bytes(b"not a checkpoint")
     rows, _ = write_report(tmp_path / "run")
     assert [(r["experiment"], r["status"]) for r in rows] == [
-        ("algo.lr=1e-4", "failed: unreadable checkpoint (UnpicklingError)")]
+        ("algo.lr=1e-4", "failed: unreadable checkpoint (not a readable torch checkpoint: not a zip archive "
+                         "from torch.save)")]
     torch.save({"frames": 256, "iteration": 1, "final": True}, tmp_path / "run" / "checkpoint.pt")
     rows, _ = write_report(tmp_path, tmp_path / "out")  # a folder holding the run
     assert rows[0]["status"] == "no eval" and rows[0]["frames"] == 256

@@ -203,7 +203,7 @@ def test_multisync_collector_trains_over_two_worker_processes(tmp_path):
 
 
 def test_resume_drops_metric_rows_logged_after_the_checkpoint(tmp_path):
-    from bezlab.train import drop_logged_after
+    from bezlab.training.run_dir import drop_logged_after
 
     (tmp_path / "scalars" / "loss").mkdir(parents=True)
     (tmp_path / "scalars" / "kl.csv").write_text("256,0.1\n512,0.2\n768,0.3\n")

@@ -13,6 +13,7 @@ live in `bezlab/amp/data/` and load by name: `load_clip("jump")`.
 from __future__ import annotations
 
 import json
+import zipfile
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
@@ -273,7 +274,14 @@ class MotionClip:
     @classmethod
     def load(cls, path: str | Path) -> "MotionClip":
         path = Path(path)
-        with np.load(path, allow_pickle=False) as z:
+        not_a_clip = f"{path}: not a bezlab motion clip (the .npz archive of arrays MotionClip.save writes)"
+        try:  # allow_pickle=False: what np.load cannot read as plain arrays is no clip, never unpickled
+            z = np.load(path, allow_pickle=False)
+        except (ValueError, OSError, EOFError, zipfile.BadZipFile):
+            raise ValueError(not_a_clip) from None
+        if not isinstance(z, np.lib.npyio.NpzFile):
+            raise ValueError(f"{not_a_clip}; it holds a single array")
+        with z:
             version = int(z["format_version"]) if "format_version" in z else 0
             if version > FORMAT_VERSION:
                 raise ValueError(f"{path}: clip format {version} is newer than this bezlab ({FORMAT_VERSION})")

@@ -75,7 +75,7 @@ def judge_checkpoint(checkpoint: str, clips: Sequence | None = None, robots: int
     from bezlab.training.models import make_actor_critic
 
     clips = reference_clips(checkpoint, clips)
-    env, actor, cfg = load_policy(checkpoint, robots, ["task.amp_observation=true"], seed)
+    env, actor, cfg = load_policy(checkpoint, robots, ["+task.amp_observation=true"], seed)
     torch.manual_seed(seed)
     untrained, _, _ = make_actor_critic(env.obs_dim, env.action_spec, cfg.algo)
     pairs = {"trained": policy_transitions(env, actor, steps), "untrained": policy_transitions(env, untrained, steps)}

@@ -258,11 +258,10 @@ def main(argv=None) -> int:
         return 0
     if not args.source:
         ap.error("give a source clip (or --list)")
-    fmt = args.format or ("bvh" if args.source.lower().endswith(".bvh") else "deepmimic")
-    if fmt == "bvh":
-        human = S.read_bvh(args.source, scale=args.bvh_scale, up=args.bvh_up)
-    else:
-        human = S.read_deepmimic(args.source)
+    try:  # a file that is no clip of either format: a usage error naming it, not a traceback
+        human = S.read_source(args.source, args.format, scale=args.bvh_scale, up=args.bvh_up)
+    except (ValueError, FileNotFoundError) as err:
+        ap.error(str(err))
     opts = RetargetOptions(fps=args.fps, amplitude=args.amplitude, time_stretch=args.time_stretch,
                            auto_limits=not args.no_auto, backend=args.backend, smooth=args.smooth,
                            start=args.start, end=args.end)

@@ -38,8 +38,8 @@ import numpy as np
 # `HumanMotion` too, and importing it from here would be circular); they are re-exported so that
 # `bezlab.amp.sources` stays the one place to import any source from.
 from bezlab.amp.sources_motion import (  # noqa: F401 (re-exported)
-    ARM_POINTS, KEY_POINTS, LEG_POINTS, REQUIRED_POINTS, SIDES, Y_UP_TO_Z_UP, HumanMotion, axis_rotation,
-    quat_to_matrix, resample_uniform)
+    ARM_POINTS, KEY_POINTS, LEG_POINTS, REQUIRED_POINTS, SIDES, SOURCE_FORMATS, Y_UP_TO_Z_UP, HumanMotion,
+    axis_rotation, quat_to_matrix, read_source_text, resample_uniform)
 from bezlab.amp.sources_bvh import (  # noqa: F401 (re-exported)
     BVH_NAMES, BvhJoint, bvh_forward_kinematics, parse_bvh, parse_bvh_text, read_bvh)
 
@@ -197,8 +197,10 @@ def parse_deepmimic(data: dict, name: str = "deepmimic", source: str = "", fps: 
 def read_deepmimic(path: str | Path) -> HumanMotion:
     """A DeepMimic clip file (path, or a clip name in the installed pybullet_data)."""
     p = find_deepmimic_clip(str(path))
-    with open(p) as fh:
-        data = json.load(fh)
+    try:
+        data = json.loads(read_source_text(p))
+    except json.JSONDecodeError as err:
+        raise ValueError(f"{p}: not a DeepMimic clip ({err}); bezlab-retarget reads {SOURCE_FORMATS}") from None
     return parse_deepmimic(data, name=p.stem.removeprefix("humanoid3d_"), source=str(p))
 
 

@@ -11,7 +11,8 @@ from pathlib import Path
 
 import numpy as np
 
-from bezlab.amp.sources_motion import REQUIRED_POINTS, SIDES, Y_UP_TO_Z_UP, HumanMotion, axis_rotation
+from bezlab.amp.sources_motion import (REQUIRED_POINTS, SIDES, Y_UP_TO_Z_UP, HumanMotion, axis_rotation,
+                                      read_source_text)
 
 
 @dataclass
@@ -197,4 +198,8 @@ def parse_bvh(text: str, name: str = "bvh", source: str = "", scale: float | Non
 
 def read_bvh(path: str | Path, scale: float | None = None, up: str = "y") -> HumanMotion:
     p = Path(path)
-    return parse_bvh(p.read_text(), name=p.stem, source=str(p), scale=scale, up=up)
+    text = read_source_text(p)
+    try:
+        return parse_bvh(text, name=p.stem, source=str(p), scale=scale, up=up)
+    except ValueError as err:  # the parser's messages name the line, not the file
+        raise ValueError(f"{p}: {err}") from None

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 
@@ -22,6 +23,18 @@ KEY_POINTS: tuple[str, ...] = (("pelvis", "neck", "head")
                                + tuple(f"{s}_{p}" for s in SIDES for p in LEG_POINTS + ARM_POINTS))
 REQUIRED_POINTS: tuple[str, ...] = ("pelvis", "neck") + tuple(
     f"{s}_{p}" for s in SIDES for p in ("hip", "knee", "ankle", "shoulder", "elbow", "hand"))
+
+# What bezlab-retarget reads, for the errors that name a file it cannot read.
+SOURCE_FORMATS = "DeepMimic JSON motion files (humanoid3d_*.txt) or BVH motion capture (.bvh)"
+
+
+def read_source_text(path: str | Path) -> str:
+    """A source clip's text; a binary file is a ValueError naming it and the formats accepted."""
+    try:
+        return Path(path).read_text()
+    except UnicodeDecodeError:
+        raise ValueError(f"{path}: not a text file; bezlab-retarget reads {SOURCE_FORMATS}") from None
+
 
 # y up (DeepMimic, BVH) -> z up, x forward kept: a +90 degree rotation about x, (x, y, z) -> (x, -z, y).
 Y_UP_TO_Z_UP = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])

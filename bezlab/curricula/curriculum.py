@@ -15,10 +15,22 @@ episode statistic>` with `above:` / `below:` (a success rate, a return...), held
 
 from __future__ import annotations
 
+import re
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 TRIGGER_KEYS = {"frames", "metric", "above", "below", "patience"}
+# a stage's name becomes a file name (stage_<i>_<name>.pt in the run dir): one path component
+SAFE_NAME = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.-]{0,63}")
+
+
+def checked_name(value, field: str) -> str:
+    """`value` as a name that is safe as one file-name component, else a ValueError naming `field`."""
+    name = str(value)
+    if not SAFE_NAME.fullmatch(name) or ".." in name:
+        raise ValueError(f"{field} must be 1-64 letters, digits, '_', '-' or '.' (one file-name component, "
+                         f"no '..'), got {name!r}")
+    return name
 
 
 @dataclass
@@ -37,8 +49,9 @@ class Curriculum:
         if unknown:
             raise ValueError(f"curriculum has unknown keys {sorted(unknown)}; allowed: stages, schedules")
         self.env = env
-        self.stages = [Stage(name=str(s["name"]), set=dict(s.get("set") or {}), when=dict(s.get("when") or {}))
-                       for s in cfg.get("stages") or []]
+        self.stages = [Stage(name=checked_name(s.get("name"), f"curriculum.stages[{i}].name"),
+                             set=dict(s.get("set") or {}), when=dict(s.get("when") or {}))
+                       for i, s in enumerate(cfg.get("stages") or [])]
         self.schedules = [dict(s) for s in cfg.get("schedules") or []]
         for i, stage in enumerate(self.stages):
             bad = set(stage.when) - TRIGGER_KEYS

@@ -2,7 +2,10 @@
 
 One `step` writes joint targets for all robots, advances MuJoCo `sim.substeps` physics steps
 on a thread pool (`mujoco.batch.Batch`), and returns the observation, the weighted sum of the
-reward terms, every term's weighted value under `("reward_terms", name)`, and done flags.
+reward terms, every term's weighted value under `("reward_terms", name)`, and done flags
+(`reward_terms` and `termination_terms` are left out for a task that has none of them).
+An action is [N, 18] floating point (cast to float32, clipped to [-1, 1]); a robot whose action
+row is not finite is handled as one whose physics blew up: reset, flagged `unstable`.
 """
 
 from __future__ import annotations
@@ -22,18 +25,26 @@ from bezlab.envs.sim import BezSim, build_model
 from bezlab.envs.state import BezState, read_state
 from bezlab.envs.tasks import TASKS
 from bezlab.envs.terms import OBSERVATIONS, REWARDS, TERMINATIONS
+from bezlab.envs.terms.registry import config_number
 from bezlab.robot import constants as C
 
 # A robot whose speed exceeds this is numerically exploding: reset it rather than go on.
 MAX_SPEED = 1e3
 
 
-def _params(cfg: Mapping | None) -> dict:
+def _params(cfg: Mapping | None, field: str) -> dict:
+    if cfg is not None and not isinstance(cfg, Mapping):
+        raise ValueError(f"{field} must be a mapping of parameters, got {cfg!r}")
     return {} if cfg is None else dict(cfg)
 
 
 class BezEnv(EnvBase):
-    """Batch-locked env of `num_envs` robots; `cfg` holds `task`, `sim` and `robot` (conf/)."""
+    """Batch-locked env of `num_envs` robots; `cfg` holds `task`, `sim` and `robot` (conf/).
+
+    It runs on the CPU only (MuJoCo's C engine steps there): `device` must be "cpu". `seed=None`
+    seeds 0, so that an env built without a seed is reproducible; `env.set_seed(None)` later
+    draws a fresh nondeterministic seed instead.
+    """
 
     batch_locked = True
     _has_frame_skip = True  # sim.substeps are MuJoCo steps; no FrameSkipTransform on top
@@ -41,6 +52,9 @@ class BezEnv(EnvBase):
     def __init__(self, cfg: Mapping, num_envs: int, seed: int | None = None, device: str = "cpu"):
         if not isinstance(num_envs, int) or num_envs <= 0:
             raise ValueError(f"num_envs must be a positive integer, got {num_envs!r}")
+        if torch.device(device).type != "cpu":  # a CUDA env would only relabel CPU tensors
+            raise ValueError(f"BezEnv runs on the CPU only (MuJoCo's C engine), got device={device!r}: "
+                             "move its outputs to the GPU in the policy or a transform instead")
         task_cfg, sim_cfg, robot_cfg = cfg["task"], cfg["sim"], cfg["robot"]
         if task_cfg["name"] not in TASKS:
             raise ValueError(f"unknown task {task_cfg['name']!r}; available: {sorted(TASKS)}")
@@ -52,18 +66,22 @@ class BezEnv(EnvBase):
         self.frozen = [C.joint_index(j) for j in task_cfg.get("frozen_joints", []) or []]
         self._free = torch.ones(C.NUM_JOINTS)  # 0 for frozen joints: their target is the ready pose
         self._free[self.frozen] = 0.0
-        self.action_scale = float(task_cfg["action_scale"])
+        self.action_scale = config_number(task_cfg["action_scale"], "task.action_scale")
         if not 0 < self.action_scale <= np.pi:
             raise ValueError(f"task.action_scale must lie in (0, pi], got {self.action_scale}")
-        self.contact_height = float(task_cfg["contact_height"])
-        self.reset_cfg = dict(task_cfg["reset"])
+        self.contact_height = config_number(task_cfg["contact_height"], "task.contact_height")
+        self.reset_cfg = _params(task_cfg["reset"], "task.reset")
+        self.joint_noise, self.yaw_range = (config_number(self.reset_cfg.get(k, 0.0), f"task.reset.{k}")
+                                            for k in ("joint_noise", "yaw_range"))
         self.sim = BezSim(build_model(robot_cfg, sim_cfg, with_ball=self.task.uses_ball), num_envs,
-                          int(sim_cfg["substeps"]), int(sim_cfg.get("nthread", 0)))
-        self.max_steps = int(round(float(task_cfg["episode_length_s"]) / self.sim.control_dt))
+                          config_number(sim_cfg["substeps"], "sim.substeps", int),
+                          config_number(sim_cfg.get("nthread", 0), "sim.nthread", int))
+        episode_s = config_number(task_cfg["episode_length_s"], "task.episode_length_s")
+        self.max_steps = int(round(episode_s / self.sim.control_dt))
         self.gen = torch.Generator().manual_seed(0 if seed is None else seed)
         self.randomizer = DomainRandomizer(cfg.get("randomization"), self.sim, self.gen)
         cutoff = task_cfg.get("action_filter_hz")
-        if cutoff is not None and float(cutoff) <= 0:
+        if cutoff is not None and config_number(cutoff, "task.action_filter_hz") <= 0:
             raise ValueError(f"task.action_filter_hz must be positive or null, got {cutoff}")
         # first-order low-pass on the action: y += alpha (a - y), alpha = 1 - exp(-2 pi fc dt)
         self.filter_alpha = None if cutoff is None else 1.0 - math.exp(-2 * math.pi * float(cutoff) * self.sim.control_dt)
@@ -114,23 +132,23 @@ class BezEnv(EnvBase):
         for name, p in obs_cfg.items():
             if p is None:  # `task.observations.<term>=null` switches a term off (ablations)
                 continue
-            p = _params(p)
-            self._noise_per_term.append(float(p.pop("noise", 0.0)))
+            p = _params(p, f"task.observations.{name}")
+            self._noise_per_term.append(config_number(p.pop("noise", 0.0), f"task.observations.{name}.noise"))
             self.obs_terms.append(OBSERVATIONS.bind(name, p, "task.observations"))
         if not self.obs_terms:
             raise ValueError(f"task.observations switches every term off; available terms: {sorted(OBSERVATIONS)}")
         self.reward_terms, self.reward_weights = [], []
         for name, p in (task_cfg.get("rewards") or {}).items():
-            p = _params(p)
+            p = _params(p, f"task.rewards.{name}")
             if "weight" not in p:
                 raise ValueError(f"task.rewards.{name} needs a weight")
-            weight = float(p.pop("weight"))
+            weight = config_number(p.pop("weight"), f"task.rewards.{name}.weight")
             term = REWARDS.bind(name, p, "task.rewards")
             if weight != 0.0:  # a zero weight costs nothing
                 self.reward_terms.append(term)
                 self.reward_weights.append(weight)
         self._reward_w = torch.tensor(self.reward_weights)  # [terms], multiplies the stacked values
-        self.term_terms = [TERMINATIONS.bind(name, _params(p), "task.terminations")
+        self.term_terms = [TERMINATIONS.bind(name, _params(p, f"task.terminations.{name}"), "task.terminations")
                            for name, p in (task_cfg.get("terminations") or {}).items()]
         self._reward_names = [t.name for t in self.reward_terms]
         self._term_names = [t.name for t in self.term_terms]
@@ -144,11 +162,14 @@ class BezEnv(EnvBase):
         self._noisy_cols = stds.nonzero().squeeze(-1)
         self._noisy_std = stds[self._noisy_cols]
         self.gyro_columns, self.accel_columns = imu_bias_columns(self.obs_terms, sizes)
+        # no empty groups: SerialEnv and ParallelEnv refuse specs with an empty Composite
         self.observation_spec = Composite(
             observation=Unbounded((n, self.obs_dim)),
-            reward_terms=Composite({t.name: Unbounded((n, 1)) for t in self.reward_terms}, shape=(n,)),
-            termination_terms=Composite(
-                {t.name: Categorical(2, (n, 1), dtype=torch.bool) for t in self.term_terms}, shape=(n,)),
+            **({"reward_terms": Composite({t.name: Unbounded((n, 1)) for t in self.reward_terms}, shape=(n,))}
+               if self.reward_terms else {}),
+            **({"termination_terms": Composite(
+                {t.name: Categorical(2, (n, 1), dtype=torch.bool) for t in self.term_terms}, shape=(n,))}
+               if self.term_terms else {}),
             unstable=Unbounded((n, 1), dtype=torch.bool),
             **({"randomization": Composite({k: Unbounded((n, v.shape[-1])) for k, v in self.randomizer.values.items()},
                                            shape=(n,))} if self.randomizer.values else {}),
@@ -177,13 +198,13 @@ class BezEnv(EnvBase):
                 raise ValueError(f"{path}: only terms active from the start can change; active: {names}")
             i = names.index(parts[2])
             if parts[3] == "weight" and parts[1] == "rewards":
-                self.reward_weights[i] = float(value)
+                self.reward_weights[i] = config_number(value, path)
                 self._reward_w = torch.tensor(self.reward_weights)
             else:
                 registry = REWARDS if parts[1] == "rewards" else TERMINATIONS
                 terms[i] = registry.bind(parts[2], {**terms[i].params, parts[3]: value}, f"task.{parts[1]}")
         elif path == "task.action_scale":
-            self.action_scale = float(value)
+            self.action_scale = config_number(value, path)
         else:
             raise ValueError(f"cannot set {path!r}: use task.params.<key>, task.rewards.<term>.<weight|param>, "
                              "task.terminations.<term>.<param> or task.action_scale")
@@ -221,10 +242,9 @@ class BezEnv(EnvBase):
         if n == 0:
             return
         idx = ids.numpy()
-        joints = self.ready_pose + float(self.reset_cfg.get("joint_noise", 0.0)) * torch.randn(
-            n, C.NUM_JOINTS, generator=self.gen)
+        joints = self.ready_pose + self.joint_noise * torch.randn(n, C.NUM_JOINTS, generator=self.gen)
         joints = torch.minimum(torch.maximum(joints, self.lower), self.upper)
-        yaw = (torch.rand(n, generator=self.gen) * 2 - 1) * float(self.reset_cfg.get("yaw_range", 0.0))
+        yaw = (torch.rand(n, generator=self.gen) * 2 - 1) * self.yaw_range
         qpos = np.repeat(self.sim.ready_qpos[None], n, axis=0)
         qpos[:, self.sim.joint_qpos] = joints.double().numpy()
         r = self.sim.root_qpos
@@ -267,10 +287,11 @@ class BezEnv(EnvBase):
             zeros = torch.zeros(n, 1, dtype=torch.bool)
             done_and_reward = {"done": zeros, "terminated": zeros.clone(), "truncated": zeros.clone()}
         group = lambda d: TensorDict._new_unsafe(d, batch_size=self.batch_size)  # noqa: E731
-        out = {"observation": self._observe(s), "unstable": unstable[:, None],
-               "reward_terms": group(dict(zip(self._reward_names, values.split(1, -1)))),
-               "termination_terms": group(dict(zip(self._term_names, fired.split(1, -1)))),
-               **done_and_reward}
+        out = {"observation": self._observe(s), "unstable": unstable[:, None], **done_and_reward}
+        if self._reward_names:  # groups without terms are left out, as in the specs
+            out["reward_terms"] = group(dict(zip(self._reward_names, values.split(1, -1))))
+        if self._term_names:
+            out["termination_terms"] = group(dict(zip(self._term_names, fired.split(1, -1))))
         if self.randomizer.values:  # what each robot's episode was drawn with (absent when off)
             out["randomization"] = group({k: v.clone() for k, v in self.randomizer.values.items()})
         if self.amp_observation:
@@ -278,8 +299,26 @@ class BezEnv(EnvBase):
         # the values are fresh tensors of the specs' shapes: skip TensorDict's per-entry checks
         return TensorDict._new_unsafe(out, batch_size=self.batch_size)
 
+    def _checked_action(self, action: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor | None]:
+        """The action as the env's own float32 [N, 18] copy in [-1, 1] (detached: a policy's
+        output may require grad), and a mask of the rows that were not finite (None when every
+        row is; those rows are zeroed so that MuJoCo never sees a NaN). Checked before anything is stored, so
+        that a bad action leaves the env as it was."""
+        expected = (self.num_envs, C.NUM_JOINTS)
+        if tuple(action.shape) != expected:
+            raise ValueError(f"action must be a float32 tensor of shape [N, {C.NUM_JOINTS}] = {list(expected)}, "
+                             f"got shape {list(action.shape)}")
+        if not action.is_floating_point():
+            raise ValueError(f"action must be a float32 tensor of shape {list(expected)}, got dtype {action.dtype}")
+        action = action.detach().to(torch.float32)
+        # clamp copies (a NaN stays NaN; +-inf becomes +-1, so check finiteness before it)
+        if math.isfinite(float(action.sum())):  # one reduction in the common case
+            return action.clamp(-1.0, 1.0), None
+        bad = ~torch.isfinite(action).all(-1)
+        return action.masked_fill(bad[:, None], 0.0).clamp(-1.0, 1.0), bad
+
     def _step(self, tensordict: TensorDictBase) -> TensorDictBase:
-        action = tensordict.get("action").clamp(-1.0, 1.0)
+        action, bad_action = self._checked_action(tensordict.get("action"))
         self._keep(prev_action=self.action, action=action)
         if self.filter_alpha is not None:
             self._keep(filtered_action=self.filtered_action + self.filter_alpha * (action - self.filtered_action))
@@ -293,10 +332,13 @@ class BezEnv(EnvBase):
         s = self._read()
         # NaN, inf or an exploding speed anywhere: numpy's min and max propagate NaN, NaN < x is False
         qvel = s._qvel.numpy()
-        any_unstable = len(failed) > 0 or not (-MAX_SPEED < qvel.min() and qvel.max() < MAX_SPEED)
+        any_unstable = (bad_action is not None or len(failed) > 0
+                        or not (-MAX_SPEED < qvel.min() and qvel.max() < MAX_SPEED))
         if any_unstable:  # reset blown-up robots now so that nothing non-finite leaves the env
             sane = s._qvel.abs().amax(dim=1) < MAX_SPEED
             sane[failed] = False
+            if bad_action is not None:  # a non-finite action: treated as a blow-up of that robot
+                sane &= ~bad_action
             unstable = ~sane
             self.unstable_resets += int(unstable.sum())
             self._reset_robots(unstable.nonzero().squeeze(-1))
@@ -320,4 +362,9 @@ class BezEnv(EnvBase):
                             terminated=terminated, truncated=truncated, done=terminated | truncated)
 
     def _set_seed(self, seed: int | None) -> None:
-        self.gen.manual_seed(0 if seed is None else int(seed))
+        """Seed the env's generator; None draws a fresh nondeterministic seed (torch's
+        Generator.seed()), as `set_seed(None)` means "unseeded" rather than "seed 0"."""
+        if seed is None:
+            self.gen.seed()
+        else:
+            self.gen.manual_seed(int(seed))

@@ -11,6 +11,7 @@ from hydra.core.global_hydra import GlobalHydra
 from omegaconf import DictConfig, OmegaConf
 
 from bezlab.envs.bez_env import BezEnv
+from bezlab.schema import check_env
 
 
 def config_dir() -> Path:
@@ -31,14 +32,26 @@ def compose_config(name: str, overrides: Sequence[str] = ()) -> DictConfig:
         return compose(config_name=name, overrides=list(overrides))
 
 
-def env_config(task: str = "walk", /, num_envs: int = 64, overrides: Sequence[str] = (),
+def env_config(task: str | None = None, /, num_envs: int = 64, overrides: Sequence[str] = (),
                **kwargs) -> DictConfig:
-    """The env config: `conf/env.yaml` with `task`, Hydra `overrides` and nested keyword overrides
-    (e.g. `sim={"substeps": 4}`); an unknown key is an error naming it."""
+    """The env config: `conf/env.yaml` with `task` (default "walk"), Hydra `overrides` and nested
+    keyword overrides (e.g. `sim={"substeps": 4}`); an unknown key is an error naming it.
+
+    A string `task=` keyword names the task, like the positional argument; a mapping `task=`
+    overrides the task config."""
+    if isinstance(kwargs.get("task"), str):
+        if task is not None:
+            raise ValueError(f"task given twice: {task!r} and task={kwargs['task']!r}")
+        task = kwargs.pop("task")
+    task = "walk" if task is None else task
     if task not in available("task"):
         raise ValueError(f"unknown task {task!r}; available: {available('task')}")
     cfg = compose_config("env", [f"task={task}", *overrides])
     cfg.num_envs = num_envs
+    for key, value in kwargs.items():  # a group takes a mapping; merging a scalar in would replace it
+        if OmegaConf.is_dict(cfg.get(key)) and not isinstance(value, Mapping):
+            raise ValueError(f"bad override {key}={value!r}: {key} is a config group and takes a mapping, "
+                             f"e.g. {key}={{<key>: <value>}}")
     if kwargs:
         OmegaConf.set_struct(cfg, True)
         for open_node in ("observations", "rewards", "terminations", "params"):
@@ -57,19 +70,23 @@ def _plain(value):
     return value
 
 
-def make_env(task: str = "walk", /, num_envs: int = 64, overrides: Sequence[str] = (),
-             seed: int | None = None, **kwargs) -> BezEnv:
-    """A batch-locked BezEnv of `num_envs` robots for `task`.
+def make_env(task: str | None = None, /, num_envs: int = 64, overrides: Sequence[str] = (),
+             seed: int | None = None, device: str = "cpu", **kwargs) -> BezEnv:
+    """A batch-locked BezEnv of `num_envs` robots for `task` (default "walk"), on the CPU.
 
     >>> env = make_env("walk", 16, ["task.params.goal_mode=random"], sim={"substeps": 4})
+    >>> env = make_env(task="kick", num_envs=16)
     >>> env = make_env("walk", 16, task={"rewards": {"upright": {"weight": 0.5}}})
 
-    `task` is positional, so a `task=` keyword overrides the task config instead.
+    A string `task=` keyword is the task's name; a mapping `task=` overrides the task config.
+    `seed=None` uses the config's `seed` (0 by default). `device` must be "cpu" (MuJoCo's C engine).
     """
     cfg = env_config(task, num_envs, overrides, **kwargs)
-    return env_from_config(cfg, seed=seed)
+    return env_from_config(cfg, seed=seed, device=device)
 
 
-def env_from_config(cfg: Mapping, seed: int | None = None) -> BezEnv:
-    """A BezEnv from a composed config holding task, sim, robot and num_envs."""
-    return BezEnv(cfg, num_envs=cfg["num_envs"], seed=cfg.get("seed") if seed is None else seed)
+def env_from_config(cfg: Mapping, seed: int | None = None, device: str = "cpu") -> BezEnv:
+    """A BezEnv from a composed config holding task, sim, robot and num_envs, checked against
+    bezlab.schema first (an unknown key or a bad value names its field)."""
+    check_env(cfg)
+    return BezEnv(cfg, num_envs=cfg["num_envs"], seed=cfg.get("seed") if seed is None else seed, device=device)

@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 
 import mujoco
 import mujoco.batch
 import numpy as np
 
+from bezlab.envs.terms.registry import config_number
 from bezlab.robot import constants as C
 from bezlab.robot.mjcf import bez_mjcf
 from bezlab.robot.servo import apply_servos
@@ -29,19 +30,38 @@ def _choice(table: Mapping, value: str, field: str):
     return table[value]
 
 
+def _solref(value) -> list[float]:
+    if isinstance(value, str) or not isinstance(value, Sequence) or len(value) != 2:
+        raise ValueError(f"sim.contact_solref must be [timeconst, dampratio], got {value!r}")
+    return [config_number(x, f"sim.contact_solref[{i}]") for i, x in enumerate(value)]
+
+
+def quiet_log_file() -> None:
+    """Keep MuJoCo from writing MUJOCO_LOG.TXT into the working directory. Its default handler
+    appends every warning there (a blown-up robot warns on each of its resets); the env already
+    reports those as ("next", "unstable") and counts them, and the console still shows them.
+    Set once, in C: no cost per step. A log file the user chose elsewhere is left alone."""
+    cfg = mujoco.MjLogConfig.get()
+    if cfg.logto_file and cfg.logfile == "MUJOCO_LOG.TXT":  # MuJoCo's default, relative to the cwd
+        cfg.logto_file = False
+        cfg.set()
+
+
 def build_model(robot: Mapping, sim: Mapping, with_ball: bool) -> mujoco.MjModel:
     """Compile Bez with the configured feet, servos and physics options."""
-    control_hz, substeps = float(sim["control_hz"]), int(sim["substeps"])
+    control_hz = config_number(sim["control_hz"], "sim.control_hz")
+    substeps = config_number(sim["substeps"], "sim.substeps", int)
     if control_hz <= 0 or substeps < 1:
         raise ValueError(f"sim.control_hz must be > 0 and sim.substeps >= 1, got {control_hz}, {substeps}")
     xml = bez_mjcf(feet=robot["feet"], ball=with_ball, fix_bicep_mass=bool(robot["fix_bicep_mass"]),
-                   timestep=1.0 / (control_hz * substeps), floor_friction=float(sim["floor_friction"]))
+                   timestep=1.0 / (control_hz * substeps),
+                   floor_friction=config_number(sim["floor_friction"], "sim.floor_friction"))
     model = mujoco.MjModel.from_xml_string(xml)
     model.opt.solver = _choice(SOLVERS, sim["solver"], "sim.solver")
     model.opt.integrator = _choice(INTEGRATORS, sim["integrator"], "sim.integrator")
     model.opt.cone = _choice(CONES, sim["cone"], "sim.cone")
-    model.opt.iterations = int(sim["iterations"])
-    model.geom_solref[:] = [float(x) for x in sim.get("contact_solref", [0.02, 1.0])]  # every geom's contacts
+    model.opt.iterations = config_number(sim["iterations"], "sim.iterations", int)
+    model.geom_solref[:] = _solref(sim.get("contact_solref", [0.02, 1.0]))  # every geom's contacts
     apply_servos(model, robot["servo"], powered=bool(robot.get("powered", True)))
     return model
 
@@ -50,6 +70,7 @@ class BezSim:
     """The batch and the indices bezlab reads from it; all arrays are (N, ...) numpy views."""
 
     def __init__(self, model: mujoco.MjModel, num_envs: int, substeps: int, nthread: int = 0):
+        quiet_log_file()
         self.model, self.num_envs, self.substeps = model, num_envs, substeps
         self.control_dt = model.opt.timestep * substeps
         self.steps = 0  # control steps and resets so far: a BezState knows when its snapshot is stale

@@ -20,7 +20,7 @@ def head_pitch(quat: torch.Tensor) -> torch.Tensor:
 def run_episodes(env, policy=None) -> dict[str, torch.Tensor]:
     """One episode per robot, deterministic policy (None: zero actions). Returns per-episode
     tensors: duration_s, progress_velocity (m/s toward the goal), mean_abs_pitch_deg, fell,
-    reached_goal, return, the torso's x distance, highest rise, top x/z speeds and number of
+    reached_goal, unstable (the env reset the robot because its physics blew up), return, the torso's x distance, highest rise, top x/z speeds and number of
     flight phases (all sole corners off the floor), plus the torso path's end and, with a ball, the ball's start
     and end, its top speed and its closest approach to the goal (ball_goal_min_dist, m)."""
     n = env.num_envs
@@ -31,6 +31,7 @@ def run_episodes(env, policy=None) -> dict[str, torch.Tensor]:
     steps = torch.zeros(n)
     pitch_sum, ret = torch.zeros(n), torch.zeros(n)
     fell = torch.zeros(n, dtype=torch.bool)
+    unstable = torch.zeros(n, dtype=torch.bool)  # the attempt's physics blew up: it is not a result
     end_dist = start_dist.clone()
     end_pos = s.torso_pos.clone()
     ball_start = s.ball_pos.clone() if s.ball_pos is not None else None
@@ -51,6 +52,7 @@ def run_episodes(env, policy=None) -> dict[str, torch.Tensor]:
             pitch_sum += torch.where(live, head_pitch(s.head_quat).abs(), 0.0)
             ret += torch.where(live, nxt["reward"].squeeze(-1), 0.0)
             fell |= live & (s.torso_pos[:, 2] < C.FALL_HEIGHT)
+            unstable |= live & nxt["unstable"].squeeze(-1)
             end_dist = torch.where(live, s.goal_distance, end_dist)
             end_pos = torch.where(live[:, None], s.torso_pos, end_pos)
             rise_max = torch.where(live, torch.maximum(rise_max, s.torso_pos[:, 2] - start_pos[:, 2]), rise_max)
@@ -74,7 +76,7 @@ def run_episodes(env, policy=None) -> dict[str, torch.Tensor]:
         "duration_s": duration,
         "progress_velocity": (start_dist - end_dist) / duration.clamp_min(1e-6),
         "mean_abs_pitch_deg": pitch_sum / steps.clamp_min(1) * 180 / math.pi,
-        "fell": fell, "reached_goal": end_dist < 0.1 + 1e-6, "return": ret, "end_pos": end_pos,
+        "fell": fell, "unstable": unstable, "reached_goal": end_dist < 0.1 + 1e-6, "return": ret, "end_pos": end_pos,
         "distance_x": end_pos[:, 0] - start_pos[:, 0], "rise_z_max": rise_max,
         "velocity_z_max": vz_max, "velocity_x_max": vx_max, "flights": flights,
     }

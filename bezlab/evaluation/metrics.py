@@ -10,19 +10,33 @@ from bezlab.envs.terms.kick import direction_error
 from bezlab.evaluation.episodes import run_episodes
 
 
+def mean_of(values, scored) -> float | None:
+    """The mean over the scored attempts; None when no attempt can be scored."""
+    return float(values[scored].float().mean()) if scored.any() else None
+
+
+def count_of(flags, scored) -> int:
+    return int((flags & scored).sum())
+
+
 def walk_metrics(make_env: Callable, policy) -> dict[str, float]:
-    """Walk: average velocity toward a straight goal and toward random goals, pitch, fell."""
+    """Walk: average velocity toward a straight goal and toward random goals, pitch, fell.
+    Here and in every task, an attempt whose physics went unstable is counted (unstable_of_n)
+    and left out of every other figure."""
     straight = run_episodes(make_env(["task.params.goal_mode=fixed"]), policy)
     random = run_episodes(make_env(["task.params.goal_mode=random"]), policy)
     n = len(straight["fell"])
+    ok, ok_random = ~straight["unstable"], ~random["unstable"]
     return {
-        "velocity_straight_m_s": float(straight["progress_velocity"].mean()),
-        "velocity_random_m_s": float(random["progress_velocity"].mean()),
-        "pitch_deg": float(straight["mean_abs_pitch_deg"].mean()),
-        f"fell_of_{n}": int(straight["fell"].sum()),
-        f"fell_random_of_{n}": int(random["fell"].sum()),
-        f"reached_goal_of_{n}": int(straight["reached_goal"].sum()),
-        "episode_s": float(straight["duration_s"].mean()),
+        "velocity_straight_m_s": mean_of(straight["progress_velocity"], ok),
+        "velocity_random_m_s": mean_of(random["progress_velocity"], ok_random),
+        "pitch_deg": mean_of(straight["mean_abs_pitch_deg"], ok),
+        f"fell_of_{n}": count_of(straight["fell"], ok),
+        f"fell_random_of_{n}": count_of(random["fell"], ok_random),
+        f"reached_goal_of_{n}": count_of(straight["reached_goal"], ok),
+        "episode_s": mean_of(straight["duration_s"], ok),
+        f"unstable_of_{n}": int((~ok).sum()),
+        f"unstable_random_of_{n}": int((~ok_random).sum()),
     }
 
 
@@ -36,15 +50,18 @@ def kick_metrics(make_env: Callable, policy) -> dict[str, float]:
     n = len(r["fell"])
     start, end = r["ball_start"][:, :2], r["ball_end"][:, :2]
     radius = float(env.task.cfg.get("goal_radius", 0.1))
-    moved = (end - start).norm(dim=-1) > 0.05
+    ok = ~r["unstable"]
+    moved = ok & ((end - start).norm(dim=-1) > 0.05)
+    angle = mean_of(direction_error(start, end, env.goal_xy), moved)
     return {
-        "kick_velocity_m_s": float(r["ball_speed_max"].mean()),
-        f"accuracy_of_{n}": int((r["ball_goal_min_dist"] <= radius).sum()),
-        "pitch_deg": float(r["mean_abs_pitch_deg"].mean()),
-        f"fell_of_{n}": int(r["fell"].sum()),
-        "ball_travel_m": float((end - start).norm(dim=-1).mean()),
-        "ball_angle_error_deg": float(direction_error(start, end, env.goal_xy)[moved].mean()) * 180 / math.pi,
-        "episode_s": float(r["duration_s"].mean()),
+        "kick_velocity_m_s": mean_of(r["ball_speed_max"], ok),
+        f"accuracy_of_{n}": count_of(r["ball_goal_min_dist"] <= radius, ok),
+        "pitch_deg": mean_of(r["mean_abs_pitch_deg"], ok),
+        f"fell_of_{n}": count_of(r["fell"], ok),
+        "ball_travel_m": mean_of((end - start).norm(dim=-1), ok),
+        "ball_angle_error_deg": None if angle is None else angle * 180 / math.pi,
+        "episode_s": mean_of(r["duration_s"], ok),
+        f"unstable_of_{n}": int((~ok).sum()),
     }
 
 
@@ -53,15 +70,17 @@ def jump_metrics(make_env: Callable, policy) -> dict[str, float]:
     phases per attempt), pitch, fell."""
     ep = run_episodes(make_env([]), policy)
     n = len(ep["fell"])
+    ok = ~ep["unstable"]
     return {
-        "distance_x_m": float(ep["distance_x"].mean()),
-        "distance_z_m": float(ep["rise_z_max"].mean()),
-        "velocity_x_m_s": float(ep["velocity_x_max"].mean()),
-        "velocity_z_m_s": float(ep["velocity_z_max"].mean()),
-        "jumps_in_a_row": float(ep["flights"].mean()),
-        "pitch_deg": float(ep["mean_abs_pitch_deg"].mean()),
-        f"fell_of_{n}": int(ep["fell"].sum()),
-        "episode_s": float(ep["duration_s"].mean()),
+        "distance_x_m": mean_of(ep["distance_x"], ok),
+        "distance_z_m": mean_of(ep["rise_z_max"], ok),
+        "velocity_x_m_s": mean_of(ep["velocity_x_max"], ok),
+        "velocity_z_m_s": mean_of(ep["velocity_z_max"], ok),
+        "jumps_in_a_row": mean_of(ep["flights"], ok),
+        "pitch_deg": mean_of(ep["mean_abs_pitch_deg"], ok),
+        f"fell_of_{n}": count_of(ep["fell"], ok),
+        "episode_s": mean_of(ep["duration_s"], ok),
+        f"unstable_of_{n}": int((~ok).sum()),
     }
 
 
@@ -90,7 +109,7 @@ def markdown_table(task: str, results: dict[str, float], label: str = "bezlab") 
     lines = [f"| metric | {label} | thesis (trained) | thesis (previous method) |", "|---|---|---|---|"]
     for key, value in results.items():
         ref = thesis.get(key, ("", ""))
-        shown = f"{value:.3f}" if isinstance(value, float) else str(value)
+        shown = f"{value:.3f}" if isinstance(value, float) else "n/a" if value is None else str(value)
         lines.append(f"| {key} | {shown} | {ref[0]} | {ref[1]} |")
     return "\n".join(lines)
 

@@ -7,15 +7,31 @@ from collections.abc import Sequence
 from omegaconf import DictConfig, OmegaConf
 
 from bezlab.envs.factory import env_from_config
+from bezlab.schema import check_train
 from bezlab.training import checkpoint
 from bezlab.training.models import make_actor_critic, recurrent_env
 
 
+_ABSENT = object()
+
+
 def checkpoint_config(ckpt: dict, num_envs: int, overrides: Sequence[str] = ()) -> DictConfig:
-    """The run's config with `num_envs` robots and dotted overrides (e.g. task.params.goal_mode=random)."""
+    """The run's config with `num_envs` robots and dotted overrides (e.g. task.params.goal_mode=random),
+    checked like a training config: an unknown key or a bad value is a ValueError naming it."""
     cfg = OmegaConf.create(ckpt["config"])
     cfg.num_envs = num_envs
-    return OmegaConf.merge(cfg, OmegaConf.from_dotlist(list(overrides)))
+    try:
+        extra = OmegaConf.from_dotlist([o.lstrip("+") for o in overrides])
+    except Exception as err:  # omegaconf's grammar errors name the override
+        raise ValueError(f"bad override in {list(overrides)}: {err}") from None
+    for o in overrides:  # a key the run's config lacks is a typo, except new terms (`+key=...`)
+        key = o.lstrip("+").split("=", 1)[0]
+        if not o.startswith("+") and OmegaConf.select(cfg, key, default=_ABSENT) is _ABSENT:
+            raise ValueError(f"unknown config key {key!r} (not in the checkpoint's config; "
+                             f"add a new term with +{key}=...)")
+    cfg = OmegaConf.merge(cfg, extra)
+    check_train(cfg)
+    return cfg
 
 
 def load_policy(path: str, num_envs: int, overrides: Sequence[str] = (), seed: int = 0):

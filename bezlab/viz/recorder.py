@@ -8,7 +8,9 @@ Open a recording with `rerun path/to/run.rrd`. Entity paths:
   plots/action/<joint>                       policy actions in [-1, 1]
   plots/joints/<joint>/{target,position}     servo targets and joint angles, rad
   plots/foot_contacts/<site>                 +1 touching, -1 not
-Timelines: "step" (control steps since reset) and "sim_time" (seconds).
+Timelines: "step", the recording's control-step count (0 at the first reset, k after k steps; it
+keeps counting when an episode ends and the robot is reset), and "sim_time", step * control_dt
+in seconds. Both are times of the recording, never of an episode.
 """
 
 from __future__ import annotations

@@ -3,8 +3,26 @@
 from __future__ import annotations
 
 import inspect
+import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
+
+
+def config_number(value, field: str, kind: type = float):
+    """`value` as a finite `kind` (float or int), else a ValueError naming the config `field`.
+    The one conversion for every number the env reads from its config, so that a typo
+    (`task.rewards.upright.weight=big`) names its key instead of failing in float()."""
+    try:
+        if isinstance(value, (bool, type(None))):  # float(True) would pass silently
+            raise TypeError
+        number = kind(value)
+        ok = math.isfinite(number) and (kind is float or number == float(value))  # int(2.5) truncates
+    except (TypeError, ValueError, OverflowError):
+        ok = False
+    if not ok:
+        what = "a number" if kind is float else "an integer"
+        raise ValueError(f"{field} must be {what}, got {value!r}")
+    return number
 
 
 class Registry(dict):
@@ -30,11 +48,17 @@ class Registry(dict):
         if unknown:
             raise ValueError(f"{field}.{name} has unknown parameters {sorted(unknown)}; "
                              f"{name} takes {accepted}")
+        signature = inspect.signature(fn)
         try:
-            inspect.signature(fn).bind(None, **params)
+            signature.bind(None, **params)
         except TypeError as err:
             raise ValueError(f"{field}.{name}: {err}; {name} takes {accepted}") from None
-        return Term(name, fn, dict(params))
+        params = dict(params)
+        for key, value in params.items():  # a float parameter must be one (None where allowed)
+            annotation = str(signature.parameters[key].annotation)  # a string: postponed annotations
+            if annotation.startswith("float") and not (value is None and "None" in annotation):
+                params[key] = config_number(value, f"{field}.{name}.{key}")
+        return Term(name, fn, params)
 
 
 @dataclass

@@ -1,0 +1,305 @@
+"""The typed schema of bezlab's configs: every entry point (bezlab-train and its resume,
+bezlab-eval, bezlab-play, `make_env`) checks its composed config here before anything runs.
+
+`check_env(cfg)` / `check_train(cfg)` merge the config into these dataclasses (OmegaConf
+structured configs), so an unknown key or a value of the wrong type is a `ValueError` naming
+the full key, then check ranges and choices. Open parts stay open on purpose: term names and
+parameters under `task.observations/rewards/terminations/params` are checked by the term
+registries, `curriculum` by `Curriculum`, `randomization` by `DomainRandomizer`.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass, field
+from typing import Any, List, Optional
+
+from omegaconf import MISSING, OmegaConf
+from omegaconf.errors import OmegaConfBaseException
+
+ACTIVATIONS = ("elu", "relu", "tanh", "silu", "gelu", "leaky_relu")
+CHOICES = {  # field -> allowed values, for fields that no later layer checks before running
+    "collector.kind": ("sync", "multisync"),
+    "logger.backend": ("csv", "tensorboard", "wandb"),
+    "algo.activation": ACTIVATIONS,
+    "algo.loss_critic_type": ("l1", "l2", "smooth_l1"),
+    "algo.amp.loss_type": ("lsq", "bce"),
+    "robot.feet": ("flat", "cleats"),
+    "sim.solver": ("newton", "cg", "pgs"),
+    "sim.integrator": ("implicitfast", "implicit", "euler", "rk4"),
+    "sim.cone": ("pyramidal", "elliptic"),
+}
+
+
+@dataclass
+class ServoGroup:
+    model: str = MISSING
+    kp: float = MISSING
+    kd: float = MISSING
+    armature: float = MISSING
+    frictionloss: float = MISSING
+    damping: float = MISSING
+    torque_scale: float = MISSING
+    speed_scale: float = MISSING
+
+
+@dataclass
+class Servos:
+    legs: ServoGroup = field(default_factory=ServoGroup)
+    arms: ServoGroup = field(default_factory=ServoGroup)
+    head: ServoGroup = field(default_factory=ServoGroup)
+
+
+@dataclass
+class Robot:
+    feet: str = MISSING
+    powered: bool = True
+    fix_bicep_mass: bool = True
+    servo: Servos = field(default_factory=Servos)
+
+
+@dataclass
+class Sim:
+    control_hz: float = MISSING
+    substeps: int = MISSING
+    nthread: int = 0
+    solver: str = MISSING
+    integrator: str = MISSING
+    cone: str = MISSING
+    iterations: int = MISSING
+    floor_friction: float = MISSING
+    contact_solref: List[float] = field(default_factory=lambda: [0.02, 1.0])
+
+
+@dataclass
+class Task:
+    name: str = MISSING
+    episode_length_s: float = MISSING
+    action_scale: float = MISSING
+    frozen_joints: List[str] = field(default_factory=list)
+    contact_height: float = MISSING
+    amp_observation: bool = False
+    action_filter_hz: Optional[float] = None
+    reset: Any = None          # joint_noise, yaw_range
+    params: Any = None         # the task's own (checked by the task)
+    observations: Any = None   # term -> {noise, params} (checked by the registry)
+    rewards: Any = None        # term -> {weight, params}
+    terminations: Any = None   # term -> params
+
+
+@dataclass
+class Env:
+    task: Task = field(default_factory=Task)
+    sim: Sim = field(default_factory=Sim)
+    robot: Robot = field(default_factory=Robot)
+    randomization: Any = None
+    num_envs: int = MISSING
+    seed: Optional[int] = 0
+    experiment: Any = None     # an experiment's name, parent, change and note
+
+
+@dataclass
+class Amp:
+    clips: List[str] = MISSING
+    hidden: List[int] = MISSING
+    lr: float = MISSING
+    loss_type: str = MISSING
+    gradient_penalty_coef: float = MISSING
+    logit_reg_coef: float = MISSING
+    weight_decay_coef: float = MISSING
+    reward_scale: float = MISSING
+    buffer_size: int = MISSING
+    batch: int = MISSING
+    task_weight: float = MISSING
+    style_weight: float = MISSING
+    discriminator_from: Optional[str] = None
+    train_discriminator: bool = True
+
+
+@dataclass
+class Algo:
+    name: str = MISSING
+    hidden: List[int] = MISSING
+    lstm_hidden: Optional[int] = None
+    activation: str = MISSING
+    init_std: float = MISSING
+    init_action_gain: float = MISSING
+    horizon: int = MISSING
+    epochs: int = MISSING
+    minibatch: int = MISSING
+    gamma: float = MISSING
+    lmbda: float = MISSING
+    clip_epsilon: float = MISSING
+    lr: float = MISSING
+    kl_target: Optional[float] = None
+    lr_min: float = MISSING
+    lr_max: float = MISSING
+    critic_coef: float = MISSING
+    entropy_coef: float = MISSING
+    loss_critic_type: str = MISSING
+    max_grad_norm: float = MISSING
+    normalize_advantage: bool = True
+    reward_scale: float = 1.0
+    amp: Optional[Amp] = None
+
+
+@dataclass
+class Logger:
+    backend: str = "csv"
+    project: str = "bezlab"
+
+
+@dataclass
+class Collector:
+    kind: str = "sync"
+    workers: int = 2
+
+
+@dataclass
+class Eval:
+    episodes: int = 10
+
+
+@dataclass
+class Record:
+    steps: int = 600
+    every: int = 0
+
+
+@dataclass
+class Train(Env):
+    algo: Algo = field(default_factory=Algo)
+    logger: Logger = field(default_factory=Logger)
+    curriculum: Any = None
+    frames: int = MISSING
+    torch_threads: int = 1
+    resume: Optional[str] = None
+    resume_force: bool = False  # resume from an older checkpoint than the run's latest, replacing it
+    init_from: Optional[str] = None
+    checkpoint_every: int = MISSING
+    collector: Collector = field(default_factory=Collector)
+    eval: Eval = field(default_factory=Eval)
+    record: Record = field(default_factory=Record)
+
+
+# (field, test, what it must be); a None value (an optional field left unset) is not tested
+RANGES = [
+    ("num_envs", lambda v: v >= 1, "a positive integer"),
+    ("sim.control_hz", lambda v: v > 0, "positive"),
+    ("sim.substeps", lambda v: v >= 1, "an integer >= 1"),
+    ("sim.nthread", lambda v: v >= 0, "an integer >= 0 (0: all cores)"),
+    ("sim.iterations", lambda v: v >= 1, "an integer >= 1"),
+    ("sim.floor_friction", lambda v: v >= 0, ">= 0"),
+    ("sim.contact_solref", lambda v: len(v) == 2 and v[0] > 0, "[timeconst > 0, dampratio]"),
+    ("task.episode_length_s", lambda v: v > 0, "positive"),
+    ("task.action_scale", lambda v: 0 < v <= math.pi, "in (0, pi]"),
+    ("task.contact_height", lambda v: v >= 0, ">= 0"),
+    ("task.action_filter_hz", lambda v: v > 0, "positive, or null for no filter"),
+    ("frames", lambda v: v >= 1, "a positive integer"),
+    ("torch_threads", lambda v: v >= 1, "an integer >= 1"),
+    ("checkpoint_every", lambda v: v >= 1, "an integer >= 1 (iterations between checkpoints)"),
+    ("collector.workers", lambda v: v >= 1, "an integer >= 1"),
+    ("eval.episodes", lambda v: v >= 0, "an integer >= 0 (0 skips the evaluation)"),
+    ("record.steps", lambda v: v >= 0, "an integer >= 0 (0: no recording)"),
+    ("record.every", lambda v: v >= 0, "an integer >= 0 (0: only at the end)"),
+    ("algo.hidden", lambda v: len(v) >= 1 and min(v) >= 1, "a non-empty list of positive layer sizes"),
+    ("algo.lstm_hidden", lambda v: v >= 1, "a positive integer, or null for no LSTM"),
+    ("algo.init_std", lambda v: v > 0, "positive"),
+    ("algo.horizon", lambda v: v >= 1, "an integer >= 1 (control steps per robot per batch)"),
+    ("algo.epochs", lambda v: v >= 1, "an integer >= 1"),
+    ("algo.minibatch", lambda v: v >= 1, "an integer >= 1"),
+    ("algo.gamma", lambda v: 0 <= v <= 1, "in [0, 1]"),
+    ("algo.lmbda", lambda v: 0 <= v <= 1, "in [0, 1]"),
+    ("algo.clip_epsilon", lambda v: v > 0, "positive"),
+    ("algo.lr", lambda v: v >= 0, ">= 0"),
+    ("algo.kl_target", lambda v: v > 0, "positive, or null for a fixed lr"),
+    ("algo.lr_min", lambda v: v >= 0, ">= 0"),
+    ("algo.lr_max", lambda v: v > 0, "positive"),
+    ("algo.max_grad_norm", lambda v: v > 0, "positive"),
+    ("algo.amp.hidden", lambda v: len(v) >= 1 and min(v) >= 1, "a non-empty list of positive layer sizes"),
+    ("algo.amp.lr", lambda v: v >= 0, ">= 0"),
+    ("algo.amp.buffer_size", lambda v: v >= 1, "an integer >= 1"),
+    ("algo.amp.batch", lambda v: v >= 1, "an integer >= 1"),
+    ("algo.amp.clips", lambda v: len(v) >= 1, "a non-empty list of clips"),
+]
+
+
+KINDS = {"Float": "a number", "Integer": "an integer", "Boolean": "true or false", "String": "a string"}
+
+
+def _error(err: OmegaConfBaseException) -> ValueError:
+    key = getattr(err, "full_key", None) or "?"
+    msg = str(getattr(err, "msg", None) or err).splitlines()[0]
+    if "not in" in msg and "Key" in msg:
+        return ValueError(f"unknown config key {key!r} ({msg})")
+    wrong = re.match(r"Value '(.*)' of type '(\w+)' could not be converted to (\w+)", msg)
+    if wrong and wrong.group(3) in KINDS:  # the same words as the env's own number checks
+        value = repr(wrong.group(1)) if wrong.group(2) == "str" else wrong.group(1)
+        return ValueError(f"{key} must be {KINDS[wrong.group(3)]}, got {value}")
+    if "is not a ListConfig" in msg:
+        return ValueError(f"{key} must be a list")
+    return ValueError(f"config field {key}: {msg}")
+
+
+def _select(cfg, key: str):
+    return OmegaConf.select(cfg, key, default=None, throw_on_missing=False)
+
+
+def _check(cfg, schema) -> None:
+    try:
+        typed = OmegaConf.merge(OmegaConf.structured(schema), cfg)
+    except OmegaConfBaseException as err:
+        raise _error(err) from None
+    missing = sorted(OmegaConf.missing_keys(typed))
+    if missing:
+        raise ValueError(f"config lacks {missing}")
+    for key, ok, what in RANGES:
+        value = _select(typed, key)
+        if value is None:
+            continue
+        if isinstance(value, float) and not math.isfinite(value) or not ok(value):
+            raise ValueError(f"{key} must be {what}, got {value!r}")
+    for key, allowed in CHOICES.items():
+        value = _select(typed, key)
+        if value is not None and value not in allowed:
+            raise ValueError(f"{key} must be one of {list(allowed)}, got {value!r}")
+    for key in _float_keys(schema):  # nan and inf are valid floats to YAML, never to bezlab
+        value = _select(typed, key)
+        if isinstance(value, float) and not math.isfinite(value):
+            raise ValueError(f"{key} must be a finite number, got {value!r}")
+    lo, hi = _select(typed, "algo.lr_min"), _select(typed, "algo.lr_max")
+    if lo is not None and hi is not None and lo > hi:
+        raise ValueError(f"algo.lr_min ({lo}) must not exceed algo.lr_max ({hi})")
+
+
+def _float_keys(schema, prefix: str = "") -> list[str]:
+    import dataclasses
+    import typing
+
+    keys = []
+    hints = typing.get_type_hints(schema)
+    for f in dataclasses.fields(schema):
+        hint = hints[f.name]
+        inner = [a for a in typing.get_args(hint) if a is not type(None)] or [hint]
+        if inner[0] is float:
+            keys.append(prefix + f.name)
+        elif dataclasses.is_dataclass(inner[0]):
+            keys += _float_keys(inner[0], f"{prefix}{f.name}.")
+    return keys
+
+
+def check_env(cfg) -> None:
+    """Check an env config (task, sim, robot, num_envs, ...); a ValueError names the field."""
+    _check(_env_part(cfg), Env)
+
+
+def check_train(cfg) -> None:
+    """Check a whole bezlab-train config (a run's, or a checkpoint's); a ValueError names the field."""
+    _check(cfg, Train)
+
+
+def _env_part(cfg):
+    keys = {"task", "sim", "robot", "randomization", "num_envs", "seed", "experiment"}
+    node = OmegaConf.create(cfg) if not OmegaConf.is_config(cfg) else cfg
+    return OmegaConf.masked_copy(node, [k for k in keys if k in node])
