@@ -6,7 +6,9 @@
     bezlab-eval checkpoint=... style=true   # + an AMP run's style: a fresh judge, trained vs untrained
     bezlab-eval checkpoint=... style=true clips=[walk]   # the same for a run without AMP
     bezlab-play checkpoint=... steps=600 out=walk.rrd  # then: rerun walk.rrd
-Any other `a.b=c` argument overrides the run's config (e.g. task.params.goal_mode=random).
+Any other `a.b=c` argument overrides the run's config (e.g. task.params.goal_mode=random), and
+`robot=<profile>` / `sim=<profile>` / `randomization=<name>` swap a whole config group (e.g.
+`bezlab-eval checkpoint=... robot=thesis_pd sim=thesis`).
 """
 
 from __future__ import annotations
@@ -19,12 +21,12 @@ import torch
 from omegaconf import OmegaConf
 
 from bezlab.evaluation.metrics import evaluate, markdown_table, write_reports
-from bezlab.evaluation.policy import load_policy
+from bezlab.evaluation.policy import ENV_GROUPS, load_policy, profile_of
 from bezlab.evaluation.transfer import gap_table, physics_overrides
 
-EVAL_KEYS = {"checkpoint": None, "episodes": 10, "out": None, "seed": 0, "scripted": None, "task": None,
+EVAL_KEYS = {"checkpoint": None, "policy": None, "episodes": 10, "out": None, "seed": 0, "scripted": None, "task": None,
              "physics": None, "style": False, "clips": None}
-PLAY_KEYS = {"checkpoint": None, "steps": 600, "out": None, "seed": 0, "robot": 0}
+PLAY_KEYS = {"checkpoint": None, "policy": None, "steps": 600, "out": None, "seed": 0, "robot": 0}
 
 
 def clear_errors(command: str):
@@ -48,12 +50,23 @@ def parse(argv: list[str], defaults: dict, command: str) -> tuple[dict, list[str
             raise SystemExit(f"{command}: arguments are key=value, got {arg!r}; "
                              f"options: {', '.join(defaults)}, or config overrides like task.x=y")
         key, value = arg.split("=", 1)
-        if key in defaults:
+        if key in ENV_GROUPS and not (key in defaults and value.lstrip("-").isdigit()):
+            overrides.append(arg)  # a profile, e.g. robot=thesis_pd (bezlab-play's robot=<int> is an index)
+        elif key in defaults:
             options[key] = OmegaConf.from_dotlist([arg])[key]
         elif "." in key:
             overrides.append(arg)
         else:
             raise SystemExit(f"{command}: unknown option {key!r}; options: {', '.join(defaults)}")
+    if options.get("policy") is not None:  # a pretrained skill shipped in the package
+        from bezlab import policies
+
+        if options["checkpoint"] is not None:
+            raise SystemExit(f"{command}: give checkpoint= or policy=, not both")
+        try:
+            options["checkpoint"] = str(policies.path(str(options["policy"])))
+        except ValueError as err:
+            raise SystemExit(f"{command}: {err}") from None
     if options.get("scripted") is not None:
         if options["checkpoint"] is not None:
             raise SystemExit(f"{command}: give checkpoint= or scripted=, not both")
@@ -61,7 +74,8 @@ def parse(argv: list[str], defaults: dict, command: str) -> tuple[dict, list[str
             raise SystemExit(f"{command}: scripted=<motion> also needs task=<task>, e.g. task=kick")
     elif options["checkpoint"] is None:
         alt = " (or scripted=<motion> task=<task>)" if "scripted" in defaults else ""
-        raise SystemExit(f"{command}: checkpoint=<run dir or checkpoint.pt> is required{alt}")
+        raise SystemExit(f"{command}: checkpoint=<run dir or checkpoint.pt> or policy=<shipped skill> "
+                         f"is required{alt}")
     elif options.get("task") is not None:
         raise SystemExit(f"{command}: task= goes with scripted=; a checkpoint brings its own task")
     return options, overrides
@@ -78,7 +92,7 @@ def run_eval(checkpoint: str, episodes: int = 10, overrides: list[str] = (), out
     def make_env(extra):
         return load_policy(checkpoint, int(episodes), [*overrides, *extra], seed)[0]
 
-    results = evaluate(cfg.task.name, make_env, actor)
+    results = {"profile": profile_of(cfg), "attempts": int(episodes), **evaluate(cfg.task.name, make_env, actor)}
     unstable = {k: v for k, v in results.items() if k.startswith("unstable") and v}
     if unstable:
         print(f"warning: attempts whose physics went unstable are not scored: {unstable}", file=sys.stderr)
@@ -119,7 +133,8 @@ def run_scripted_eval(motion: str, task: str, episodes: int = 10, overrides: lis
         player.bind(env)
         return env
 
-    results = evaluate(task, make_env, player)
+    results = {"profile": profile_of(env_config(task, 1, base)), "attempts": int(episodes),
+               **evaluate(task, make_env, player)}
     if out:
         write_reports(task, results, out, label=f"scripted {motion}")
     return task, results
@@ -177,6 +192,8 @@ def run_play(checkpoint: str, steps: int = 600, out: str | None = None, override
 @clear_errors("bezlab-play")
 def play_main(argv: list[str] | None = None) -> None:
     opts, overrides = parse(sys.argv[1:] if argv is None else argv, PLAY_KEYS, "bezlab-play")
+    if opts["out"] is None and opts["policy"] is not None:  # never write into the installed package
+        opts["out"] = f"{opts['policy']}.rrd"
     summary = run_play(opts["checkpoint"], opts["steps"], opts["out"], overrides, opts["seed"], opts["robot"])
     print(f"wrote {summary['path']} ({summary['steps']} steps, return {summary['return']:.3f}, "
           f"fell: {summary['fell']}); open it with: rerun {summary['path']}")

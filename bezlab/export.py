@@ -36,7 +36,7 @@ from bezlab.training.normalization import RunningNorm
 FORMAT = "bezlab-onnx-policy"
 FORMAT_VERSION = 1
 DEFAULT_OPSET = 13  # onnxruntime >= 1.6 reads it, JetPack 4.x builds included
-EXPORT_KEYS = {"checkpoint": None, "out": None, "opset": DEFAULT_OPSET}
+EXPORT_KEYS = {"checkpoint": None, "policy": None, "out": None, "opset": DEFAULT_OPSET}
 
 # Observation terms as the robot measures them: units, and the `PolicyRunner.observation`
 # argument that carries the raw reading. A term missing here is exported with units "unknown"
@@ -258,6 +258,8 @@ def main(argv: list[str] | None = None) -> None:
 
     opts, overrides = parse(sys.argv[1:] if argv is None else argv, EXPORT_KEYS, "bezlab-export")
     out = None if opts["out"] is None else str(opts["out"])
+    if out is None and opts["policy"] is not None:  # never write into the installed package
+        out = f"{opts['policy']}.onnx"
     try:
         onnx_path, json_path = export(str(opts["checkpoint"]), out, overrides, int(opts["opset"]))
     except FileNotFoundError as err:

@@ -56,6 +56,7 @@ class Robot:
     feet: str = MISSING
     powered: bool = True
     fix_bicep_mass: bool = True
+    fix_com_slips: bool = True
     servo: Servos = field(default_factory=Servos)
 
 

@@ -307,3 +307,18 @@ def test_float64_and_nan_actions_step_and_nothing_non_finite_leaves(tmp_path, mo
     assert out["unstable"].squeeze(-1).tolist() == unstable
     assert torch.isfinite(out["observation"]).all() and torch.isfinite(out["reward"]).all()
     assert list(tmp_path.iterdir()) == []  # no MUJOCO_LOG.TXT
+
+
+# ---------------------------------------------------------------- a NaN clip never reaches training
+def test_a_nan_clip_is_refused_by_amp_training_and_the_judge(tmp_path, trained):
+    from bezlab.amp.clip import load_clip
+
+    clip = load_clip("walk")
+    clip.joint_pos[5, 3] = float("nan")
+    path = clip.save(tmp_path / "nan_walk.npz")
+    run = tmp_path / "run"
+    with pytest.raises(ValueError, match=r"joint_pos is not finite .*frame 5"):
+        train(cheap_cfg("frames=128", "algo=amp", "task=jump", f"algo.amp.clips=[{path}]"), run)
+    assert not (run / "checkpoint.pt").exists()
+    with pytest.raises(SystemExit, match="joint_pos is not finite"):
+        eval_main([f"checkpoint={trained}", "episodes=1", "style=true", f"clips=[{path}]"])

@@ -338,14 +338,21 @@ class TransitionSampler:
     length). States between frames are interpolated (`MotionClip.at`). `sample(n)` returns the
     windows' AMP features as torch tensors [n, k * AMP_OBS_DIM] (frames concatenated oldest first,
     as the policy's (s, s') pairs are), or [n, k, AMP_OBS_DIM] with `flatten=False`.
+    Every clip must pass `bezlab.amp.validate.check_clip` (finite, within joint limits and servo
+    speeds, ...) unless `check=False`.
     """
 
     def __init__(self, clips: Sequence[MotionClip | str] | MotionClip | str, dt: float = 1 / C.CONTROL_HZ,
                  k: int = 2, weights: Sequence[float] | None = None, seed: int | None = None,
-                 dtype: torch.dtype = torch.float32, device: str | torch.device = "cpu"):
+                 dtype: torch.dtype = torch.float32, device: str | torch.device = "cpu", check: bool = True):
         if isinstance(clips, (MotionClip, str, Path)):
             clips = [clips]
         self.clips = [c if isinstance(c, MotionClip) else load_clip(c) for c in clips]
+        if check:  # a NaN or implausible clip never reaches a discriminator (ValueError naming it)
+            from bezlab.amp.validate import check_clip
+
+            for clip in self.clips:
+                check_clip(clip)
         if not self.clips:
             raise ValueError("TransitionSampler needs at least one clip")
         if k < 1 or dt <= 0:

@@ -149,7 +149,8 @@ class BezEnv(EnvBase):
                 self.reward_weights.append(weight)
         self._reward_w = torch.tensor(self.reward_weights)  # [terms], multiplies the stacked values
         self.term_terms = [TERMINATIONS.bind(name, _params(p, f"task.terminations.{name}"), "task.terminations")
-                           for name, p in (task_cfg.get("terminations") or {}).items()]
+                           for name, p in (task_cfg.get("terminations") or {}).items()
+                           if p is not None]  # `task.terminations.<term>=null` switches it off
         self._reward_names = [t.name for t in self.reward_terms]
         self._term_names = [t.name for t in self.term_terms]
 

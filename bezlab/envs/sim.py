@@ -54,6 +54,7 @@ def build_model(robot: Mapping, sim: Mapping, with_ball: bool) -> mujoco.MjModel
     if control_hz <= 0 or substeps < 1:
         raise ValueError(f"sim.control_hz must be > 0 and sim.substeps >= 1, got {control_hz}, {substeps}")
     xml = bez_mjcf(feet=robot["feet"], ball=with_ball, fix_bicep_mass=bool(robot["fix_bicep_mass"]),
+                   fix_com_slips=bool(robot.get("fix_com_slips", True)),
                    timestep=1.0 / (control_hz * substeps),
                    floor_friction=config_number(sim["floor_friction"], "sim.floor_friction"))
     model = mujoco.MjModel.from_xml_string(xml)

@@ -16,14 +16,40 @@ def head_pitch(quat: torch.Tensor) -> torch.Tensor:
     return torch.asin((2 * (w * y - z * x)).clamp(-1, 1))
 
 
+def fall_height(env) -> float:
+    """The fall height the env is configured with (its `fall` termination, else its `fall`
+    reward), else the thesis's 0.275 m."""
+    for term in [*env.term_terms, *env.reward_terms]:
+        if term.name == "fall" and "height" in term.params:
+            return float(term.params["height"])
+    return C.FALL_HEIGHT
+
+
+LEG_JOINTS = [C.joint_index(j) for j in C.ACTUATOR_GROUPS["legs"]]
+SATURATED = 0.99  # |action| at or above this is at the bound (a policy's tanh never reaches 1)
+BALL_MOVED = 0.01  # m: the ball has been kicked once it is this far from where it started
+
+
 @torch.no_grad()
-def run_episodes(env, policy=None) -> dict[str, torch.Tensor]:
-    """One episode per robot, deterministic policy (None: zero actions). Returns per-episode
-    tensors: duration_s, progress_velocity (m/s toward the goal), mean_abs_pitch_deg, fell,
+def run_episodes(env, policy=None, follow_through_s: float | None = None,
+                 ignore_terminations: tuple[str, ...] = ()) -> dict[str, torch.Tensor]:
+    """One episode per robot, deterministic policy (None: zero actions). An attempt ends when
+    the env says done, except for the terminations named in `ignore_terminations` (training
+    devices such as "ball in goal", which would cut the attempt before the robot falls), or
+    `follow_through_s` after the ball first moves (the whole kick, falls after contact included).
+
+    Returns per-episode tensors: duration_s, progress_velocity (m/s of distance to the goal
+    closed), toward_goal_velocity (mean of unit(goal - torso) . v_xy, the thesis's
+    VelocityForwardReward), mean_abs_pitch_deg, fell (torso below the configured fall height
+    anywhere in the attempt),
     reached_goal, unstable (the env reset the robot because its physics blew up), return, the torso's x distance, highest rise, top x/z speeds and number of
-    flight phases (all sole corners off the floor), plus the torso path's end and, with a ball, the ball's start
-    and end, its top speed and its closest approach to the goal (ball_goal_min_dist, m)."""
+    flight phases (all sole corners off the floor), action smoothness (action_delta: mean |a_t -
+    a_t-1| of the leg actions per control step; saturated: share of leg actions at the bound),
+    the torso path's end and, with a ball, the ball's start and end, its top speed, its closest
+    approach to the goal (ball_goal_min_dist, m) and when it first moved (kick_time_s, NaN if never)."""
     n = env.num_envs
+    fall_z = fall_height(env)
+    ignored = [i for i, t in enumerate(env.term_terms) if t.name in ignore_terminations]
     td = env.reset()
     s = env.state
     start_dist = (env.goal_xy - s.torso_pos[:, :2]).norm(dim=-1)
@@ -42,16 +68,26 @@ def run_episodes(env, policy=None) -> dict[str, torch.Tensor]:
     start_pos = s.torso_pos.clone()
     rise_max, vz_max, vx_max = torch.zeros(n), torch.zeros(n), torch.zeros(n)
     flights, airborne = torch.zeros(n), torch.zeros(n, dtype=torch.bool)
+    toward_sum, delta_sum, saturated_sum = torch.zeros(n), torch.zeros(n), torch.zeros(n)
+    prev_action = torch.zeros(n, len(LEG_JOINTS))
+    kick_step = torch.full((n,), -1)  # the step the ball first moved, -1 before
+    follow_steps = None if follow_through_s is None else int(round(follow_through_s / env.sim.control_dt))
     with set_exploration_type(ExplorationType.DETERMINISTIC):
-        for _ in range(env.max_steps):
+        for step in range(env.max_steps):
             td["action"] = torch.zeros(n, 18) if policy is None else policy(td)["action"]
+            legs = td["action"][:, LEG_JOINTS].clamp(-1, 1)
             out = env.step(td)
             nxt, s = out["next"], env.state
             live = active.clone()
             steps += live.float()
             pitch_sum += torch.where(live, head_pitch(s.head_quat).abs(), 0.0)
             ret += torch.where(live, nxt["reward"].squeeze(-1), 0.0)
-            fell |= live & (s.torso_pos[:, 2] < C.FALL_HEIGHT)
+            toward = (torch.nn.functional.normalize(s.to_goal, dim=-1) * s.lin_vel_world[:, :2]).sum(-1)
+            toward_sum += torch.where(live, toward, 0.0)
+            delta_sum += torch.where(live, (legs - prev_action).abs().mean(-1), 0.0)
+            saturated_sum += torch.where(live, (legs.abs() >= SATURATED).float().mean(-1), 0.0)
+            prev_action = legs
+            fell |= live & (s.torso_pos[:, 2] < fall_z)
             unstable |= live & nxt["unstable"].squeeze(-1)
             end_dist = torch.where(live, s.goal_distance, end_dist)
             end_pos = torch.where(live[:, None], s.torso_pos, end_pos)
@@ -67,20 +103,34 @@ def run_episodes(env, policy=None) -> dict[str, torch.Tensor]:
                                                torch.where(live, s.ball_vel[:, :2].norm(dim=-1), 0.0))
                 ball_goal_min = torch.where(live, torch.minimum(
                     ball_goal_min, (s.ball_pos[:, :2] - env.goal_xy).norm(dim=-1)), ball_goal_min)
-            active &= ~nxt["done"].squeeze(-1)
+                moved = (s.ball_pos[:, :2] - ball_start[:, :2]).norm(dim=-1) > BALL_MOVED
+                kick_step = torch.where(live & moved & (kick_step < 0), step, kick_step)
+            done = nxt["done"].squeeze(-1)
+            if ignored:  # done only by what is not ignored: the time limit, unstable, other terms
+                fired = torch.stack([nxt["termination_terms", t.name].squeeze(-1) for t in env.term_terms], -1)
+                kept = torch.ones(fired.shape[-1], dtype=torch.bool)
+                kept[ignored] = False
+                done = nxt["truncated"].squeeze(-1) | (fired & kept).any(-1)
+            if follow_steps is not None:
+                done = done | ((kick_step >= 0) & (step - kick_step >= follow_steps))
+            active &= ~done
             if not active.any():
                 break
             td = env.step_mdp(out)
     duration = steps * env.sim.control_dt
+    per_step = steps.clamp_min(1)
     result = {
         "duration_s": duration,
         "progress_velocity": (start_dist - end_dist) / duration.clamp_min(1e-6),
-        "mean_abs_pitch_deg": pitch_sum / steps.clamp_min(1) * 180 / math.pi,
+        "toward_goal_velocity": toward_sum / per_step,
+        "action_delta": delta_sum / per_step, "saturated": saturated_sum / per_step,
+        "mean_abs_pitch_deg": pitch_sum / per_step * 180 / math.pi,
         "fell": fell, "unstable": unstable, "reached_goal": end_dist < 0.1 + 1e-6, "return": ret, "end_pos": end_pos,
         "distance_x": end_pos[:, 0] - start_pos[:, 0], "rise_z_max": rise_max,
         "velocity_z_max": vz_max, "velocity_x_max": vx_max, "flights": flights,
     }
     if ball_end is not None:
         result |= {"ball_start": ball_start, "ball_end": ball_end, "ball_speed_max": ball_speed_max,
-                   "ball_goal_min_dist": ball_goal_min}
+                   "ball_goal_min_dist": ball_goal_min,
+                   "kick_time_s": torch.where(kick_step >= 0, kick_step.float() * env.sim.control_dt, math.nan)}
     return result

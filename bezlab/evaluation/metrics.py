@@ -19,8 +19,22 @@ def count_of(flags, scored) -> int:
     return int((flags & scored).sum())
 
 
+def smoothness(r: dict, scored) -> dict:
+    """The leg actions' mean |change| per control step and the share of them at the bound (%)."""
+    saturated = mean_of(r["saturated"], scored)
+    return {"action_delta": mean_of(r["action_delta"], scored),
+            "saturated_pct": None if saturated is None else 100 * saturated}
+
+
+FOLLOW_THROUGH_S = 2.0  # a kick attempt lasts this long after the ball first moves
+# terminations that shape kick training but would end an attempt before its outcome is known
+KICK_TRAINING_ONLY = ("ball_in_goal", "ball_out_of_bound", "too_far")
+
+
 def walk_metrics(make_env: Callable, policy) -> dict[str, float]:
-    """Walk: average velocity toward a straight goal and toward random goals, pitch, fell.
+    """Walk: average velocity toward a straight goal and toward random goals (the mean of
+    unit(goal - torso) . v_xy over the attempt, as the thesis's reward; progress_*: distance to
+    the goal closed per second), pitch, fell.
     Here and in every task, an attempt whose physics went unstable is counted (unstable_of_n)
     and left out of every other figure."""
     straight = run_episodes(make_env(["task.params.goal_mode=fixed"]), policy)
@@ -28,13 +42,16 @@ def walk_metrics(make_env: Callable, policy) -> dict[str, float]:
     n = len(straight["fell"])
     ok, ok_random = ~straight["unstable"], ~random["unstable"]
     return {
-        "velocity_straight_m_s": mean_of(straight["progress_velocity"], ok),
-        "velocity_random_m_s": mean_of(random["progress_velocity"], ok_random),
+        "velocity_straight_m_s": mean_of(straight["toward_goal_velocity"], ok),
+        "velocity_random_m_s": mean_of(random["toward_goal_velocity"], ok_random),
+        "progress_straight_m_s": mean_of(straight["progress_velocity"], ok),
+        "progress_random_m_s": mean_of(random["progress_velocity"], ok_random),
         "pitch_deg": mean_of(straight["mean_abs_pitch_deg"], ok),
         f"fell_of_{n}": count_of(straight["fell"], ok),
         f"fell_random_of_{n}": count_of(random["fell"], ok_random),
         f"reached_goal_of_{n}": count_of(straight["reached_goal"], ok),
         "episode_s": mean_of(straight["duration_s"], ok),
+        **smoothness(straight, ok),
         f"unstable_of_{n}": int((~ok).sum()),
         f"unstable_random_of_{n}": int((~ok_random).sum()),
     }
@@ -43,10 +60,12 @@ def walk_metrics(make_env: Callable, policy) -> dict[str, float]:
 def kick_metrics(make_env: Callable, policy) -> dict[str, float]:
     """Kick: kick velocity (the ball's top speed, m/s, mean over attempts); accuracy, the
     attempts whose ball came within task.params.goal_radius (0.1 m) of the goal (1, 0) while the
-    attempt lasted; pitch; fell. Also the ball's travel and, over the attempts whose ball moved
-    more than 5 cm, the angle between its path (start to end) and the goal direction."""
+    attempt lasted; pitch; fell. An attempt lasts until FOLLOW_THROUGH_S after the ball first
+    moves (or the episode's end): reaching the goal area or leaving the training bounds does not
+    end it, so a fall after contact is a fall. Also the ball's travel and, over the attempts whose
+    ball moved more than 5 cm, the angle between its path (start to end) and the goal direction."""
     env = make_env([])
-    r = run_episodes(env, policy)
+    r = run_episodes(env, policy, follow_through_s=FOLLOW_THROUGH_S, ignore_terminations=KICK_TRAINING_ONLY)
     n = len(r["fell"])
     start, end = r["ball_start"][:, :2], r["ball_end"][:, :2]
     radius = float(env.task.cfg.get("goal_radius", 0.1))
@@ -61,6 +80,8 @@ def kick_metrics(make_env: Callable, policy) -> dict[str, float]:
         "ball_travel_m": mean_of((end - start).norm(dim=-1), ok),
         "ball_angle_error_deg": None if angle is None else angle * 180 / math.pi,
         "episode_s": mean_of(r["duration_s"], ok),
+        "kick_time_s": mean_of(r["kick_time_s"], ok & r["kick_time_s"].isfinite()),
+        **smoothness(r, ok),
         f"unstable_of_{n}": int((~ok).sum()),
     }
 
@@ -80,6 +101,7 @@ def jump_metrics(make_env: Callable, policy) -> dict[str, float]:
         "pitch_deg": mean_of(ep["mean_abs_pitch_deg"], ok),
         f"fell_of_{n}": count_of(ep["fell"], ok),
         "episode_s": mean_of(ep["duration_s"], ok),
+        **smoothness(ep, ok),
         f"unstable_of_{n}": int((~ok).sum()),
     }
 

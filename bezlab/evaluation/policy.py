@@ -13,6 +13,7 @@ from bezlab.training.models import make_actor_critic, recurrent_env
 
 
 _ABSENT = object()
+ENV_GROUPS = ("robot", "sim", "randomization")  # config groups an evaluation may swap whole
 
 
 def checkpoint_config(ckpt: dict, num_envs: int, overrides: Sequence[str] = ()) -> DictConfig:
@@ -20,6 +21,15 @@ def checkpoint_config(ckpt: dict, num_envs: int, overrides: Sequence[str] = ()) 
     checked like a training config: an unknown key or a bad value is a ValueError naming it."""
     cfg = OmegaConf.create(ckpt["config"])
     cfg.num_envs = num_envs
+    groups = [o for o in overrides if o.split("=", 1)[0] in ENV_GROUPS]
+    overrides = [o for o in overrides if o not in groups]
+    for o in groups:  # a whole group from conf/, e.g. robot=thesis_pd
+        from bezlab.envs.factory import available, compose_config
+
+        group, name = o.split("=", 1)
+        if name not in available(group):
+            raise ValueError(f"unknown {group} profile {name!r}; available: {available(group)}")
+        cfg[group] = compose_config("env", [o])[group]
     try:
         extra = OmegaConf.from_dotlist([o.lstrip("+") for o in overrides])
     except Exception as err:  # omegaconf's grammar errors name the override
@@ -46,3 +56,27 @@ def load_policy(path: str, num_envs: int, overrides: Sequence[str] = (), seed: i
     actor.load_state_dict(ckpt["actor"])
     actor.eval()
     return recurrent_env(env, actor), actor, cfg
+
+
+def profile_of(cfg) -> str:
+    """The physics profile a config runs, e.g. "robot=bez sim=default" or "robot=thesis_pd
+    sim=thesis"; a group whose values match none of its configs is shown as <closest>+changes."""
+    from bezlab.envs.factory import available, compose_config
+
+    parts = []
+    for group in ("robot", "sim"):
+        mine = OmegaConf.to_container(cfg[group], resolve=True)
+        best, fewest = None, None
+        for name in available(group):
+            ref = OmegaConf.to_container(compose_config("env", [f"{group}={name}"])[group], resolve=True)
+            diff = _differences(mine, ref)
+            if fewest is None or diff < fewest:
+                best, fewest = name, diff
+        parts.append(f"{group}={best}" + ("" if fewest == 0 else "+changes"))
+    return " ".join(parts)
+
+
+def _differences(a, b) -> int:
+    if isinstance(a, dict) and isinstance(b, dict):
+        return sum(_differences(a.get(k), b.get(k)) for k in a.keys() | b.keys())
+    return int(a != b)

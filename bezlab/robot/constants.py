@@ -74,6 +74,9 @@ RPM = 2 * math.pi / 60
 SERVOS: dict[str, dict[str, float]] = {
     "mx28": {"stall_torque": 2.5, "no_load_speed": 55 * RPM, "resolution": math.radians(0.33)},
     "ax12": {"stall_torque": 1.5, "no_load_speed": 59 * RPM, "resolution": math.radians(0.29)},
+    # the thesis's Isaac Gym drive (robot=thesis_pd): an ideal PD drive with a 2.5 N m effort
+    # limit on every joint and no torque-speed line (no back-EMF, so no no-load speed)
+    "ideal_pd": {"stall_torque": 2.5, "no_load_speed": math.inf, "resolution": 0.0},
 }
 # Actuator groups: legs are MX-28, arms and head AX-12 (the URDF's 2.5 / 1.5 N·m efforts).
 ACTUATOR_GROUPS: dict[str, tuple[str, ...]] = {

@@ -6,7 +6,8 @@ Corrections to the URDF figures, each a config switch where it changes the physi
   `fix_bicep_mass` (default) it is 0.213 kg; total mass 3.253 kg instead of the URDF's 2.828 kg.
 - calve COM z is written "-0.0150123e-3" and ankle COM "-0.020939e-3 0 0.011313e-3": the e-3
   is a slip (the ankle carries two MX-28s like the hip_front, whose COM is (-0.0209, 0, -0.0113));
-  we use -0.0150123 and (-0.020939, 0, 0.011313).
+  we use -0.0150123 and (-0.020939, 0, 0.011313) with `fix_com_slips` (default); without it, the
+  URDF's figures as written (the thesis's Isaac Gym model read them so).
 - hip_side's collision box is 0.05 mm thick in the URDF; kept, it only meets other bodies.
 Collision geometry is the URDF's boxes ("smallest bounding boxes" as in the thesis); contacts
 between a body and its parent are off (MuJoCo's filterparent), and the grandparent pairs that
@@ -102,11 +103,17 @@ def _mirror(link: Link, side: str) -> Link:
                 (ixx, iyy, izz, -ixy, ixz, -iyz), fy(link.box_pos), link.box_size)
 
 
-def links(fix_bicep_mass: bool = True) -> list[Link]:
+# the URDF's COMs as written, e-3 slips included (fix_com_slips=False)
+URDF_COM = {"calve": (0, -3.259e-7, -0.0150123e-3), "ankle": (-0.020939e-3, 0, 0.011313e-3)}
+
+
+def links(fix_bicep_mass: bool = True, fix_com_slips: bool = True) -> list[Link]:
     """All 19 massive links of Bez, parents before children."""
     out = [TORSO]
+    leg = LEFT_LEG if fix_com_slips else tuple(
+        Link(**{**link.__dict__, "com": URDF_COM.get(link.name, link.com)}) for link in LEFT_LEG)
     for side in ("left", "right"):
-        out += [_mirror(link, side) for link in LEFT_LEG + LEFT_ARM]
+        out += [_mirror(link, side) for link in leg + LEFT_ARM]
     out += [NECK, HEAD]
     if not fix_bicep_mass:
         out = [Link(**{**l.__dict__, "mass": BICEP_MASS_URDF}) if l.name.endswith("bicep") else l
@@ -166,7 +173,7 @@ def _body_xml(link: Link, children: dict[str, list[Link]], feet: str, indent: in
 
 
 def bez_mjcf(feet: str = "flat", ball: bool = True, fix_bicep_mass: bool = True,
-             timestep: float = 1 / 240, floor_friction: float = 1.0) -> str:
+             timestep: float = 1 / 240, floor_friction: float = 1.0, fix_com_slips: bool = True) -> str:
     """MJCF text of Bez on a floor, with an optional ball and a goal marker (mocap, no contact).
 
     Servo parameters in the default classes are placeholders; `bezlab.robot.servo` writes the
@@ -174,7 +181,7 @@ def bez_mjcf(feet: str = "flat", ball: bool = True, fix_bicep_mass: bool = True,
     """
     if feet not in ("flat", "cleats"):
         raise ValueError(f"robot.feet must be one of ['flat', 'cleats'], got {feet!r}")
-    all_links = links(fix_bicep_mass)
+    all_links = links(fix_bicep_mass, fix_com_slips)
     children: dict[str, list[Link]] = {}
     for link in all_links[1:]:
         children.setdefault(link.parent, []).append(link)

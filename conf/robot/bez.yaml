@@ -3,6 +3,7 @@
 feet: flat             # flat | cleats ("new feet": soccerbot_box_sensor.urdf's four cleats)
 powered: true          # false: servo torque off (no position loop, open motor circuit)
 fix_bicep_mass: true   # URDF says 0.000213 kg, a unit slip for 0.213 kg (see bezlab.robot.mjcf)
+fix_com_slips: true    # calve/ankle COMs without the URDF's stray e-3 (see bezlab.robot.mjcf)
 servo:
   legs:                # MX-28: 2.5 N m stall, 55 rpm no load
     model: mx28

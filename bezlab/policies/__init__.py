@@ -1,0 +1,58 @@
+"""Pretrained skills that install with bezlab: `bezlab-eval policy=walk`, `bezlab-play
+policy=kick`, `bezlab-export policy=walk` run them on a fresh install, with no training.
+
+Each `<name>.pt` holds a trained actor with its observation normaliser (no critic, no optimiser
+state), the config that made it, and where it came from: `python -m bezlab.policies <run dir>
+<name>` writes one from a training run's checkpoint. They load like checkpoints, with
+`torch.load(weights_only=True)`.
+"""
+
+from __future__ import annotations
+
+import argparse
+from importlib import resources
+from pathlib import Path
+
+# what a shipped policy keeps of a training checkpoint
+KEPT = ("actor", "config", "overrides", "obs_dim", "frames", "iteration", "minutes")
+
+
+def folder() -> Path:
+    return Path(str(resources.files("bezlab.policies")))
+
+
+def available() -> list[str]:
+    """Names of the shipped policies, e.g. ["kick", "walk", "walk_thesis_pd"]."""
+    return sorted(p.stem for p in folder().glob("*.pt"))
+
+
+def path(name: str) -> Path:
+    """The file of a shipped policy, by name; a clear error naming the ones there are."""
+    if name not in available():
+        raise ValueError(f"unknown policy {name!r}; shipped policies: {available()}")
+    return folder() / f"{name}.pt"
+
+
+def ship(run: str | Path, name: str, out_dir: str | Path | None = None) -> Path:
+    """Write a training run's final policy as `<out_dir or the package>/<name>.pt`."""
+    from bezlab.curricula.curriculum import checked_name
+    from bezlab.training import checkpoint
+
+    name = checked_name(name, "name")
+    ckpt = checkpoint.load(run)
+    if not ckpt.get("final", False):
+        raise ValueError(f"{run} is not a finished run (its checkpoint is not final)")
+    policy = {k: ckpt[k] for k in KEPT if k in ckpt}
+    policy["final"] = True
+    policy["source"] = str(checkpoint.resolve(run))
+    return checkpoint.save_atomic(policy, Path(out_dir or folder()) / f"{name}.pt")
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(prog="python -m bezlab.policies", description=ship.__doc__)
+    parser.add_argument("run", help="a finished run dir or checkpoint.pt")
+    parser.add_argument("name", help="the policy's name, e.g. walk")
+    parser.add_argument("--out-dir", default=None, help="where to write (default: the package)")
+    args = parser.parse_args(argv)
+    out = ship(args.run, args.name, args.out_dir)
+    print(f"wrote {out} ({out.stat().st_size / 1024:.0f} KiB)")

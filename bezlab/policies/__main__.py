@@ -1,0 +1,3 @@
+from bezlab.policies import main
+
+main()

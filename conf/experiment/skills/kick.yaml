@@ -1,0 +1,31 @@
+# @package _global_
+# Skill recipe: the kick in the default servos, trained on whole attempts. A training episode
+# lasts 3 s and reaching the goal area does not end it (bezlab-eval's attempt runs 2 s past the
+# first ball movement), so falling after the kick costs what falling before it does; after the
+# kick, moving and crouching are penalised (the thesis's "stop the robot running on").
+# Target (issue 12): >= 1.5 m/s, 10/10 accurate, fell <= 1/10 with the 2 s follow-through.
+defaults:
+  - override /task: kick
+  - _self_
+
+experiment:
+  name: skills/kick
+  parent: null
+  change: "kick on whole attempts: 3 s episodes, no ball-in-goal termination, alive/upright, after-kick penalties"
+  note: ""
+  changes: []
+frames: 4_000_000
+task:
+  episode_length_s: 3.0
+  rewards:
+    velocity_to_ball: {weight: 1.0, max_speed: 0.5}
+    ball_velocity_forward: {weight: 1.0}
+    win: {weight: 0.2, bonus: 100.0, time_scaled: false}
+    velocity_after_kick: {weight: -1.0, distance: 0.1}
+    height_after_kick: {weight: -5.0, target: 0.32, distance: 0.1}
+    alive: {weight: 0.5}
+    upright: {weight: 0.2}
+    fall: {weight: -10.0, height: 0.275}
+    action_rate: {weight: -0.01}
+  terminations:
+    ball_in_goal: null

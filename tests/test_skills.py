@@ -1,0 +1,139 @@
+"""The skills' terms of comparison: the thesis's physics profile, honest attempts in the
+evaluation (whole kicks, the configured fall height, smoothness, the profile named), and the
+pretrained policies that ship in the package."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+import torch
+
+import bezlab
+from bezlab import policies
+from bezlab.cli import eval_main, run_scripted_eval
+from bezlab.envs.factory import compose_config, env_config
+from bezlab.evaluation.episodes import run_episodes
+from bezlab.evaluation.policy import load_policy, profile_of
+from bezlab.robot.mjcf import links
+
+THESIS = ["robot=thesis_pd", "sim=thesis", "~task.terminations.fall"]
+
+
+def stand(overrides: list[str], seconds: float = 5.0, n: int = 8) -> tuple[float, float]:
+    """(lowest torso height, fastest joint speed) of n robots holding the ready pose (action 0)."""
+    env = bezlab.make_env("walk", n, overrides, seed=3)
+    td = env.reset()
+    low, fast = math.inf, 0.0
+    for _ in range(int(round(seconds / env.sim.control_dt))):
+        td["action"] = torch.zeros(n, 18)
+        td = env.step_mdp(env.step(td))
+        low = min(low, float(env.state.torso_pos[:, 2].min()))
+        fast = max(fast, float(env.state.joint_vel.abs().max()))
+    return low, fast
+
+
+# ---------------------------------------------------------------- robot=thesis_pd sim=thesis
+def test_thesis_profile_is_the_isaac_gym_drive_at_60_hz():
+    cfg = compose_config("env", ["robot=thesis_pd", "sim=thesis"])
+    env = bezlab.make_env("walk", 1, ["robot=thesis_pd", "sim=thesis"])
+    m, act = env.sim.model, env.sim.actuators
+    assert env.sim.control_dt == pytest.approx(1 / 60) and m.opt.timestep == pytest.approx(1 / 480)
+    assert (m.actuator_gainprm[act, 0] == 100).all() and (m.actuator_forcerange[act, 1] == 2.5).all()
+    assert (m.actuator_biasprm[act, 2] == -7.5).all()  # kd inside the 2.5 N m clamp, as Isaac's drive
+    dof = env.sim.joint_dof
+    assert m.dof_damping[dof] == pytest.approx([0.0] * 18)  # no back-EMF: no torque-speed line
+    assert m.dof_armature[dof] == pytest.approx([0.001] * 18)
+    assert m.dof_frictionloss[dof] == pytest.approx([0.1] * 18)
+    assert cfg.robot.fix_com_slips is False
+
+
+def test_thesis_profile_stands_five_seconds_at_zero_action():
+    low, fast = stand(THESIS)
+    assert low > 0.30 and fast < 2.0
+
+
+def test_the_clamped_kd_chatters_at_the_thesis_physics_step_which_is_why_sim_thesis_is_finer():
+    # Isaac stepped PhysX at 1/120 s; MuJoCo's clamped kd at 1/120 s chatters and Bez falls
+    low, fast = stand([*THESIS, "sim.substeps=2"])
+    assert low < 0.2 and fast > 10
+
+
+def test_com_slips_are_a_switch():
+    fixed = {l.name: l.com for l in links(fix_com_slips=True)}
+    urdf = {l.name: l.com for l in links(fix_com_slips=False)}
+    assert fixed["left_calve"][2] == pytest.approx(-0.0150123) and urdf["left_calve"][2] == pytest.approx(-0.0150123e-3)
+    assert urdf["right_ankle"][0] == pytest.approx(-0.020939e-3)
+    assert {k for k in fixed if fixed[k] != urdf[k]} == {f"{s}_{n}" for s in ("left", "right") for n in ("calve", "ankle")}
+
+
+def test_profile_of_names_the_physics():
+    assert profile_of(compose_config("env", [])) == "robot=bez sim=default"
+    assert profile_of(compose_config("env", ["robot=thesis_pd", "sim=thesis"])) == "robot=thesis_pd sim=thesis"
+    assert profile_of(compose_config("env", ["sim.floor_friction=0.5"])) == "robot=bez sim=default+changes"
+
+
+# ---------------------------------------------------------------- honest attempts
+def test_a_kick_attempt_lasts_two_seconds_past_the_first_ball_movement():
+    # the team's scripted kick reaches the goal area (which ends a training episode); the attempt
+    # goes on for 2 s after the ball first moved, so a fall after contact would count
+    _, r = run_scripted_eval("rightkick", "kick", episodes=2)
+    assert r["accuracy_of_2"] == 2 and r["fell_of_2"] == 0 and r["kick_time_s"] > 7
+    assert r["episode_s"] == pytest.approx(r["kick_time_s"] + 2.0, abs=2 / 120)
+    assert r["profile"] == "robot=bez sim=default" and r["attempts"] == 2
+
+
+@pytest.mark.parametrize("height, fell", [(0.6, True), (0.2, False)])
+def test_fell_uses_the_configured_fall_height(height, fell):
+    env = bezlab.make_env("walk", 3, [f"task.terminations.fall.height={height}", "task.episode_length_s=0.2"])
+    assert run_episodes(env)["fell"].tolist() == [fell] * 3
+
+
+def test_smoothness_of_a_bang_bang_policy():
+    env = bezlab.make_env("walk", 2, ["task.episode_length_s=0.1"])  # 12 control steps
+    sign = {"s": -1.0}
+
+    def bang_bang(td):
+        sign["s"] = -sign["s"]
+        return td.set("action", torch.full((2, 18), sign["s"]))
+
+    r = run_episodes(env, bang_bang)
+    t = env.max_steps
+    assert r["action_delta"].tolist() == pytest.approx([(1 + 2 * (t - 1)) / t] * 2)
+    assert r["saturated"].tolist() == [1.0, 1.0]
+    still = run_episodes(env)
+    assert still["action_delta"].tolist() == [0.0, 0.0] and still["saturated"].tolist() == [0.0, 0.0]
+
+
+# ---------------------------------------------------------------- pretrained skills
+def test_an_unknown_policy_names_the_shipped_ones():
+    with pytest.raises(SystemExit, match="shipped policies"):
+        eval_main(["policy=no_such_skill"])
+
+
+def test_ship_keeps_the_policy_only(tmp_path):
+    from bezlab.train import train
+
+    run = tmp_path / "run"
+    train(compose_config("train", ["num_envs=4", "algo.horizon=8", "algo.minibatch=32", "algo.hidden=[8,8]",
+                                   "frames=64", "eval.episodes=0", "record.steps=0"]), run)
+    path = policies.ship(run, "tiny", tmp_path)
+    shipped = torch.load(path, weights_only=True)
+    assert "critic" not in shipped and "optim" not in shipped and "actor" in shipped
+    env, actor, _ = load_policy(str(path), 2)
+    out = env.step(actor(env.reset()))
+    assert torch.isfinite(out["next", "observation"]).all()
+
+
+@pytest.mark.parametrize("name", policies.available())
+def test_each_shipped_policy_loads_takes_a_step_and_is_small(name):
+    path = policies.path(name)
+    assert path.stat().st_size <= 1 << 20
+    env, actor, cfg = load_policy(str(path), 2)
+    out = env.step(actor(env.reset()))
+    assert torch.isfinite(out["next", "observation"]).all() and torch.isfinite(out["action"]).all()
+
+
+def test_a_termination_set_to_null_is_off():
+    env = bezlab.make_env("kick", 2, ["task.terminations.ball_in_goal=null"])
+    assert "ball_in_goal" not in [t.name for t in env.term_terms] and "fall" in [t.name for t in env.term_terms]
