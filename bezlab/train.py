@@ -21,14 +21,12 @@ import torch
 from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig, OmegaConf, open_dict
 from torchrl.collectors import Collector, MultiSyncCollector
-from torchrl.modules import set_recurrent_mode
-from torchrl.objectives import ClipPPOLoss
-from torchrl.objectives.value import GAE
 from torchrl.record.loggers import get_logger
 from tqdm import tqdm
 
 from bezlab.curricula import Curriculum
 from bezlab.envs.factory import compose_config, config_dir, env_from_config
+from bezlab.objectives.ppo import PPO
 from bezlab.schema import check_train
 from bezlab.training import checkpoint
 from bezlab.training.run_dir import (RunLock, check_resume_source, drop_logged_after, resumed_config,
@@ -94,19 +92,6 @@ class EnvMaker:
         return recurrent_env(env, actor)
 
 
-def adapt_lr(optim, kl: float, algo) -> float:
-    """rl_games' adaptive rule: shrink lr when KL overshoots 2x the target, grow it below half."""
-    lr = optim.param_groups[0]["lr"]
-    if algo.kl_target is not None:
-        if kl > 2.0 * algo.kl_target:
-            lr = max(lr / 1.5, algo.lr_min)
-        elif kl < 0.5 * algo.kl_target:
-            lr = min(lr * 1.5, algo.lr_max)
-        for group in optim.param_groups:
-            group["lr"] = lr
-    return lr
-
-
 def train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None = None) -> dict:
     """Run PPO as configured; return the final metrics. Used by the Hydra app and the tests.
     `overrides` (the command line that made the run) is saved with each checkpoint, so that a
@@ -125,15 +110,6 @@ def load_weights(module: torch.nn.Module, state: dict, source: str) -> None:
     except RuntimeError as err:
         raise ValueError(f"{source}: its networks do not fit this config ({str(err).splitlines()[0]}...); "
                          "keep algo.hidden, algo.lstm_hidden and task.observations as they were") from None
-
-
-def check_finite(what: str, value: torch.Tensor, iteration: int, run_dir: Path) -> None:
-    """Stop at the first non-finite loss or gradient: the last checkpoint on disk stays the last good one."""
-    if not torch.isfinite(value).all():
-        raise FloatingPointError(
-            f"non-finite {what} ({float(value):.3g}) at iteration {iteration}: training stopped before "
-            f"the policy was changed by it; the last good checkpoint is {run_dir / 'checkpoint.pt'}. "
-            "Look for a reward term or weight that overflows, or a learning rate that is too high.")
 
 
 def _train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None) -> dict:
@@ -155,19 +131,14 @@ def _train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None) -> dict:
         start = checkpoint.load(cfg.init_from)
         load_weights(actor, start["actor"], f"init_from={cfg.init_from}")
         load_weights(critic, start["critic"], f"init_from={cfg.init_from}")
-    loss_fn = ClipPPOLoss(actor, critic, clip_epsilon=cfg.algo.clip_epsilon,
-                          entropy_coeff=cfg.algo.entropy_coef, critic_coeff=cfg.algo.critic_coef,
-                          loss_critic_type=cfg.algo.loss_critic_type,
-                          normalize_advantage=cfg.algo.normalize_advantage)
-    advantage = GAE(gamma=cfg.algo.gamma, lmbda=cfg.algo.lmbda, value_network=critic)
-    optim = torch.optim.Adam(loss_fn.parameters(), lr=cfg.algo.lr)
-    amp = AMPStyle(amp_cfg, base_env.sim.control_dt, cfg.seed) if amp_cfg is not None else None
+    amp = AMPStyle(amp_cfg, base_env.control_dt, cfg.seed) if amp_cfg is not None else None
+    ppo = PPO(actor, critic, norm, cfg.algo, extensions=[amp] if amp is not None else [], recurrent=recurrent)
 
     frames_done, iteration, minutes_before = 0, 0, 0.0
     if resume:  # same frame count, optimiser state and normalisation as when it stopped
         load_weights(actor, resume["actor"], f"resume={cfg.resume}")
         load_weights(critic, resume["critic"], f"resume={cfg.resume}")
-        optim.load_state_dict(resume["optim"])
+        ppo.optim.load_state_dict(resume["optim"])
         frames_done, iteration = resume["frames"], resume["iteration"]
         minutes_before = resume.get("minutes", 0.0)
         if amp is not None:
@@ -194,9 +165,11 @@ def _train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None) -> dict:
     def save(final: bool = False, path: Path = run_dir / "checkpoint.pt") -> None:
         for name, module in (("actor", actor), ("critic", critic)):  # never write a broken policy
             params = torch.cat([p.detach().reshape(-1) for p in module.parameters()])
-            check_finite(f"{name} parameter", params.abs().max(), iteration, run_dir)
+            if not torch.isfinite(params).all():
+                raise FloatingPointError(f"non-finite {name} parameters at iteration {iteration}: not saved; "
+                                         f"the last good checkpoint is {run_dir / 'checkpoint.pt'}")
         checkpoint.save_atomic({
-            "actor": actor.state_dict(), "critic": critic.state_dict(), "optim": optim.state_dict(),
+            "actor": actor.state_dict(), "critic": critic.state_dict(), "optim": ppo.optim.state_dict(),
             "frames": frames_done, "iteration": iteration, "final": final,
             "config": plain_cfg, "overrides": overrides, "obs_dim": base_env.obs_dim,
             "curriculum": curriculum.state_dict(),
@@ -237,45 +210,22 @@ def _train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None) -> dict:
                 raise RuntimeError(f"stopped: over {UNSTABLE_STOP:.0%} of the robot-steps were unstable in "
                                    f"{UNSTABLE_PATIENCE} iterations running; the physics config blows up")
 
-            # PPO update: normalisation statistics, GAE, then epochs of shuffled minibatches.
-            amp_metrics = amp.add_style_reward(batch) if amp is not None else {}  # style reward
-            norm.update(batch["observation"])
-            batch["next", "reward"] = batch["next", "reward"] * cfg.algo.reward_scale
-            with torch.no_grad():
-                advantage(batch)
-            # minibatches of single steps, or of whole robot rows [b, T] for a recurrent policy
-            data = batch.reshape(-1, batch.shape[-1]) if recurrent else batch.reshape(-1)
-            rows = max(1, cfg.algo.minibatch // data.shape[-1]) if recurrent else cfg.algo.minibatch
-            kls = []
-            for _ in range(cfg.algo.epochs):
-                for idx in torch.randperm(data.shape[0]).split(rows):
-                    with set_recurrent_mode(recurrent):
-                        out = loss_fn(data[idx])
-                    loss = sum(v for k, v in out.items() if k.startswith("loss_"))
-                    check_finite("loss", loss.detach(), iteration, run_dir)
-                    optim.zero_grad()
-                    loss.backward()
-                    grad_norm = torch.nn.utils.clip_grad_norm_(loss_fn.parameters(), cfg.algo.max_grad_norm)
-                    check_finite("gradient norm", grad_norm, iteration, run_dir)
-                    optim.step()
-                    kls.append(float(out["kl_approx"]))
-                    if amp is not None:  # a discriminator step beside each PPO minibatch
-                        amp_metrics |= amp.update()
-                        check_finite("AMP discriminator loss",
-                                     torch.tensor(amp_metrics.get("amp/loss_discriminator", 0.0)), iteration, run_dir)
-                lr = adapt_lr(optim, sum(kls[-3:]) / len(kls[-3:]), cfg.algo)
+            # PPO update: extensions shape the reward (AMP's style), normaliser, GAE, minibatch epochs
+            try:
+                update = ppo.update(batch)
+            except FloatingPointError as err:
+                raise FloatingPointError(
+                    f"{err} at iteration {iteration}: training stopped before the policy was changed by it; the "
+                    f"last good checkpoint is {run_dir / 'checkpoint.pt'}. Look for a reward term or weight that "
+                    "overflows, or a learning rate that is too high.") from None
             collector.update_policy_weights_()
 
             now = time.perf_counter()
             metrics = {
                 **episodes, "frames": frames_done, "iteration": iteration,
                 "fps": batch.numel() / (now - t_last),  # collection and update together
-                "loss/objective": float(out["loss_objective"].detach()),
-                "loss/critic": float(out["loss_critic"].detach()),
-                "kl": sum(kls) / len(kls), "lr": lr, "grad_norm": float(grad_norm),
-                "policy_std": float(batch["scale"].mean()),
-                "update_s": now - t_collected, "minutes": minutes_before + (now - start_time) / 60,
-                **curriculum.values(), **amp_metrics,
+                **update, "update_s": now - t_collected, "minutes": minutes_before + (now - start_time) / 60,
+                **curriculum.values(),
             }
             t_last = now
             for key, value in metrics.items():

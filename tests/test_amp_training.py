@@ -53,7 +53,7 @@ def test_amp_style_reward_replaces_the_task_reward_for_the_jump(tmp_path):
     amp = AMPStyle(cfg.algo.amp, env.sim.control_dt, seed=0)
     batch = env.rollout(8, break_when_any_done=False)
     assert torch.equal(batch["next", "reward"], torch.zeros_like(batch["next", "reward"]))
-    stats = amp.add_style_reward(batch)
+    stats = amp.shape_reward(batch)
     reward = batch["next", "reward"]
     assert (reward >= 0).all() and (reward <= 1).all() and reward.sum() > 0
     assert stats["amp/style_reward"] == float(reward.mean())

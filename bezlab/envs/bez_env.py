@@ -115,6 +115,11 @@ class BezEnv(EnvBase):
 
     # ---------------------------------------------------------------- configuration
     @property
+    def control_dt(self) -> float:
+        """Seconds per env step (one control step: `sim.substeps` physics steps)."""
+        return self.sim.control_dt
+
+    @property
     def action_scale(self) -> float:
         """Joint target = ready pose + action_scale * action (frozen joints stay at the ready pose)."""
         return self._action_scale

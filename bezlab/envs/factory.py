@@ -8,7 +8,7 @@ from pathlib import Path
 
 from hydra import compose, initialize_config_dir
 from hydra.core.global_hydra import GlobalHydra
-from omegaconf import DictConfig, OmegaConf
+from omegaconf import DictConfig, OmegaConf, open_dict
 
 from bezlab.envs.bez_env import BezEnv
 from bezlab.schema import check_env
@@ -71,7 +71,7 @@ def _plain(value):
 
 
 def make_env(task: str | None = None, /, num_envs: int = 64, overrides: Sequence[str] = (),
-             seed: int | None = None, device: str = "cpu", **kwargs) -> BezEnv:
+             seed: int | None = None, device: str = "cpu", amp: bool = False, **kwargs) -> BezEnv:
     """A batch-locked BezEnv of `num_envs` robots for `task` (default "walk"), on the CPU.
 
     >>> env = make_env("walk", 16, ["task.params.goal_mode=random"], sim={"substeps": 4})
@@ -80,8 +80,12 @@ def make_env(task: str | None = None, /, num_envs: int = 64, overrides: Sequence
 
     A string `task=` keyword is the task's name; a mapping `task=` overrides the task config.
     `seed=None` uses the config's `seed` (0 by default). `device` must be "cpu" (MuJoCo's C engine).
+    `amp=True` adds ("amp_obs"), what an AMP discriminator reads (bezlab.training.amp.AMPStyle).
     """
     cfg = env_config(task, num_envs, overrides, **kwargs)
+    if amp:  # the discriminator's view of each state, ("amp_obs"), beside the policy's observation
+        with open_dict(cfg):
+            cfg.task.amp_observation = True
     return env_from_config(cfg, seed=seed, device=device)
 
 

@@ -31,8 +31,8 @@ def discriminator_step(loss: AMPDiscriminatorLoss, optim: torch.optim.Optimizer,
 
 
 class AMPStyle:
-    """AMP for one training run: `add_style_reward(batch)` after collection, `update()` per PPO
-    minibatch."""
+    """AMP as an extension of `bezlab.objectives.ppo.PPO`: `shape_reward(batch)` after collection
+    (the style reward into ("next", "reward")), `update()` per PPO minibatch (a discriminator step)."""
 
     def __init__(self, cfg: Mapping, control_dt: float, seed: int = 0):
         self.cfg = cfg
@@ -57,7 +57,7 @@ class AMPStyle:
             self.loss.eval()  # fixed weights and fixed input statistics
 
     @torch.no_grad()
-    def add_style_reward(self, batch: TensorDictBase) -> dict[str, float]:
+    def shape_reward(self, batch: TensorDictBase) -> dict[str, float]:
         """reward <- task_weight * task reward + style_weight * style reward; store the transitions."""
         reward = batch["next", "reward"]
         style = self.loss.style_reward(transition_pairs(batch, drop_unstable=False)).reshape(reward.shape)
@@ -74,6 +74,8 @@ class AMPStyle:
             return {}
         policy = self.buffer.sample(self.batch_size)["policy"]
         out = discriminator_step(self.loss, self.optim, self.sampler.sample(self.batch_size), policy)
+        if not torch.isfinite(out["loss_discriminator"]).all():
+            raise FloatingPointError(f"non-finite AMP discriminator loss ({float(out['loss_discriminator']):.3g})")
         return {f"amp/{k}": float(out[k].detach()) for k in (*self.loss.DIAGNOSTIC_KEYS, "loss_discriminator")}
 
     def state_dict(self) -> dict:

@@ -1,0 +1,104 @@
+"""PPO as an object (rsl_rl's shape, TorchRL's parts): `PPO(actor, critic, norm, algo).update(batch)`.
+
+One update on a collected batch [N, T]: each extension shapes the reward (AMP's style reward,
+RND's curiosity...), the observation normaliser takes the batch's statistics, TorchRL's `GAE`
+writes advantages and value targets, then `epochs` of shuffled minibatches of `ClipPPOLoss`
+(its `loss_*` entries summed), gradient clipping, one `Adam` step each, and after each epoch
+rl_games' KL-adaptive learning rate. An extension is any object with
+
+    shape_reward(batch) -> dict of metrics   # before GAE: may rewrite ("next", "reward")
+    update() -> dict of metrics              # after each PPO minibatch (e.g. a discriminator step)
+    state_dict() / load_state_dict(state)    # saved with the run's checkpoint
+
+A non-finite loss or gradient raises `FloatingPointError` before the optimiser step, so the
+policy is never changed by it.
+
+    ppo = PPO(actor, critic, norm, cfg.algo, extensions=[AMPStyle(...)])
+    for batch in collector:
+        metrics = ppo.update(batch)
+        collector.update_policy_weights_()
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+
+import torch
+from tensordict import TensorDictBase
+from torchrl.modules import set_recurrent_mode
+from torchrl.objectives import ClipPPOLoss
+from torchrl.objectives.value import GAE
+
+
+def adapt_lr(optim: torch.optim.Optimizer, kl: float, algo: Mapping) -> float:
+    """rl_games' adaptive rule: shrink lr when KL overshoots 2x the target, grow it below half."""
+    lr = optim.param_groups[0]["lr"]
+    if algo["kl_target"] is not None:
+        if kl > 2.0 * algo["kl_target"]:
+            lr = max(lr / 1.5, algo["lr_min"])
+        elif kl < 0.5 * algo["kl_target"]:
+            lr = min(lr * 1.5, algo["lr_max"])
+        for group in optim.param_groups:
+            group["lr"] = lr
+    return lr
+
+
+def check_finite(what: str, value: torch.Tensor) -> None:
+    if not torch.isfinite(value).all():
+        raise FloatingPointError(f"non-finite {what} ({float(value):.3g})")
+
+
+class PPO:
+    """Clipped PPO with GAE over a TorchRL actor/critic; `update(batch)` returns its metrics."""
+
+    def __init__(self, actor, critic, norm, algo: Mapping, extensions: Sequence = (), recurrent: bool = False):
+        self.actor, self.critic, self.norm, self.algo = actor, critic, norm, algo
+        self.extensions = list(extensions)
+        self.recurrent = recurrent
+        self.loss = ClipPPOLoss(actor, critic, clip_epsilon=algo["clip_epsilon"],
+                                entropy_coeff=algo["entropy_coef"], critic_coeff=algo["critic_coef"],
+                                loss_critic_type=algo["loss_critic_type"],
+                                normalize_advantage=algo["normalize_advantage"])
+        self.advantage = GAE(gamma=algo["gamma"], lmbda=algo["lmbda"], value_network=critic)
+        self.optim = torch.optim.Adam(self.loss.parameters(), lr=algo["lr"])
+
+    def update(self, batch: TensorDictBase) -> dict[str, float]:
+        """Shape rewards, normalise, GAE, then epochs of minibatches; the batch is [N, T]."""
+        algo = self.algo
+        metrics: dict[str, float] = {}
+        for ext in self.extensions:
+            metrics |= ext.shape_reward(batch)
+        self.norm.update(batch["observation"])
+        batch["next", "reward"] = batch["next", "reward"] * algo["reward_scale"]
+        with torch.no_grad():
+            self.advantage(batch)
+        # minibatches of single steps, or of whole robot rows [b, T] for a recurrent policy
+        data = batch.reshape(-1, batch.shape[-1]) if self.recurrent else batch.reshape(-1)
+        rows = max(1, algo["minibatch"] // data.shape[-1]) if self.recurrent else algo["minibatch"]
+        kls = []
+        for _ in range(algo["epochs"]):
+            for idx in torch.randperm(data.shape[0]).split(rows):
+                with set_recurrent_mode(self.recurrent):
+                    out = self.loss(data[idx])
+                loss = sum(v for k, v in out.items() if k.startswith("loss_"))
+                check_finite("loss", loss.detach())
+                self.optim.zero_grad()
+                loss.backward()
+                grad_norm = torch.nn.utils.clip_grad_norm_(self.loss.parameters(), algo["max_grad_norm"])
+                check_finite("gradient norm", grad_norm)
+                self.optim.step()
+                kls.append(float(out["kl_approx"]))
+                for ext in self.extensions:
+                    metrics |= ext.update()
+            lr = adapt_lr(self.optim, sum(kls[-3:]) / len(kls[-3:]), algo)
+        return {**metrics, "loss/objective": float(out["loss_objective"].detach()),
+                "loss/critic": float(out["loss_critic"].detach()), "kl": sum(kls) / len(kls), "lr": lr,
+                "grad_norm": float(grad_norm), "policy_std": float(batch["scale"].mean())}
+
+    def state_dict(self) -> dict:
+        return {"optim": self.optim.state_dict(), "extensions": [e.state_dict() for e in self.extensions]}
+
+    def load_state_dict(self, state: Mapping) -> None:
+        self.optim.load_state_dict(state["optim"])
+        for ext, s in zip(self.extensions, state.get("extensions", [])):
+            ext.load_state_dict(s)
