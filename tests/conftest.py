@@ -1,3 +1,5 @@
+import os
+
 import pytest
 import torch
 
@@ -10,13 +12,11 @@ def _one_torch_thread():
     torch.set_num_threads(1)
 
 
-def zero_step(env, td, n=1):
-    """Step `n` times with zero action; return the last step's output."""
-    for _ in range(n):
-        td["action"] = torch.zeros(env.num_envs, 18)
-        out = env.step(td)
-        td = env.step_mdp(out)
-    return out, td
+@pytest.fixture
+def seed() -> int:
+    """The seed of the tests whose margins were measured over seeds: BEZLAB_TEST_SEED=3 pytest ...
+    reruns them on another (their comments give the seeds measured)."""
+    return int(os.environ.get("BEZLAB_TEST_SEED", "0"))
 
 
 @pytest.fixture

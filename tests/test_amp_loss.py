@@ -133,7 +133,7 @@ def test_training_separates_two_gaussians_and_saves_normaliser():
         sum(v for k, v in out.items() if k.startswith("loss_")).backward()
         opt.step()
         accs.append(out["accuracy"].item())
-    assert accs[-1] > 0.95 > accs[0] - 0.3
+    assert accs[0] < 0.7 and accs[-1] > 0.95  # from chance to separated (seeds 0-3: 0.41-0.52 -> 1.0)
     assert out["score_expert"].item() > 0 > out["score_policy"].item()
     r_e = loss.style_reward(e).mean().item()
     r_p = loss.style_reward(p).mean().item()

@@ -16,6 +16,8 @@ from bezlab.envs.factory import compose_config
 from bezlab.train import train
 from bezlab.training import checkpoint
 
+pytestmark = pytest.mark.slow  # trains policies: deselect with -m 'not slow'
+
 TINY = ["task=jump", "algo=amp", "num_envs=16", "algo.horizon=16", "algo.minibatch=256",
         "algo.hidden=[64,64]", "algo.amp.hidden=[64,64]", "eval.episodes=0", "record.steps=0",
         "task.episode_length_s=1.0"]

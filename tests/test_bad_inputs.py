@@ -7,8 +7,6 @@ from __future__ import annotations
 
 import os
 import stat
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
@@ -20,6 +18,7 @@ from bezlab.report import read_run
 from bezlab.train import train
 from bezlab.training import checkpoint
 from bezlab.training.run_dir import RunLock, merge_overrides
+from helpers import bezlab_train
 
 CHEAP = ["num_envs=8", "algo.horizon=8", "algo.minibatch=64", "algo.hidden=[16,16]",
          "task.episode_length_s=0.5", "eval.episodes=0", "record.steps=0"]
@@ -28,12 +27,6 @@ PER_BATCH = 64
 
 def cheap_cfg(*overrides: str):
     return compose_config("train", [*CHEAP, *overrides])
-
-
-def bezlab_train(args: list[str], cwd: Path, timeout: float = 120) -> subprocess.CompletedProcess:
-    env = {**os.environ, "HYDRA_FULL_ERROR": "1", "RL_WARNINGS": "False"}
-    return subprocess.run([sys.executable, "-m", "bezlab.train", *args], cwd=cwd, env=env,
-                          capture_output=True, text=True, timeout=timeout)
 
 
 def files_under(folder: Path) -> set[str]:
@@ -116,6 +109,7 @@ def test_merge_overrides_replaces_keys_and_keeps_additions_and_deletions():
     assert merge_overrides(["+a.b=1"], ["~a.b"]) == []  # the added key is simply not added
 
 
+@pytest.mark.slow
 def test_resume_with_a_group_override_and_a_deleted_key_recomposes_the_run(tmp_path):
     run = tmp_path / "run"
     first = bezlab_train([*CHEAP, "task=kick", "frames=128", "~task.observations.imu_accel",
@@ -153,6 +147,7 @@ def test_resume_from_an_older_file_is_refused_unless_forced(tmp_path):
 
 
 # ---------------------------------------------------------------- 9. one writer; no litter
+@pytest.mark.slow
 def test_a_resume_while_the_run_is_held_is_refused_and_stale_temporaries_go(tmp_path):
     run = tmp_path / "run"
     train(cheap_cfg("frames=128"), run)
@@ -169,6 +164,7 @@ def test_a_resume_while_the_run_is_held_is_refused_and_stale_temporaries_go(tmp_
     assert checkpoint.load(run)["frames"] == 128
 
 
+@pytest.mark.slow
 def test_train_log_says_what_the_run_did(tmp_path):
     run = tmp_path / "run"
     proc = bezlab_train([*CHEAP, "frames=128", f"hydra.run.dir={run}"], tmp_path)
@@ -224,6 +220,7 @@ def test_bad_train_values_are_refused_before_anything_runs(tmp_path, override, m
     assert not (run / "checkpoint.pt").exists() and not (run / "train").exists()
 
 
+@pytest.mark.slow
 def test_the_train_command_refuses_a_bad_value_naming_it(tmp_path):
     proc = bezlab_train([*CHEAP, "frames=128", "algo.horizon=0", f"hydra.run.dir={tmp_path / 'run'}"], tmp_path)
     assert proc.returncode != 0 and "algo.horizon must be an integer >= 1" in proc.stderr
@@ -244,6 +241,7 @@ def test_eval_and_play_overrides_are_checked(tmp_path, trained, main, args, mess
     assert files_under(trained) == before and not list(tmp_path.iterdir())
 
 
+@pytest.mark.slow
 def test_resume_overrides_are_checked_too(tmp_path, trained):
     proc = bezlab_train([f"resume={trained}", "frames=512", "sim.substepz=4"], tmp_path)
     assert proc.returncode != 0 and "substepz" in proc.stderr

@@ -6,7 +6,7 @@ import torch
 from torchrl.envs.utils import check_env_specs
 
 import bezlab
-from conftest import zero_step
+from helpers import zero_step
 
 
 def test_check_env_specs_walk(walk_env):

@@ -15,7 +15,7 @@ import bezlab
     (("walk", 2), {"task": {"terminations": {"boredom": {}}}}, r"task.terminations.boredom"),
     (("walk", 2), {"task": {"frozen_joints": ["left_knee"]}}, r"unknown joint 'left_knee'"),
     (("walk", 2), {"robot": {"feet": "skates"}}, r"robot.feet must be one of \['flat', 'cleats'\]"),
-    (("walk", 2), {"task": {"params": {"goal_mode": "anywhere"}}}, r"goal_mode must be one of \['fixed', 'random'\]"),
+    (("walk", 2), {"task": {"params": {"goal_mode": "anywhere"}}}, r"goal_mode must be one of \['fixed', 'random', 'mixed'\]"),
     (("walk", 2), {"task": {"params": {"goal_mod": "random"}}}, r"goal_mod"),
     (("walk", 2), {"sim": {"solver": "magic"}}, r"sim.solver must be one of"),
     (("walk", 2), {"task": {"action_scale": 5.0}}, r"action_scale must be in \(0, pi\]"),

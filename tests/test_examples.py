@@ -5,6 +5,10 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
+pytestmark = pytest.mark.slow  # trains policies: deselect with -m 'not slow'
+
 ROOT = Path(__file__).resolve().parents[1]
 
 

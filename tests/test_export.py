@@ -204,7 +204,7 @@ def test_runner_refuses_incomplete_readings(exported):
 
 
 def test_export_command_line_errors(tmp_path):
-    with pytest.raises(SystemExit, match="checkpoint=<run dir or checkpoint.pt> is required"):
+    with pytest.raises(SystemExit, match="checkpoint=<run dir or checkpoint.pt> or policy=<shipped skill> is required"):
         export.main([])
     with pytest.raises(SystemExit, match="unknown option 'output'"):
         export.main(["checkpoint=x", "output=y"])

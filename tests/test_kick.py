@@ -8,26 +8,15 @@ from torchrl.envs.utils import check_env_specs
 
 import bezlab
 from bezlab.envs.factory import env_config
-from bezlab.envs.state import BezState
 from bezlab.envs.terms import REWARDS, TERMINATIONS
 from bezlab.envs.terms.kick import BOUNDS, bearing_change, direction_error
 from bezlab.robot import constants as C
-from conftest import zero_step
+from helpers import standing_state, zero_step
 
 
 def kick_state(n=2, **kw):
     """Bez standing at the origin, ball 0.175 m ahead at rest, goal at (1, 0)."""
-    z = lambda *s: torch.zeros(n, *s)  # noqa: E731
-    rep = lambda *v: torch.tensor([list(v)]).repeat(n, 1)  # noqa: E731
-    base = dict(torso_pos=rep(0.0, 0.0, 0.32), torso_quat=rep(1.0, 0, 0, 0), lin_vel_world=z(3),
-                ang_vel=z(3), joint_pos=torch.tensor(C.ready_pose_vector()).repeat(n, 1),
-                joint_vel=z(18), foot_contact=torch.ones(n, 8), goal_xy=rep(1.0, 0.0), start_xy=z(2),
-                ball_pos=rep(0.175, 0.0, 0.08), ball_vel=z(3), ball_start_xy=rep(0.175, 0.0),
-                episode_step=torch.zeros(n, dtype=torch.long), dt=1 / 120)
-    base.update(kw)
-    s = BezState(**base)
-    s.extras["ready_pose"] = torch.tensor(C.ready_pose_vector())
-    return s
+    return standing_state(n, ball=True, **kw)
 
 
 def ball_at(*xy):

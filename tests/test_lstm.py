@@ -1,11 +1,14 @@
 """The LSTM policy option trains through the collector's recurrent-state handling."""
 
+import pytest
 import torch
 
 from bezlab.envs.factory import compose_config, env_from_config
 from bezlab.train import train
 from bezlab.training import checkpoint
 from bezlab.training.models import lstm_of, make_actor_critic
+
+pytestmark = pytest.mark.slow  # trains policies: deselect with -m 'not slow'
 
 TINY = ["num_envs=8", "frames=768", "algo.horizon=16", "algo.minibatch=64", "algo.hidden=[16,16]",
         "algo.lstm_hidden=16", "task.episode_length_s=0.5", "eval.episodes=0", "record.steps=0"]

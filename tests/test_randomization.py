@@ -7,7 +7,7 @@ import pytest
 import torch
 
 import bezlab
-from conftest import zero_step
+from helpers import zero_step
 
 
 def dr_env(n=8, extra=(), **kw):

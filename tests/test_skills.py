@@ -12,7 +12,7 @@ import torch
 import bezlab
 from bezlab import policies
 from bezlab.cli import eval_main, run_scripted_eval
-from bezlab.envs.factory import compose_config, env_config
+from bezlab.envs.factory import compose_config
 from bezlab.evaluation.episodes import run_episodes
 from bezlab.evaluation.policy import load_policy, profile_of
 from bezlab.robot.mjcf import links
@@ -137,3 +137,10 @@ def test_each_shipped_policy_loads_takes_a_step_and_is_small(name):
 def test_a_termination_set_to_null_is_off():
     env = bezlab.make_env("kick", 2, ["task.terminations.ball_in_goal=null"])
     assert "ball_in_goal" not in [t.name for t in env.term_terms] and "fall" in [t.name for t in env.term_terms]
+
+
+def test_mixed_goals_are_straight_or_in_the_box():
+    env = bezlab.make_env("walk", 400, ["task.params.goal_mode=mixed", "task.params.fixed_share=0.25"], seed=1)
+    straight = (env.goal_xy - torch.tensor([2.0, 0.0])).norm(dim=-1) < 1e-6
+    assert 0.18 < straight.float().mean() < 0.32
+    assert (env.goal_xy[~straight].abs() <= 1.0 + 1e-6).all()

@@ -9,22 +9,11 @@ from bezlab.envs.state import BezState, quat_rotate, quat_rotate_inverse, rotati
 from bezlab.envs.terms import OBSERVATIONS, REWARDS, TERMINATIONS
 from bezlab.envs.factory import env_config
 from bezlab.robot import constants as C
+from helpers import standing_state
 
 
 def state(n=2, **kw):
-    z = lambda *s: torch.zeros(n, *s)  # noqa: E731
-    base = dict(torso_pos=torch.tensor([[0.0, 0.0, 0.32]]).repeat(n, 1),
-                torso_quat=torch.tensor([[1.0, 0, 0, 0]]).repeat(n, 1),
-                lin_vel_world=z(3), lin_vel=z(3), ang_vel=z(3), accel=z(3),
-                gravity=torch.tensor([[0, 0, -1.0]]).repeat(n, 1),
-                joint_pos=torch.tensor(C.ready_pose_vector()).repeat(n, 1), joint_vel=z(18),
-                joint_target=z(18), joint_torque=z(18), foot_contact=torch.ones(n, 8), head_quat=z(4),
-                goal_xy=torch.tensor([[1.0, 0.0]]).repeat(n, 1), start_xy=z(2), action=z(18),
-                prev_action=z(18), episode_step=torch.zeros(n, dtype=torch.long), dt=1 / 120)
-    base.update(kw)
-    s = BezState(**base)
-    s.extras["ready_pose"] = torch.tensor(C.ready_pose_vector())
-    return s
+    return standing_state(n, **kw)
 
 
 def test_velocity_forward_projects_velocity_on_goal_direction():
@@ -100,7 +89,7 @@ def test_imu_noise_in_config_is_the_thesis_percentage_of_full_scale():
 
 def test_imu_at_rest_reads_one_g_up_and_no_rotation():
     import bezlab
-    from conftest import zero_step
+    from helpers import zero_step
 
     env = bezlab.make_env("walk", 2, seed=0)
     zero_step(env, env.reset(), 240)

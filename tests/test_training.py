@@ -8,13 +8,12 @@ from __future__ import annotations
 
 import json
 import math
-import os
 import signal
 import subprocess
-import sys
 import time
 from pathlib import Path
 
+import pytest
 import torch
 from omegaconf import OmegaConf
 
@@ -24,6 +23,9 @@ from bezlab.train import train
 from bezlab.report import read_scalar
 from bezlab.training import checkpoint
 from bezlab.training.models import make_actor_critic
+from helpers import bezlab_train, bezlab_train_cmd
+
+pytestmark = pytest.mark.slow  # trains policies: deselect with -m 'not slow'
 
 # 16 robots x 16 steps = 256 frames a batch, one-second episodes, a small network
 CHEAP = ["num_envs=16", "algo.horizon=16", "algo.minibatch=256", "algo.hidden=[32,32]",
@@ -31,16 +33,8 @@ CHEAP = ["num_envs=16", "algo.horizon=16", "algo.minibatch=256", "algo.hidden=[3
 PER_BATCH = 16 * 16
 
 
-def bezlab_train(args: list[str], cwd: Path, **kwargs):
-    """`bezlab-train args...` as a child process (stdout/stderr as the caller chooses)."""
-    env = {**os.environ, "HYDRA_FULL_ERROR": "1", "RL_WARNINGS": "False"}
-    cmd = [sys.executable, "-m", "bezlab.train", *args]
-    return cmd, dict(cwd=cwd, env=env, **kwargs)
-
-
 def run_bezlab_train(args: list[str], cwd: Path, timeout: float = 120) -> subprocess.CompletedProcess:
-    cmd, kw = bezlab_train(args, cwd, capture_output=True, text=True)
-    proc = subprocess.run(cmd, timeout=timeout, **kw)
+    proc = bezlab_train(args, cwd, timeout)
     assert proc.returncode == 0, f"bezlab-train failed ({proc.returncode}):\n{proc.stdout}\n{proc.stderr[-4000:]}"
     return proc
 
@@ -99,7 +93,7 @@ def test_resume_after_kill_continues_from_saved_frames(tmp_path):
     total = PER_BATCH * 200  # ~15 s of training on 2 cores: it is killed well before the end
     args = [*CHEAP, f"frames={total}", "checkpoint_every=1", "eval.episodes=0", "record.steps=0"]
     log = open(tmp_path / "first.out", "w")
-    cmd, kw = bezlab_train([*args, f"hydra.run.dir={run}"], tmp_path, stdout=log, stderr=subprocess.STDOUT)
+    cmd, kw = bezlab_train_cmd([*args, f"hydra.run.dir={run}"], tmp_path, stdout=log, stderr=subprocess.STDOUT)
     first = subprocess.Popen(cmd, **kw)
     try:
         deadline = time.monotonic() + 90
@@ -159,7 +153,7 @@ def test_resume_after_kill_continues_from_saved_frames(tmp_path):
 # (alive + upright rewards show no such rise: the untrained deterministic policy already stands.)
 LEARN = ["num_envs=32", "frames=61440", "algo.horizon=16", "algo.minibatch=512", "algo.hidden=[64,64]",
          "algo.lr=3e-4", "task.episode_length_s=1.0", "checkpoint_every=1000", "eval.episodes=0",
-         "record.steps=0", "seed=0"]
+         "record.steps=0"]
 MARGIN = 5.0
 
 
@@ -168,8 +162,8 @@ def deterministic_return(cfg, actor, num_envs: int = 16) -> float:
     return float(run_episodes(env, actor)["return"].mean())
 
 
-def test_learning_raises_return(tmp_path):
-    cfg = compose_config("train", LEARN)
+def test_learning_raises_return(tmp_path, seed):
+    cfg = compose_config("train", [*LEARN, f"seed={seed}"])
     cfg.task.rewards = OmegaConf.create({"velocity_forward": {"weight": 1.0}})
     cfg.task.terminations = OmegaConf.create({"fall": {"height": 0.275}})
 

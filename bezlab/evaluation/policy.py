@@ -76,7 +76,10 @@ def profile_of(cfg) -> str:
     return " ".join(parts)
 
 
+NOT_PHYSICS = {"nthread"}  # settings that change the speed of a run, not its physics
+
+
 def _differences(a, b) -> int:
     if isinstance(a, dict) and isinstance(b, dict):
-        return sum(_differences(a.get(k), b.get(k)) for k in a.keys() | b.keys())
+        return sum(_differences(a.get(k), b.get(k)) for k in a.keys() | b.keys() if k not in NOT_PHYSICS)
     return int(a != b)

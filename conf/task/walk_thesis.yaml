@@ -11,10 +11,11 @@ reset:
   joint_noise: 0.02        # rad, Gaussian around the ready pose
   yaw_range: 0.0           # rad, uniform heading at reset
 params:
-  goal_mode: fixed         # fixed: `distance` m straight ahead | random: in a `box` x `box` m square
+  goal_mode: fixed         # fixed: `distance` m straight ahead | random: in a `box` x `box` m square | mixed
   distance: 2.0            # Isaac Gym goalState [2, 0]
   box: 2.0
   min_distance: 0.3
+  fixed_share: 0.5         # goal_mode mixed: the share of episodes with the fixed goal
 observations:              # thesis observation table; noise is a Gaussian std
   joint_pos: {noise: 0.0}
   joint_vel: {noise: 0.0}

@@ -1,4 +1,5 @@
-"""Walk to a goal: fixed straight ahead, or random in a box around the start (thesis §Walk)."""
+"""Walk to a goal: fixed straight ahead, random in a box around the start (thesis §Walk), or
+mixed (each episode one or the other, so a random-goal stage keeps the straight walk)."""
 
 from __future__ import annotations
 
@@ -6,14 +7,15 @@ import torch
 
 from bezlab.envs.tasks.base import Task
 
-GOAL_MODES = ("fixed", "random")
+GOAL_MODES = ("fixed", "random", "mixed")
 
 
 class WalkTask(Task):
     """Goal mode `fixed`: `distance` m straight ahead. `random`: uniform in a `box` x `box` m
-    square centred on the start, at least `min_distance` m away."""
+    square centred on the start, at least `min_distance` m away. `mixed`: fixed with probability
+    `fixed_share`, else random, drawn per episode."""
 
-    params = ("goal_mode", "distance", "box", "min_distance")
+    params = ("goal_mode", "distance", "box", "min_distance", "fixed_share")
 
     def __init__(self, cfg):
         super().__init__(cfg)
@@ -31,13 +33,17 @@ class WalkTask(Task):
     def reset(self, env, ids, gen):
         n = len(ids)
         start, heading = env.start_xy[ids], env.start_heading[ids]
+        d = float(self.cfg.get("distance", 2.0))
+        fixed = torch.stack([torch.cos(heading), torch.sin(heading)], -1) * d
         if self.goal_mode == "fixed":
-            d = float(self.cfg.get("distance", 2.0))
-            offset = torch.stack([torch.cos(heading), torch.sin(heading)], -1) * d
-        else:
-            half = float(self.cfg.get("box", 2.0)) / 2
-            offset = (torch.rand(n, 2, generator=gen) * 2 - 1) * half
-            r = offset.norm(dim=-1, keepdim=True)
-            min_d = float(self.cfg.get("min_distance", 0.3))
-            offset = torch.where(r < min_d, offset / r.clamp_min(1e-6) * min_d, offset)
+            env.goal_xy[ids] = start + fixed
+            return
+        half = float(self.cfg.get("box", 2.0)) / 2
+        offset = (torch.rand(n, 2, generator=gen) * 2 - 1) * half
+        r = offset.norm(dim=-1, keepdim=True)
+        min_d = float(self.cfg.get("min_distance", 0.3))
+        offset = torch.where(r < min_d, offset / r.clamp_min(1e-6) * min_d, offset)
+        if self.goal_mode == "mixed":
+            straight = torch.rand(n, 1, generator=gen) < float(self.cfg.get("fixed_share", 0.5))
+            offset = torch.where(straight, fixed, offset)
         env.goal_xy[ids] = start + offset
