@@ -371,6 +371,12 @@ class TransitionSampler:
         self.p = weights / weights.sum()
         self.rng = np.random.default_rng(seed)
 
+    @classmethod
+    def from_env(cls, env, clips, **kwargs) -> "TransitionSampler":
+        """A sampler of `clips` at the control rate of `env` (a BezEnv), so that its windows are
+        spaced like the policy's (s, s') pairs."""
+        return cls(clips, dt=env.control_dt, **kwargs)
+
     @property
     def observation_dim(self) -> int:
         return self.k * AMP_OBS_DIM

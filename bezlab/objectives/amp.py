@@ -17,15 +17,24 @@ is that w_gp / 2. Inputs are normalised by a running mean/std (`RunningNorm`, cl
 whose statistics are buffers of this module (saved in its state_dict); by default `forward`
 updates them from every batch it sees in training mode (expert and policy samples together).
 
-Usage in a PPO loop (TorchRL conventions: every `loss_*` entry is summed by the caller, other
-entries are diagnostics):
+Usage in a PPO loop: `bezlab.training.amp.AMPStyle` is this loss with its replay buffer and
+reference sampler, as an extension of `bezlab.objectives.ppo.PPO` (experiments/examples/
+ppo_amp_walk.py is the whole script):
 
-    disc = make_discriminator(2 * AMP_OBS_DIM)
-    amp_loss = AMPDiscriminatorLoss(disc)
-    buffer = make_policy_replay_buffer(100_000)
-    pairs = transition_pairs(rollout)                  # (amp_obs, next amp_obs) of each step
-    reward = combine_rewards(task_reward, amp_loss.style_reward(pairs), w_task, w_style)
-    buffer.extend(TensorDict({"policy": pairs}, [len(pairs)]))   # each collected batch
+    env = bezlab.make_env("walk", 32, amp=True)                 # adds ("amp_obs")
+    amp = AMPStyle(cfg.algo.amp, env.control_dt)                # sampler at the env's rate
+    ppo = PPO(actor, critic, norm, cfg.algo, extensions=[amp])  # style reward before GAE
+    for batch in collector:
+        ppo.update(batch)
+
+By hand (TorchRL conventions: every `loss_*` entry is summed by the caller, other entries are
+diagnostics); `transition_pairs` flattens a batch [N, T] to rows, so the style reward of a
+batch is computed on its [N, T] pairs before any row is dropped:
+
+    pairs = torch.cat([batch["amp_obs"], batch["next", "amp_obs"]], -1)       # [N, T, 2D]
+    style = amp_loss.style_reward(pairs)                                     # [N, T, 1]
+    batch["next", "reward"] = combine_rewards(batch["next", "reward"], style, w_task, w_style)
+    buffer.extend(TensorDict({"policy": transition_pairs(batch)}, [n]))      # unstable rows dropped
     td = amp_loss.make_batch(sampler.sample(n), buffer.sample(n)["policy"])
     out = amp_loss(td)
     sum(v for k, v in out.items() if k.startswith("loss_")).backward()
