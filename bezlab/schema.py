@@ -82,6 +82,7 @@ class Task:
     contact_height: float = MISSING
     amp_observation: bool = False
     action_filter_hz: Optional[float] = None
+    keep_rewards: List[str] = field(default_factory=list)  # zero-weight terms a curriculum switches on
     reset: Any = None          # joint_noise, yaw_range
     params: Any = None         # the task's own (checked by the task)
     observations: Any = None   # term -> {noise, params} (checked by the registry)

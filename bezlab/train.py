@@ -25,6 +25,7 @@ from torchrl.record.loggers import get_logger
 from tqdm import tqdm
 
 from bezlab.curricula import Curriculum
+from bezlab.curricula.curriculum import rewards_it_sets
 from bezlab.envs.factory import compose_config, config_dir, env_from_config
 from bezlab.objectives.ppo import PPO
 from bezlab.schema import check_train
@@ -120,9 +121,11 @@ def _train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None) -> dict:
         check_resume_source(cfg.resume, resume, run_dir, bool(cfg.resume_force))
 
     amp_cfg = cfg.algo.get("amp")
-    if amp_cfg is not None:  # the discriminator reads ("amp_obs") from the env
-        with open_dict(cfg):
+    with open_dict(cfg):
+        if amp_cfg is not None:  # the discriminator reads ("amp_obs") from the env
             cfg.task.amp_observation = True
+        # terms the curriculum switches on later are computed (and in the specs) from the start
+        cfg.task.keep_rewards = sorted({*cfg.task.get("keep_rewards", []), *rewards_it_sets(cfg.curriculum)})
     base_env = env_from_config(cfg)
     actor, critic, norm = make_actor_critic(base_env.obs_dim, base_env.action_spec, cfg.algo)
     env = recurrent_env(base_env, actor)  # adds the LSTM's state to the env for an LSTM policy

@@ -115,3 +115,21 @@ def test_a_schedule_bound_to_a_stage_stops_when_the_stage_ends():
     with pytest.raises(ValueError, match="names stage 'nope'"):
         Curriculum({"stages": [{"name": "a"}], "schedules": [{"param": "task.params.distance", "start": 1,
                                                                "end": 2, "frames": [0, 1], "stage": "nope"}]}, env)
+
+
+def test_a_curriculum_switches_on_a_term_that_starts_at_weight_zero():
+    from bezlab.curricula.curriculum import rewards_it_sets
+
+    cfg = {"stages": [{"name": "plain"},
+                      {"name": "tidy", "when": {"frames": 100}, "set": {"task.rewards.height.weight": -2.0}}]}
+    assert rewards_it_sets(cfg) == ["height"]
+    with pytest.raises(ValueError, match="task.keep_rewards"):  # left out at weight 0 otherwise
+        Curriculum(cfg, bezlab.make_env("walk", 2)).update(200, {})
+    env = bezlab.make_env("walk", 2, [f"task.keep_rewards={rewards_it_sets(cfg)}"])
+    cur = Curriculum(cfg, env)
+    td = env.reset()
+    out = env.step(td.set("action", torch.zeros(2, 18)))
+    assert float(out["next", "reward_terms", "height"].abs().sum()) == 0.0  # weight 0 so far
+    cur.update(200, {})
+    out = env.step(env.step_mdp(out).set("action", torch.zeros(2, 18)))
+    assert float(out["next", "reward_terms", "height"].abs().sum()) > 0.0  # switched on: |z - 0.325| * -2

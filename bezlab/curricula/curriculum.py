@@ -40,6 +40,16 @@ class Stage:
     when: dict = field(default_factory=dict)
 
 
+def rewards_it_sets(cfg: Mapping | None) -> list[str]:
+    """The reward terms whose weight a curriculum's stages or schedules set: the env must keep
+    them (task.keep_rewards) even if they start at weight 0."""
+    cfg = dict(cfg or {})
+    paths = [p for s in cfg.get("stages") or [] for p in dict(s.get("set") or {})]
+    paths += [s["param"] for s in cfg.get("schedules") or [] if "param" in s]
+    return sorted({p.split(".")[2] for p in paths
+                   if p.startswith("task.rewards.") and p.endswith(".weight") and p.count(".") == 3})
+
+
 class Curriculum:
     """Applies stages and schedules to an env as training goes; `update` returns the events."""
 

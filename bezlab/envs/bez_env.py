@@ -143,13 +143,17 @@ class BezEnv(EnvBase):
         if not self.obs_terms:
             raise ValueError(f"task.observations switches every term off; available terms: {sorted(OBSERVATIONS)}")
         self.reward_terms, self.reward_weights = [], []
+        keep = set(task_cfg.get("keep_rewards") or [])  # computed at weight 0: a curriculum switches them on
+        unknown = keep - set(task_cfg.get("rewards") or {})
+        if unknown:
+            raise ValueError(f"task.keep_rewards names {sorted(unknown)}, not in task.rewards")
         for name, p in (task_cfg.get("rewards") or {}).items():
             p = _params(p, f"task.rewards.{name}")
             if "weight" not in p:
                 raise ValueError(f"task.rewards.{name} needs a weight")
             weight = config_number(p.pop("weight"), f"task.rewards.{name}.weight")
             term = REWARDS.bind(name, p, "task.rewards")
-            if weight != 0.0:  # a zero weight costs nothing
+            if weight != 0.0 or name in keep:  # a zero weight costs nothing
                 self.reward_terms.append(term)
                 self.reward_weights.append(weight)
         self._reward_w = torch.tensor(self.reward_weights)  # [terms], multiplies the stacked values
@@ -201,7 +205,9 @@ class BezEnv(EnvBase):
             terms = self.reward_terms if parts[1] == "rewards" else self.term_terms
             names = [t.name for t in terms]
             if parts[2] not in names:
-                raise ValueError(f"{path}: only terms active from the start can change; active: {names}")
+                raise ValueError(f"{path}: only terms active from the start can change (a zero-weight term is "
+                                 f"left out unless task.keep_rewards names it; bezlab-train adds the terms its "
+                                 f"curriculum sets); active: {names}")
             i = names.index(parts[2])
             if parts[3] == "weight" and parts[1] == "rewards":
                 self.reward_weights[i] = config_number(value, path)

@@ -6,6 +6,7 @@ episode_length_s: 5.0
 action_scale: 1.0          # the clip's knee moves 0.53 rad from the ready pose; room for servo lag
 frozen_joints: [head_motor_0, head_motor_1]
 contact_height: 0.004
+keep_rewards: []           # zero-weight reward terms computed anyway (a curriculum switches them on; bezlab-train adds those)
 amp_observation: true      # ("amp_obs") [N, 61] for the discriminator (bezlab.amp.observations)
 reset:
   joint_noise: 0.02

@@ -14,6 +14,7 @@ action_scale: 1.0          # joint target = ready pose + action_scale * action, 
                            # scripted kick moves joints up to 1.0 rad from the ready pose
 frozen_joints: [head_motor_0, head_motor_1]   # the original code forced head actions to 0
 contact_height: 0.004      # a sole corner lower than this (m) touches the floor
+keep_rewards: []           # zero-weight reward terms computed anyway (a curriculum switches them on; bezlab-train adds those)
 reset:
   joint_noise: 0.02        # rad, Gaussian around the ready pose
   yaw_range: 0.0           # rad, uniform heading at reset (ball and goal turn with the robot)

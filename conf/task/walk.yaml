@@ -9,6 +9,7 @@ episode_length_s: 10.0
 action_scale: 0.5          # joint target = ready pose + action_scale * action, action in [-1, 1]
 frozen_joints: [head_motor_0, head_motor_1]   # the original code forced head actions to 0
 contact_height: 0.004      # a sole corner lower than this (m) touches the floor
+keep_rewards: []           # zero-weight reward terms computed anyway (a curriculum switches them on; bezlab-train adds those)
 reset:
   joint_noise: 0.02        # rad, Gaussian around the ready pose
   yaw_range: 0.0           # rad, uniform heading at reset
