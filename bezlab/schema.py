@@ -86,6 +86,7 @@ class Task:
     reset: Any = None          # joint_noise, yaw_range
     params: Any = None         # the task's own (checked by the task)
     observations: Any = None   # term -> {noise, params} (checked by the registry)
+    critic_observations: Any = None  # privileged terms for the critic only: term -> params
     rewards: Any = None        # term -> {weight, params}
     terminations: Any = None   # term -> params
 

@@ -127,7 +127,7 @@ def _train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None) -> dict:
         # terms the curriculum switches on later are computed (and in the specs) from the start
         cfg.task.keep_rewards = sorted({*cfg.task.get("keep_rewards", []), *rewards_it_sets(cfg.curriculum)})
     base_env = env_from_config(cfg)
-    actor, critic, norm = make_actor_critic(base_env.obs_dim, base_env.action_spec, cfg.algo)
+    actor, critic, norm = make_actor_critic(base_env.obs_dim, base_env.action_spec, cfg.algo, base_env.privileged_dim)
     env = recurrent_env(base_env, actor)  # adds the LSTM's state to the env for an LSTM policy
     recurrent = lstm_of(actor) is not None
     if cfg.init_from and not resume:  # warm start: an earlier stage's policy and normalisation

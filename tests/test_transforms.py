@@ -33,3 +33,26 @@ def test_transition_sampler_from_env_runs_at_the_env_rate():
     env = bezlab.make_env("walk", 2, ["sim=thesis"], amp=True)
     sampler = TransitionSampler.from_env(env, ["walk"], seed=0)
     assert sampler.dt == pytest.approx(1 / 60) and sampler.observation_dim == 2 * env.observation_spec["amp_obs"].shape[-1]
+
+
+def test_the_critic_group_reads_privileged_terms_the_policy_never_sees(tmp_path):
+    from bezlab.envs.factory import compose_config
+    from bezlab.train import train
+    from bezlab.training import checkpoint
+
+    privileged = ["+task.critic_observations.lin_vel={}", "+task.critic_observations.foot_contacts={}"]
+    env = bezlab.make_env("walk", 2, privileged)
+    plain = bezlab.make_env("walk", 2)
+    assert env.privileged_dim == 3 + 8 and env.obs_dim == plain.obs_dim
+    from torchrl.envs.utils import check_env_specs
+
+    check_env_specs(env)
+    out = env.step(env.reset().set("action", torch.zeros(2, 18)))["next"]
+    torch.testing.assert_close(out["critic_observation"][:, :3], env.state.lin_vel)  # true velocity, no noise
+    run = tmp_path / "run"
+    train(compose_config("train", ["num_envs=4", "algo.horizon=8", "algo.minibatch=32", "algo.hidden=[8,8]",
+                                   "frames=64", "eval.episodes=0", "record.steps=0", *privileged]), run)
+    critic = checkpoint.load(run)["critic"]
+    first = [v for k, v in critic.items() if k.endswith("weight")][0]
+    assert first.shape[-1] == plain.obs_dim + 11
+    assert float([v for k, v in critic.items() if k.endswith("count")][-1]) == 64  # its normaliser saw the batch

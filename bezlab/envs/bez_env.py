@@ -142,6 +142,11 @@ class BezEnv(EnvBase):
             self.obs_terms.append(OBSERVATIONS.bind(name, p, "task.observations"))
         if not self.obs_terms:
             raise ValueError(f"task.observations switches every term off; available terms: {sorted(OBSERVATIONS)}")
+        # the critic's group: privileged terms (true velocity, contacts...) it reads beside the
+        # policy's observation, noiseless; the policy never sees them
+        self.critic_terms = [OBSERVATIONS.bind(name, _params(p, f"task.critic_observations.{name}"),
+                                               "task.critic_observations")
+                             for name, p in (task_cfg.get("critic_observations") or {}).items() if p is not None]
         self.reward_terms, self.reward_weights = [], []
         keep = set(task_cfg.get("keep_rewards") or [])  # computed at weight 0: a curriculum switches them on
         unknown = keep - set(task_cfg.get("rewards") or {})
@@ -172,6 +177,7 @@ class BezEnv(EnvBase):
         self._noisy_cols = stds.nonzero().squeeze(-1)
         self._noisy_std = stds[self._noisy_cols]
         self.gyro_columns, self.accel_columns = imu_bias_columns(self.obs_terms, sizes)
+        self.privileged_dim = sum(term(self.state).shape[-1] for term in self.critic_terms)
         # no empty groups: SerialEnv and ParallelEnv refuse specs with an empty Composite
         self.observation_spec = Composite(
             observation=Unbounded((n, self.obs_dim)),
@@ -181,6 +187,7 @@ class BezEnv(EnvBase):
                 {t.name: Categorical(2, (n, 1), dtype=torch.bool) for t in self.term_terms}, shape=(n,))}
                if self.term_terms else {}),
             unstable=Unbounded((n, 1), dtype=torch.bool),
+            **({"critic_observation": Unbounded((n, self.privileged_dim))} if self.critic_terms else {}),
             **({"randomization": Composite({k: Unbounded((n, v.shape[-1])) for k, v in self.randomizer.values.items()},
                                            shape=(n,))} if self.randomizer.values else {}),
             **({"amp_obs": Unbounded((n, AMP_OBS_DIM))} if self.amp_observation else {}),
@@ -300,6 +307,8 @@ class BezEnv(EnvBase):
             done_and_reward = {"done": zeros, "terminated": zeros.clone(), "truncated": zeros.clone()}
         group = lambda d: TensorDict._new_unsafe(d, batch_size=self.batch_size)  # noqa: E731
         out = {"observation": self._observe(s), "unstable": unstable[:, None], **done_and_reward}
+        if self.critic_terms:
+            out["critic_observation"] = torch.cat([term(s) for term in self.critic_terms], dim=-1)
         if self._reward_names:  # groups without terms are left out, as in the specs
             out["reward_terms"] = group(dict(zip(self._reward_names, values.split(1, -1))))
         if self._term_names:

@@ -54,7 +54,7 @@ def env_config(task: str | None = None, /, num_envs: int = 64, overrides: Sequen
                              f"e.g. {key}={{<key>: <value>}}")
     if kwargs:
         OmegaConf.set_struct(cfg, True)
-        for open_node in ("observations", "rewards", "terminations", "params"):
+        for open_node in ("observations", "critic_observations", "rewards", "terminations", "params"):
             if open_node in cfg.task:  # term names are checked against their registries instead
                 OmegaConf.set_struct(cfg.task[open_node], False)
         try:

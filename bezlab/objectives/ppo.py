@@ -69,6 +69,8 @@ class PPO:
         for ext in self.extensions:
             metrics |= ext.shape_reward(batch)
         self.norm.update(batch["observation"])
+        for key, norm in getattr(self.critic, "extra_norms", {}).items():  # the critic's privileged group
+            norm.update(batch[key])
         batch["next", "reward"] = batch["next", "reward"] * algo["reward_scale"]
         with torch.no_grad():
             self.advantage(batch)

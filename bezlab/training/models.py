@@ -31,11 +31,13 @@ def _mlp(obs_dim: int, out: int, algo: Mapping) -> MLP:
                activation_class=_activation(algo["activation"]))
 
 
-def make_actor_critic(obs_dim: int, action_spec, algo: Mapping):
+def make_actor_critic(obs_dim: int, action_spec, algo: Mapping, privileged_dim: int = 0):
     """(actor, critic, norm): a tanh-squashed Gaussian policy whose std is a learned,
     state-independent parameter (rl_games' fixed_sigma) starting at `algo.init_std`, a value
     network, and the RunningNorm they share. With `algo.lstm_hidden` the policy reads the
-    observation through an LSTM (TorchRL's LSTMModule; the env needs `recurrent_env`)."""
+    observation through an LSTM (TorchRL's LSTMModule; the env needs `recurrent_env`). With
+    `privileged_dim` (the env's `task.critic_observations`), the critic also reads
+    "critic_observation" through its own RunningNorm (`critic.extra_norms`, updated by PPO)."""
     norm = RunningNorm(obs_dim)
     norm_module = TensorDictModule(norm, in_keys=["observation"], out_keys=["observation_norm"])
     act_dim = action_spec.shape[-1]
@@ -59,8 +61,15 @@ def make_actor_critic(obs_dim: int, action_spec, algo: Mapping):
         distribution_kwargs={"low": action_spec.space.low[0], "high": action_spec.space.high[0]},
         return_log_prob=True,
     )
-    critic = TensorDictSequential(
-        norm_module, ValueOperator(_mlp(obs_dim, 1, algo), in_keys=["observation_norm"]))
+    if privileged_dim:
+        privileged = RunningNorm(privileged_dim)
+        critic = TensorDictSequential(
+            norm_module, TensorDictModule(privileged, in_keys=["critic_observation"], out_keys=["critic_observation_norm"]),
+            ValueOperator(_mlp(obs_dim + privileged_dim, 1, algo), in_keys=["observation_norm", "critic_observation_norm"]))
+        critic.extra_norms = {"critic_observation": privileged}
+    else:
+        critic = TensorDictSequential(
+            norm_module, ValueOperator(_mlp(obs_dim, 1, algo), in_keys=["observation_norm"]))
     return actor, critic, norm
 
 

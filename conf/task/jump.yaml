@@ -20,6 +20,7 @@ observations:
   imu_accel: {noise: 0.0398}    # 0.203 % of the 2 g accelerometer full scale
   projected_gravity: {noise: 0.01}
   last_action: {noise: 0.0}
+critic_observations: {}    # privileged terms the critic reads beside the observation (e.g. lin_vel: {}, foot_contacts: {})
 rewards:                        # none of its own: AMP's style reward is added by bezlab-train
   alive: {weight: 0.0}
   airborne: {weight: 0.0}       # e.g. 1.0 with algo.amp.task_weight=0.5: pay the flight phase

@@ -32,6 +32,7 @@ observations:              # thesis observation table; noise is a Gaussian std
   imu_accel: {noise: 0.0398}    # 0.203 % of the 2 g accelerometer full scale
   goal_dir: {noise: 0.0}
   ball_pos: {noise: 0.0}        # ball relative to the torso, heading frame (2)
+critic_observations: {}    # privileged terms the critic reads beside the observation (e.g. lin_vel: {}, foot_contacts: {})
 rewards:
   velocity_to_ball: {weight: 1.0}           # unit(ball - robot) . torso v_xy
   ball_velocity_forward: {weight: 1.0}      # unit(goal - ball) . ball v_xy; weight = the table's "ball scale"

@@ -27,6 +27,7 @@ observations:              # thesis observation table; noise is a Gaussian std
   goal_dir: {noise: 0.0}
   projected_gravity: {noise: 0.01}  # the IMU's orientation filter
   last_action: {noise: 0.0}
+critic_observations: {}    # privileged terms the critic reads beside the observation (e.g. lin_vel: {}, foot_contacts: {})
 rewards:
   velocity_forward: {weight: 2.0, max_speed: 0.5}   # unit(goal - robot) . v_xy
   upright: {weight: 0.2}

@@ -23,6 +23,7 @@ observations:              # thesis observation table; noise is a Gaussian std
   ang_vel: {noise: 0.0702}      # 0.804 % of the 500 deg/s gyro full scale (LSM6DSOX)
   imu_accel: {noise: 0.0398}    # 0.203 % of the 2 g accelerometer full scale
   goal_dir: {noise: 0.0}
+critic_observations: {}    # privileged terms the critic reads beside the observation (e.g. lin_vel: {}, foot_contacts: {})
 rewards:
   velocity_forward: {weight: 1.0}      # unit(goal - robot) . v_xy
   upright: {weight: 0.0}
