@@ -69,9 +69,21 @@ def load_checkpoint(path: Path) -> tuple[dict | None, str | None]:
         return None, f"failed: unreadable checkpoint ({reason[:160]})"
 
 
+def last_error(run: Path) -> str | None:
+    """Why a run stopped, from its train.log (bezlab-train logs "training stopped: ..." there)."""
+    log = run / "train.log"
+    if not log.exists():
+        return None
+    lines = [line for line in log.read_text(errors="replace").splitlines() if "training stopped:" in line]
+    return lines[-1].split("training stopped:", 1)[1].strip()[:200] if lines else None
+
+
 def read_run(run: Path) -> dict:
     """One run's row: experiment, change, note, status, return, metrics, frames, minutes."""
     ckpt, status = load_checkpoint(run / "checkpoint.pt")
+    error = last_error(run)
+    if error and not (ckpt or {}).get("final", False):  # the run's own reason, not "no checkpoint"
+        status = f"failed: {error}"
     cfg = load_yaml(run / ".hydra" / "config.yaml") or (ckpt or {}).get("config") or {}
     overrides = load_yaml(run / ".hydra" / "overrides.yaml") or []
     exp = cfg.get("experiment") if isinstance(cfg, dict) else None

@@ -120,3 +120,14 @@ def test_report_of_a_real_tiny_multirun(tmp_path):
         assert "velocity_straight_m_s" in row and row["fell_of_2"] in {"0", "1", "2"}
     assert md_rows(proc.stdout) == md_rows(md)
     assert (sweep / "curves.png").read_bytes()[:8] == PNG and (sweep / "report.csv").exists()
+
+
+def test_a_failed_run_says_why_from_its_log(tmp_path):
+    from bezlab.report import read_run
+
+    run = tmp_path / "run"
+    (run / ".hydra").mkdir(parents=True)
+    (run / "train.log").write_text("[2026-12-15 08:00:00,000][bezlab.train][INFO] - run ...\n"
+                                   "[2026-12-15 08:00:01,000][bezlab.train][ERROR] - training stopped: "
+                                   "ValueError: algo.horizon must be an integer >= 1, got 0\n")
+    assert read_run(run)["status"] == "failed: ValueError: algo.horizon must be an integer >= 1, got 0"
