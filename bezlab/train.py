@@ -285,6 +285,18 @@ def main(cfg: DictConfig) -> float:
 
     run_dir = run_dir_of(cfg)
     overrides = list(HydraConfig.get().overrides.task)
+    if not cfg.resume and (run_dir / "checkpoint.pt").exists():  # a sweep launched again into its own dir
+        done = checkpoint.load(run_dir)
+        if done.get("overrides") != run_overrides(overrides):
+            raise ValueError(f"{run_dir} holds another run (overrides {done.get('overrides')}); choose a new "
+                             "hydra.run.dir / hydra.sweep.dir, or resume=<that run>")
+        if done.get("final") and int(done["frames"]) >= int(cfg.frames):
+            print(f"already finished: {run_dir} ({done['frames']} frames); skipped")
+            log.info("already finished (%d frames): skipped", done["frames"])
+            return float("nan")
+        print(f"continuing the unfinished run in {run_dir} from {done['frames']} frames")
+        with open_dict(cfg):
+            cfg.resume = str(run_dir)
     if cfg.resume:  # recompose the run's config: its own command line, then this one's on top
         cfg, overrides = resumed_config(cfg.resume, checkpoint.load(cfg.resume), overrides,
                                         lambda o: compose_config("train", o))
