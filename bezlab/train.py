@@ -134,7 +134,7 @@ def _train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None) -> dict:
         start = checkpoint.load(cfg.init_from)
         load_weights(actor, start["actor"], f"init_from={cfg.init_from}")
         load_weights(critic, start["critic"], f"init_from={cfg.init_from}")
-    amp = AMPStyle(amp_cfg, base_env.control_dt, cfg.seed) if amp_cfg is not None else None
+    amp = AMPStyle(amp_cfg, base_env.control_dt, cfg.seed, robot=cfg.robot) if amp_cfg is not None else None
     ppo = PPO(actor, critic, norm, cfg.algo, extensions=[amp] if amp is not None else [], recurrent=recurrent)
 
     frames_done, iteration, minutes_before = 0, 0, 0.0

@@ -177,3 +177,20 @@ def test_observations_of_a_stepping_env():
     obs = amp_observation_from_sim(env.sim)
     assert obs.shape == (3, AMP_OBS_DIM) and torch.isfinite(obs).all()
     assert torch.allclose(amp_observation_from_state(env.state, env.sim.model), obs, atol=1e-4)
+
+
+def test_the_validator_judges_a_clip_against_the_active_robot_profile():
+    from bezlab.amp.clip import MotionClip, load_clip
+    from bezlab.amp.validate import validate_clip
+    from bezlab.envs.factory import compose_config
+
+    walk = load_clip("walk")
+    fast = MotionClip(fps=walk.fps * 1.5, joint_names=walk.joint_names, root_pos=walk.root_pos,
+                      root_quat=walk.root_quat, joint_pos=walk.joint_pos, name="walk_x1.5")  # 1.26 x no-load
+    default = compose_config("env", []).robot
+    thesis = compose_config("env", ["robot=thesis_pd"]).robot
+    assert [p.check for p in validate_clip(walk, robot=default)] == []
+    refused = {p.check for p in validate_clip(fast, robot=default)}
+    assert "servo_speed" in refused
+    assert "servo_speed" not in {p.check for p in validate_clip(fast, robot=thesis)}  # no torque-speed line
+    assert any("mx28" in str(p) for p in validate_clip(fast, robot=default) if p.check == "servo_speed")

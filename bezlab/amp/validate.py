@@ -30,6 +30,7 @@ import numpy as np
 
 from bezlab.amp.clip import MotionClip
 from bezlab.robot import constants as C
+from bezlab.robot.servo import servo_arrays
 
 GRAVITY = 9.81
 
@@ -65,10 +66,27 @@ class Tolerances:
     key_pos_tol: float = 1e-3           # m between stored key points and forward kinematics
 
 
-def servo_speed_limits(margin: float = 1.0) -> np.ndarray:
-    """No-load speed (rad/s) of each joint's servo, JOINT_NAMES order."""
+def servo_speed_limits(margin: float = 1.0, robot=None) -> np.ndarray:
+    """No-load speed (rad/s) of each joint's servo, JOINT_NAMES order: the default MX-28/AX-12,
+    or those of a robot config (`robot.servo` groups, speed_scale included; inf for a drive
+    without a torque-speed line, robot=thesis_pd)."""
+    if robot is not None:
+        p = servo_arrays(robot["servo"])
+        with np.errstate(divide="ignore"):
+            return margin * np.where(p["back_emf"] > 0, p["stall"] / p["back_emf"], np.inf)
     group = {n: g for g, names in C.ACTUATOR_GROUPS.items() for n in names}
     return np.array([margin * C.SERVOS[C.GROUP_SERVO[group[n]]]["no_load_speed"] for n in C.JOINT_NAMES])
+
+
+def acceleration_bounds(robot) -> np.ndarray:
+    """rad/s^2 per joint: stall torque over the reflected rotor inertia of a robot config."""
+    p = servo_arrays(robot["servo"])
+    return p["stall"] / np.maximum(p["armature"], 1e-9)
+
+
+def profile_name(robot) -> str:
+    models = sorted({str(dict(g).get("model", "")) for g in dict(robot["servo"]).values()})
+    return "/".join(models) + " servos"
 
 
 def _servo_name(joint: str) -> str:
@@ -92,9 +110,11 @@ def _per_column(check, clip, excess: np.ndarray, values: np.ndarray, names, desc
     return out
 
 
-def validate_clip(clip: MotionClip, tol: Tolerances | None = None, **overrides) -> list[Problem]:
+def validate_clip(clip: MotionClip, tol: Tolerances | None = None, robot=None, **overrides) -> list[Problem]:
     """Every failed plausibility check of `clip`; an empty list means it passed.
-    Tolerances are `Tolerances` fields, given as an object or as keywords."""
+    Tolerances are `Tolerances` fields, given as an object or as keywords. With `robot` (a robot
+    config, e.g. the training run's `cfg.robot`), the servo-speed and acceleration bounds are
+    that profile's, so a clip can pass for `robot=thesis_pd` and fail for the default servos."""
     tol = tol or Tolerances()
     if overrides:
         tol = Tolerances(**{**tol.__dict__, **overrides})
@@ -127,22 +147,24 @@ def validate_clip(clip: MotionClip, tol: Tolerances | None = None, **overrides) 
                         f"[{C.JOINT_LIMITS[n][0]:.4f}, {C.JOINT_LIMITS[n][1]:.4f}]")
 
     # ---------------------------------------------------------------- servo speed
-    limit = servo_speed_limits(tol.speed_margin)
+    limit = servo_speed_limits(tol.speed_margin, robot)
+    servo = (lambda n: profile_name(robot)) if robot is not None else _servo_name  # noqa: E731
     mean_vel = np.diff(q, axis=0) * fps
     speed = np.maximum(np.abs(clip.joint_vel), np.pad(np.abs(mean_vel), ((0, 1), (0, 0))))
     problems += _per_column(
         "servo_speed", clip, speed - limit, speed, J,
-        lambda n, f, v: f"{n} moves at {v:.2f} rad/s at {_where(clip, f)}; its {_servo_name(n)} "
+        lambda n, f, v: f"{n} moves at {v:.2f} rad/s at {_where(clip, f)}; its {servo(n)} "
                         f"no-load speed is {limit[J.index(n)]:.2f} rad/s")
 
     # ---------------------------------------------------------------- smoothness
     if len(q) >= 3:
         acc = np.abs(np.diff(q, n=2, axis=0)) * fps * fps
         acc = np.pad(acc, ((1, 1), (0, 0)))
+        bound = np.full(len(J), tol.max_joint_acc) if robot is None else acceleration_bounds(robot)
         problems += _per_column(
-            "smoothness", clip, acc - tol.max_joint_acc, acc, J,
+            "smoothness", clip, acc - bound, acc, J,
             lambda n, f, v: f"{n} accelerates at {v:.0f} rad/s^2 at {_where(clip, f)}; "
-                            f"the bound is {tol.max_joint_acc:.0f} rad/s^2")
+                            f"the bound is {bound[J.index(n)]:.0f} rad/s^2")
 
     # ---------------------------------------------------------------- contacts and flight
     kin = clip.kinematics()
@@ -209,11 +231,13 @@ def validate_clip(clip: MotionClip, tol: Tolerances | None = None, **overrides) 
     return problems
 
 
-def check_clip(clip: MotionClip, tol: Tolerances | None = None, **overrides) -> MotionClip:
-    """Raise ValueError naming every problem of `clip`; return the clip if it passes."""
-    problems = validate_clip(clip, tol, **overrides)
+def check_clip(clip: MotionClip, tol: Tolerances | None = None, robot=None, **overrides) -> MotionClip:
+    """Raise ValueError naming every problem of `clip` (for the `robot` profile, if given);
+    return the clip if it passes."""
+    problems = validate_clip(clip, tol, robot, **overrides)
     if problems:
-        raise ValueError(f"motion clip {clip.name!r} is not plausible for Bez ({len(problems)} problems):\n"
+        where = "" if robot is None else f" with {profile_name(robot)}"
+        raise ValueError(f"motion clip {clip.name!r} is not plausible for Bez{where} ({len(problems)} problems):\n"
                          + "\n".join(f"  - {p}" for p in problems))
     return clip
 

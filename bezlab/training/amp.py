@@ -34,9 +34,10 @@ class AMPStyle:
     """AMP as an extension of `bezlab.objectives.ppo.PPO`: `shape_reward(batch)` after collection
     (the style reward into ("next", "reward")), `update()` per PPO minibatch (a discriminator step)."""
 
-    def __init__(self, cfg: Mapping, control_dt: float, seed: int = 0):
+    def __init__(self, cfg: Mapping, control_dt: float, seed: int = 0, robot: Mapping | None = None):
         self.cfg = cfg
-        self.sampler = TransitionSampler(list(cfg["clips"]), dt=control_dt, k=2, seed=seed)
+        # the clips must be ones Bez can perform in the physics profile it trains in (`robot`)
+        self.sampler = TransitionSampler(list(cfg["clips"]), dt=control_dt, k=2, seed=seed, robot=robot)
         self.loss = AMPDiscriminatorLoss(
             make_discriminator(self.sampler.observation_dim, tuple(cfg["hidden"])),
             loss_type=cfg["loss_type"], gradient_penalty_coef=cfg["gradient_penalty_coef"],
