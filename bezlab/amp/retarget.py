@@ -51,6 +51,7 @@ import argparse
 import json
 import math
 import sys
+import time
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
@@ -59,15 +60,22 @@ import numpy as np
 from bezlab.amp import sources as S
 from bezlab.amp.clip import MotionClip
 from bezlab.amp.kinematics import bez_model
+
 # One pass (steps 3 to 7) is in retarget_build, its foot targets in retarget_feet; Bez's geometry,
 # the human analysis (steps 1 and 2) and the human-to-robot timeline in retarget_human. Their
 # public names are re-exported here, where callers look for them.
 from bezlab.amp.retarget_build import _build, _dilate
 from bezlab.amp.retarget_human import (  # noqa: F401 (BezGeometry: re-exported)
-    BezGeometry, HumanAnalysis, _timeline, analyse_human, bez_geometry)
+    BezGeometry,
+    HumanAnalysis,
+    _timeline,
+    analyse_human,
+    bez_geometry,
+)
 from bezlab.amp.retarget_ik import make_ik, mink_available  # noqa: F401 (mink_available: public)
 from bezlab.amp.retarget_math import gaussian_filter, runs, smoothstep
 from bezlab.amp.validate import Tolerances, servo_speed_limits, validate_clip
+from bezlab.robot import constants as C
 
 
 # ----------------------------------------------------------------------------- options
@@ -80,6 +88,9 @@ class RetargetOptions:
     auto_limits: bool = True            # rebuild slower / smaller until servo speed and acceleration fit
     speed_margin: float = 0.9           # aim at this fraction of the servo speed and acceleration bounds
     max_rounds: int = 8
+    max_time_stretch: float = 4.0       # the automatic slow-down stops here (a flip no slowing removes)
+    max_duration: float = 120.0         # s of robot time a retargeted clip may last
+    max_seconds: float = 120.0          # wall-clock budget of the rounds
     min_amplitude: float = 0.05         # the automatic amplitude goes no lower
     smooth: float = 0.015               # s (robot time): sigma of the zero-phase Gaussian low-pass
     max_smooth: float = 0.035           # s: the most the automatic rounds raise it to (near flights)
@@ -119,6 +130,31 @@ class Retargeted:
 
 
 # ----------------------------------------------------------------------------- rounds
+class RetargetError(ValueError):
+    """A human clip that cannot become a clip Bez can perform (bezlab-retarget refuses it)."""
+
+
+def _over_budget(opts: RetargetOptions, warp: np.ndarray, clip: MotionClip, started: float) -> str | None:
+    """Why the automatic rounds must stop, if they must: time stretch, clip length or wall time."""
+    if warp.max() > opts.max_time_stretch:
+        return f"it needs a time stretch over {opts.max_time_stretch:g}x (max_time_stretch)"
+    if clip.duration > opts.max_duration:
+        return f"it would last {clip.duration:.0f} s, over max_duration {opts.max_duration:g} s"
+    if time.monotonic() - started > opts.max_seconds:
+        return f"the rounds took over max_seconds {opts.max_seconds:g} s"
+    return None
+
+
+def _worst_joint(clip: MotionClip, tol: Tolerances) -> str:
+    """The joint, frame and speed that most exceed the servo limit in `clip`."""
+    lim = servo_speed_limits(tol.speed_margin)
+    v = np.pad(np.abs(np.diff(clip.joint_pos, axis=0)) * clip.fps, ((0, 1), (0, 0)))
+    f, j = np.unravel_index(int(np.argmax(v / lim)), v.shape)
+    jump = abs(float(clip.joint_pos[min(f + 1, len(v) - 1), j] - clip.joint_pos[f, j]))
+    return (f"at its fastest, {C.JOINT_NAMES[j]} needs {v[f, j]:.1f} rad/s at frame {f} (t={f / clip.fps:.3f} s), "
+            f"{v[f, j] / lim[j]:.1f}x its servo's limit ({jump:.2f} rad in one frame)")
+
+
 def _frame_ratios(clip: MotionClip, tol: Tolerances) -> tuple[np.ndarray, np.ndarray]:
     """Per frame: the largest joint speed over its servo limit, and acceleration over the bound."""
     lim = servo_speed_limits(tol.speed_margin)
@@ -172,6 +208,7 @@ def retarget(human: S.HumanMotion, options: RetargetOptions | None = None, name:
     m = opts.speed_margin
     best = None
     bopts = opts
+    started = time.monotonic()
     for rnd in range(opts.max_rounds):
         clip, meta = _build(ha, geo, ik, bopts, amp, warp, name, 1.0 if opts.horizontal is None else opts.horizontal)
         rv, ra = _frame_ratios(clip, tol)
@@ -190,6 +227,11 @@ def retarget(human: S.HumanMotion, options: RetargetOptions | None = None, name:
                   file=sys.stderr)
         if not opts.auto_limits or score <= 1.0:
             break
+        over = _over_budget(opts, warp, clip, started)
+        if over:
+            raise RetargetError(f"{name}: {over}; {_worst_joint(best[1], tol)}. Slowing down cannot remove a "
+                                "jump of a joint between frames (an IK flip), and a clip this slow is no "
+                                "longer the motion: it is refused")
         changed = False
         if has_flight and opts.amplitude is None and locked.any() and amp > opts.min_amplitude:
             rvl = float(rv[locked].max())
@@ -265,7 +307,11 @@ def main(argv=None) -> int:
     opts = RetargetOptions(fps=args.fps, amplitude=args.amplitude, time_stretch=args.time_stretch,
                            auto_limits=not args.no_auto, backend=args.backend, smooth=args.smooth,
                            start=args.start, end=args.end)
-    res = retarget(human, opts, name=args.name, verbose=True)
+    try:
+        res = retarget(human, opts, name=args.name, verbose=True)
+    except RetargetError as err:  # refused, with the joint, frame and speed it needed
+        print(f"refused: {err}")
+        return 1
     from bezlab.amp.validate import clip_summary
     summary = clip_summary(res.clip)
     info = {k: res.info[k] for k in ("ik_backend", "length_scale", "amplitude", "effective_scale", "froude_time_scale",
