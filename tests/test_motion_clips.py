@@ -194,3 +194,18 @@ def test_the_validator_judges_a_clip_against_the_active_robot_profile():
     assert "servo_speed" in refused
     assert "servo_speed" not in {p.check for p in validate_clip(fast, robot=thesis)}  # no torque-speed line
     assert any("mx28" in str(p) for p in validate_clip(fast, robot=default) if p.check == "servo_speed")
+
+
+def test_a_limit_to_limit_flip_is_a_continuity_problem():
+    from bezlab.amp.clip import MotionClip, load_clip
+    from bezlab.amp.validate import validate_clip
+
+    walk = load_clip("walk")
+    q = walk.joint_pos.copy()
+    j = list(walk.joint_names).index("left_leg_motor_2")
+    q[40:, j] += 1.0  # the hip pitch snaps by 1 rad between frames 39 and 40
+    flipped = MotionClip(fps=walk.fps, joint_names=walk.joint_names, root_pos=walk.root_pos,
+                         root_quat=walk.root_quat, joint_pos=q, name="flipped")
+    (jump,) = [p for p in validate_clip(flipped) if p.check == "continuity"]
+    assert jump.joint == "left_leg_motor_2" and jump.frame == 39 and "1.00 rad" in jump.message
+    assert not [p for p in validate_clip(walk) if p.check == "continuity"]

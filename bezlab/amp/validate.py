@@ -3,10 +3,13 @@
 Checks (each reports per joint or per corner: the frame, the time and the worst value):
 - finite: no NaN/inf in any array (other checks are skipped if there are any);
 - joint limits: every joint inside its URDF range (bezlab.robot.constants.JOINT_LIMITS);
+- continuity: no joint moves more than `max_frame_jump` between two frames (a flip);
 - servo speed: |joint velocity| at most the servo's no-load speed (MX-28 55 rpm on the legs,
-  AX-12 59 rpm on arms and head: constants.SERVOS), both the stored joint_vel and the mean
-  velocity between consecutive frames (which any true motion must reach somewhere in between);
-- smoothness: |joint acceleration| (second differences) at most `max_joint_acc`;
+  AX-12 59 rpm on arms and head: constants.SERVOS, or those of the `robot` profile given), both
+  the stored joint_vel and the mean velocity between consecutive frames (which any true motion
+  must reach somewhere in between);
+- smoothness: |joint acceleration| (second differences) at most `max_joint_acc` (with `robot`:
+  each joint's stall torque over its armature);
 - floor penetration: no sole corner below -`penetration_tol`;
 - foot slip: a sole corner lower than `contact_height` (the env's contact threshold, 4 mm) in two
   consecutive frames moves at most `slip_speed` horizontally between them;
@@ -64,6 +67,8 @@ class Tolerances:
     flight_acc_tol: float = 0.5         # m/s^2 on the COM acceleration in flight
     check_horizontal_flight: bool = True
     key_pos_tol: float = 1e-3           # m between stored key points and forward kinematics
+    max_frame_jump: float = 0.5         # rad a joint may move between two frames (more: a flip, e.g. an IK
+                                        # solution snapping from one limit to the other)
 
 
 def servo_speed_limits(margin: float = 1.0, robot=None) -> np.ndarray:
@@ -145,6 +150,13 @@ def validate_clip(clip: MotionClip, tol: Tolerances | None = None, robot=None, *
         "joint_limits", clip, excess, q, J,
         lambda n, f, v: f"{n} at {v:.4f} rad at {_where(clip, f)} is outside its range "
                         f"[{C.JOINT_LIMITS[n][0]:.4f}, {C.JOINT_LIMITS[n][1]:.4f}]")
+
+    # ---------------------------------------------------------------- continuity
+    jump = np.pad(np.abs(np.diff(q, axis=0)), ((0, 1), (0, 0)))
+    problems += _per_column(
+        "continuity", clip, jump - tol.max_frame_jump, jump, J,
+        lambda n, f, v: f"{n} jumps {v:.2f} rad between {_where(clip, f)} and the next frame (a flip; the "
+                        f"bound is {tol.max_frame_jump:.2f} rad)")
 
     # ---------------------------------------------------------------- servo speed
     limit = servo_speed_limits(tol.speed_margin, robot)
