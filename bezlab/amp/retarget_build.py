@@ -107,16 +107,23 @@ def _solve_ik(ik, ready, torso_pos, torso_quat, feet_pos, feet_quat, joints_dire
     return Q[:, root:root + 3].copy(), Q[:, root + 3:root + 7].copy(), Q[:, qposadr].copy()
 
 
+MAX_LOCK_STEP = 0.3  # rad: a contact lock may move a joint this far from the previous frame
+
+
 def _lock_contacts(leg: LegIK, contact, feet_pos, feet_quat, root_pos, root_quat, joints) -> None:
     """Exact locks for feet in contact (the project's leg IK), with the solved torso pose; joints
-    are updated in place (a frame the leg IK cannot solve keeps the whole-body solution)."""
+    are updated in place. A frame the leg IK cannot solve, or whose solution jumps away from the
+    previous frame's (another branch of the leg's IK, a limit-to-limit flip), keeps the
+    whole-body solution, which is warm-started frame to frame."""
     for i in range(len(joints)):
         locked = {sd: (feet_pos[sd][i], feet_quat[sd][i]) for sd in SIDES if contact[sd][i]}
         if locked:
             try:
-                joints[i] = leg.solve(root_pos[i], root_quat[i], joints[i], locked, tol=1e-10)
+                solved = leg.solve(root_pos[i], root_quat[i], joints[i], locked, tol=1e-10)
             except IKError:
-                pass
+                continue
+            if i == 0 or np.abs(solved - joints[i - 1]).max() <= MAX_LOCK_STEP:
+                joints[i] = solved
 
 
 # ----------------------------------------------------------------------------- flights
