@@ -1,8 +1,9 @@
 # @package _global_
 # Skill recipe: the kick in the default servos, trained on whole attempts. A training episode
 # lasts 3 s and reaching the goal area does not end it (bezlab-eval's attempt runs 2 s past the
-# first ball movement), so falling after the kick costs what falling before it does; after the
-# kick, moving and crouching are penalised (the thesis's "stop the robot running on").
+# first ball movement), so falling after the kick costs what falling before it does. The thesis's
+# curriculum in one run: first kick hard (the ball's speed toward the goal pays 3x, a small alive
+# bonus), then from 2 M frames stop running on after the kick (after-kick penalties switched on).
 # Target (issue 12): >= 1.5 m/s, 10/10 accurate, fell <= 1/10 with the 2 s follow-through.
 defaults:
   - override /task: kick
@@ -11,21 +12,29 @@ defaults:
 experiment:
   name: skills/kick
   parent: null
-  change: "kick on whole attempts: 3 s episodes, no ball-in-goal termination, alive/upright, after-kick penalties"
-  note: ""
+  change: "kick on whole attempts: 3 s episodes, no ball-in-goal termination; kick hard, then after-kick penalties"
+  note: "v1 (alive 0.5, after-kick penalties from the start, 4 M frames): 0.31 m/s, 0/10 accurate, fell 0/10"
   changes: []
 frames: 4_000_000
 task:
   episode_length_s: 3.0
   rewards:
     velocity_to_ball: {weight: 1.0, max_speed: 0.5}
-    ball_velocity_forward: {weight: 1.0}
+    ball_velocity_forward: {weight: 3.0}
     win: {weight: 0.2, bonus: 100.0, time_scaled: false}
-    velocity_after_kick: {weight: -1.0, distance: 0.1}
-    height_after_kick: {weight: -5.0, target: 0.32, distance: 0.1}
-    alive: {weight: 0.5}
+    velocity_after_kick: {weight: 0.0, distance: 0.1}
+    height_after_kick: {weight: 0.0, target: 0.32, distance: 0.1}
+    alive: {weight: 0.1}
     upright: {weight: 0.2}
     fall: {weight: -10.0, height: 0.275}
     action_rate: {weight: -0.01}
   terminations:
     ball_in_goal: null
+curriculum:
+  stages:
+    - {name: kick_hard, set: {}}
+    - name: follow_through
+      when: {frames: 2_000_000}
+      set: {task.rewards.velocity_after_kick.weight: -0.5, task.rewards.height_after_kick.weight: -5.0,
+            task.rewards.alive.weight: 0.3}
+  schedules: []
