@@ -8,6 +8,7 @@ still). If pybullet is installed, its DeepMimic skeleton and clips are checked t
 from __future__ import annotations
 
 import json
+import re
 import math
 
 import numpy as np
@@ -344,3 +345,19 @@ def test_pybullet_walk_retargets_to_a_valid_clip():
     assert [str(p) for p in res.problems] == []
     _check_bez(res.clip)
     _planted(res.clip, res.info["contact_phases"])
+
+
+@pytest.mark.slow
+def test_a_clip_no_slowing_can_fix_is_refused_quickly_naming_joint_frame_and_speed(tmp_path, capsys):
+    """spinkick's IK snaps a hip pitch across its range in one frame: before the cap, the
+    automatic slow-down stretched time without end (72,687x, 1.3 GB, a 15-minute timeout)."""
+    pytest.importorskip("pybullet_data")
+    import time
+
+    t = time.monotonic()
+    out = tmp_path / "spinkick.npz"
+    assert main(["humanoid3d_spinkick", "--format", "deepmimic", "--out", str(out)]) == 1
+    assert time.monotonic() - t < 120 and not out.exists()
+    text = capsys.readouterr().out
+    assert "refused: spinkick: it needs a time stretch over 4x" in text
+    assert re.search(r"right_leg_motor_2 needs [\d.]+ rad/s at frame \d+", text)
