@@ -111,3 +111,18 @@ def test_robot_constants_are_consistent():
     assert C.SERVOS["mx28"]["no_load_speed"] == pytest.approx(55 * 2 * math.pi / 60)
     with pytest.raises(ValueError, match="unknown joint 'left_knee'.*left_leg_motor_3"):
         C.joint_index("left_knee")
+
+
+def test_one_quaternion_formula_serves_numpy_and_torch():
+    import numpy as np
+    import torch
+
+    from bezlab.robot.rotations import quat_to_mat, yaw_of
+
+    q = np.random.default_rng(0).normal(size=(5, 4))
+    q /= np.linalg.norm(q, axis=-1, keepdims=True)
+    R = quat_to_mat(q)
+    np.testing.assert_allclose(R @ np.swapaxes(R, -1, -2), np.broadcast_to(np.eye(3), (5, 3, 3)), atol=1e-12)
+    np.testing.assert_allclose(quat_to_mat(torch.tensor(q)).numpy(), R, atol=1e-12)
+    np.testing.assert_allclose(yaw_of(torch.tensor(q)).numpy(), yaw_of(q), atol=1e-12)
+    np.testing.assert_allclose(yaw_of(q), np.arctan2(R[:, 1, 0], R[:, 0, 0]), atol=1e-12)  # body x axis heading

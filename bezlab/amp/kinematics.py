@@ -18,6 +18,7 @@ import mujoco
 import numpy as np
 
 from bezlab.robot import constants as C
+from bezlab.robot.rotations import quat_to_mat
 from bezlab.robot.mjcf import bez_mjcf
 
 # Key points of the AMP observation: feet (the ankle-roll frame origin, which moves with the
@@ -55,16 +56,6 @@ def quat_mul(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 def quat_conj(q: np.ndarray) -> np.ndarray:
     return q * np.array([1.0, -1.0, -1.0, -1.0])
-
-
-def quat_to_mat(q: np.ndarray) -> np.ndarray:
-    """Rotation matrices [..., 3, 3] of unit quaternions [..., 4]."""
-    w, x, y, z = np.moveaxis(q, -1, 0)
-    return np.stack([
-        np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)], -1),
-        np.stack([2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)], -1),
-        np.stack([2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)], -1),
-    ], -2)
 
 
 def quat_from_axis_angle(axis, angle) -> np.ndarray:
@@ -107,12 +98,6 @@ def quat_slerp(a: np.ndarray, b: np.ndarray, t: np.ndarray) -> np.ndarray:
     wa = np.where(near, 1 - t, np.sin((1 - t) * theta) / safe)
     wb = np.where(near, t, np.sin(t * theta) / safe)
     return quat_normalize(wa * a + wb * b)
-
-
-def yaw_of(q: np.ndarray) -> np.ndarray:
-    """Heading about world z of the body x axis, for unit quaternions [..., 4]."""
-    w, x, y, z = np.moveaxis(q, -1, 0)
-    return np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
 
 
 def _axis_angle_mat(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:

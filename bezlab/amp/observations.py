@@ -29,7 +29,7 @@ import numpy as np
 import torch
 
 from bezlab.amp.kinematics import KEY_NAMES, kinematics_for
-from bezlab.envs.state import yaw_of
+from bezlab.robot.rotations import quat_to_mat, yaw_of
 from bezlab.robot import constants as C
 
 NUM_KEY_POINTS = len(KEY_NAMES)
@@ -61,15 +61,6 @@ def _as_tensor(x, dtype) -> torch.Tensor:
     return torch.as_tensor(np.asarray(x), dtype=dtype)
 
 
-def _quat_to_mat(q: torch.Tensor) -> torch.Tensor:
-    w, x, y, z = q.unbind(-1)
-    return torch.stack([
-        torch.stack([1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)], -1),
-        torch.stack([2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)], -1),
-        torch.stack([2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)], -1),
-    ], -2)
-
-
 def amp_observation(root_pos, root_quat, root_lin_vel, root_ang_vel, joint_pos, joint_vel, key_pos,
                     dtype: torch.dtype = torch.float32) -> torch.Tensor:
     """AMP features [..., AMP_OBS_DIM] of robot states given in the world frame.
@@ -83,7 +74,7 @@ def amp_observation(root_pos, root_quat, root_lin_vel, root_ang_vel, joint_pos, 
     v, w = _as_tensor(root_lin_vel, f64), _as_tensor(root_ang_vel, f64)
     jp, jv, kp = _as_tensor(joint_pos, f64), _as_tensor(joint_vel, f64), _as_tensor(key_pos, f64)
     q = q / q.norm(dim=-1, keepdim=True)
-    R = _quat_to_mat(q)
+    R = quat_to_mat(q)
     # heading: yaw of the body x axis; Rz(-yaw) takes world vectors into the heading frame
     yaw = yaw_of(q)
     c, s = torch.cos(yaw), torch.sin(yaw)
@@ -119,14 +110,14 @@ def amp_observation_from_sim(sim, source: str = "fk", dtype: torch.dtype = torch
     r, d = sim.root_qpos, sim.root_dof
     root_pos, root_quat = qpos[:, r:r + 3], qpos[:, r + 3:r + 7]
     lin_vel = qvel[:, d:d + 3]
-    R = _quat_to_mat(torch.as_tensor(root_quat / np.linalg.norm(root_quat, axis=-1, keepdims=True)))
+    R = quat_to_mat(torch.as_tensor(root_quat / np.linalg.norm(root_quat, axis=-1, keepdims=True)))
     ang_vel = (R @ torch.as_tensor(qvel[:, d + 3:d + 6])[..., None])[..., 0]
     if source == "fk":
         key_pos = kin.key_points(qpos)
     elif source == "xpos":
         xpos, xquat = np.asarray(sim.xpos, dtype=float), np.asarray(sim.xquat, dtype=float)
         bodies = kin.key_bodies
-        mats = _quat_to_mat(torch.as_tensor(xquat[:, bodies])).numpy()  # [N,K,3,3]
+        mats = quat_to_mat(torch.as_tensor(xquat[:, bodies])).numpy()  # [N,K,3,3]
         key_pos = xpos[:, bodies] + (mats @ kin.key_offsets[None, :, :, None])[..., 0]
     else:
         raise ValueError(f"source must be 'fk' or 'xpos', got {source!r}")
@@ -139,7 +130,7 @@ def amp_observation_from_state(state, model, dtype: torch.dtype = torch.float32)
     `model` (the env's compiled model). Same values as `amp_observation_from_sim` at that step."""
     kin = kinematics_for(model)
     qpos = state._qpos.double().numpy()
-    R = _quat_to_mat(state.torso_quat.double() / state.torso_quat.double().norm(dim=-1, keepdim=True))
+    R = quat_to_mat(state.torso_quat.double() / state.torso_quat.double().norm(dim=-1, keepdim=True))
     ang_world = (R @ state.ang_vel.double()[..., None])[..., 0]
     return amp_observation(state.torso_pos, state.torso_quat, state.lin_vel_world, ang_world,
                            state.joint_pos, state.joint_vel, kin.key_points(qpos), dtype=dtype)

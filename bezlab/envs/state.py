@@ -53,12 +53,6 @@ def quat_rotate(q: torch.Tensor, v: torch.Tensor) -> torch.Tensor:
     return v + w * t + torch.cross(u, t, dim=-1)
 
 
-def yaw_of(q: torch.Tensor) -> torch.Tensor:
-    """Heading angle of quaternions q [N,4] (w, x, y, z) about the world z axis."""
-    w, x, y, z = q.unbind(-1)
-    return torch.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
-
-
 class lazy:
     """A field computed on first use and then stored on the instance (like functools.cached_property,
     without its per-access lock: a BezState is built, read and dropped within one control step)."""
