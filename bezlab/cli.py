@@ -159,8 +159,10 @@ def eval_main(argv: list[str] | None = None) -> None:
     if opts["style"]:
         scores = judge_checkpoint(opts["checkpoint"], clips=clips, seed=opts["seed"])
         print(f"style under a fresh judge (1 = like the clips): trained {scores['trained']:.3f}, "
-              f"untrained {scores['untrained']:.3f}")
-        results = {**results, "style_trained": scores["trained"], "style_untrained": scores["untrained"]}
+              f"untrained {scores['untrained']:.3f}; nearest clip pose, RMS joint angle: trained "
+              f"{scores['trained_joint_rms_rad']:.3f} rad, untrained {scores['untrained_joint_rms_rad']:.3f} rad")
+        results = {**results, "style_trained": scores["trained"], "style_untrained": scores["untrained"],
+                   **{f"pose_{k}": v for k, v in scores.items() if k.endswith(("_rad", "_m"))}}
     if opts["physics"] is None:
         print(markdown_table(task, results))
         print(OmegaConf.to_yaml(OmegaConf.create({"json": results})))

@@ -191,3 +191,17 @@ def test_discriminator_from_needs_an_amp_checkpoint(tmp_path):
     cfg = compose_config("train", ["algo=amp", f"algo.amp.discriminator_from={tmp_path}"]).algo.amp
     with pytest.raises(ValueError, match="not an AMP run's checkpoint"):
         AMPStyle(cfg, 1 / 120)
+
+
+def test_pose_error_is_zero_on_the_clip_and_grows_with_a_shaken_copy():
+    from bezlab.amp.clip import load_clip
+    from bezlab.amp.judge import pose_error
+
+    obs = load_clip("walk").amp_observations()
+    pairs = torch.cat([obs[:-1], obs[1:]], -1)
+    exact = pose_error(pairs, ["walk"])
+    assert exact["joint_rms_rad"] == pytest.approx(0.0, abs=1e-6) and exact["feet_m"] == pytest.approx(0.0, abs=1e-6)
+    shaken = pairs.clone()
+    shaken[:, 13:31] += 0.2 * torch.randn(len(shaken), 18, generator=torch.Generator().manual_seed(0))
+    error = pose_error(shaken, ["walk"])["joint_rms_rad"]
+    assert 0.1 < error < 0.2  # the nearest frame absorbs some of the 0.2 rad noise, not all

@@ -7,7 +7,10 @@ transitions of several policies at once, in equal numbers, and returns each poli
 reward under it. A policy whose motion is closer to the reference scores higher.
 
     pairs = {"start": policy_transitions(env, untrained, 64), "end": policy_transitions(env, trained, 64)}
-    scores = judge_style(["jump"], pairs, dt=env.sim.control_dt)       # {"start": 0.1, "end": 0.4}
+    scores = judge_style(["jump"], pairs, dt=env.control_dt)           # {"start": 0.1, "end": 0.4}
+
+`pose_error(pairs, clips)` is the interpretable side: the nearest clip frame's RMS joint-angle and
+foot-position difference, averaged over the policy's states.
 """
 
 from __future__ import annotations
@@ -53,6 +56,25 @@ def judge_style(clips: Sequence, policies: Mapping[str, torch.Tensor], dt: float
     return {k: float(loss.style_reward(policies[k]).mean()) for k in names}
 
 
+JOINTS = slice(13, 31)  # joint positions in an AMP observation (bezlab.amp.observations)
+FEET = slice(49, 55)    # left and right foot relative to the root, heading frame
+
+
+def pose_error(policy_pairs: torch.Tensor, clips: Sequence) -> dict[str, float]:
+    """An interpretable distance of a policy's motion to the clips: for each of its states, the
+    nearest clip frame's RMS joint-angle difference (rad) and foot-position difference (m),
+    averaged over the states. 0 for a policy that only ever takes poses of the clip."""
+    from bezlab.amp.clip import load_clip
+
+    ref = torch.cat([(c if not isinstance(c, str) else load_clip(c)).amp_observations() for c in clips])
+    states = policy_pairs[:, :policy_pairs.shape[-1] // 2]  # the first state of each (s, s') pair
+    d_joint = torch.cdist(states[:, JOINTS].double(), ref[:, JOINTS].double())  # [n, frames]
+    nearest = d_joint.argmin(dim=1)
+    joint_rms = d_joint.gather(1, nearest[:, None])[:, 0] / (JOINTS.stop - JOINTS.start) ** 0.5
+    feet = (states[:, FEET].double() - ref[nearest][:, FEET].double()).reshape(-1, 2, 3).norm(dim=-1).mean(-1)
+    return {"joint_rms_rad": float(joint_rms.mean()), "feet_m": float(feet.mean())}
+
+
 def reference_clips(checkpoint: str, clips: Sequence | None = None) -> list:
     """The clips to judge a run against: `clips`, else the run's AMP clips (a clear error if neither)."""
     from bezlab.training import checkpoint as ckpt
@@ -79,4 +101,7 @@ def judge_checkpoint(checkpoint: str, clips: Sequence | None = None, robots: int
     torch.manual_seed(seed)
     untrained, _, _ = make_actor_critic(env.obs_dim, env.action_spec, cfg.algo)
     pairs = {"trained": policy_transitions(env, actor, steps), "untrained": policy_transitions(env, untrained, steps)}
-    return judge_style(clips, pairs, dt=env.sim.control_dt, seed=seed)
+    scores = judge_style(clips, pairs, dt=env.control_dt, seed=seed)
+    for name, p in pairs.items():  # beside the judge's score, how far each moves from the clips' poses
+        scores |= {f"{name}_{k}": v for k, v in pose_error(p, clips).items()}
+    return scores
