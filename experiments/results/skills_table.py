@@ -43,6 +43,9 @@ def main(argv: list[str] | None = None) -> None:
         rows = []
         for profile in [None, *args.physics]:
             extra = [] if profile is None else physics_overrides(profile)
+            if rows and "robot=bez " not in rows[0][1] + " " and any(o.startswith("robot.") for o in extra):
+                rows.append((profile, "n/a: a profile of the default servos", ["" for _ in keys]))
+                continue
             task, r = run_eval(path, args.episodes, extra, seed=args.seed)
             keys = [k.format(n=args.episodes) for k in COLUMNS[task]]
             rows.append((profile or "training physics", r["profile"], [show(r.get(k)) for k in keys]))

@@ -3,7 +3,8 @@
 # lasts 3 s and reaching the goal area does not end it (bezlab-eval's attempt runs 2 s past the
 # first ball movement), so falling after the kick costs what falling before it does. The thesis's
 # curriculum in one run: first kick hard (the ball's speed toward the goal pays 3x, a small alive
-# bonus), then from 2 M frames stop running on after the kick (after-kick penalties switched on).
+# bonus), then from 2 M frames stop running on after the kick (after-kick penalties switched on),
+# then from 4 M frames make a fall cost more than the kick earns (fall -10 -> -200).
 # Target (issue 12): >= 1.5 m/s, 10/10 accurate, fell <= 1/10 with the 2 s follow-through.
 defaults:
   - override /task: kick
@@ -13,9 +14,9 @@ experiment:
   name: skills/kick
   parent: null
   change: "kick on whole attempts: 3 s episodes, no ball-in-goal termination; kick hard, then after-kick penalties"
-  note: "v1 (alive 0.5, after-kick penalties from the start, 4 M frames): 0.31 m/s, 0/10 accurate, fell 0/10"
+  note: "v1 (alive 0.5, after-kick penalties from the start, 4 M frames): 0.31 m/s, 0/10 accurate, fell 0/10; v2 at 4 M frames (two stages): 1.98 m/s, 10/10 accurate, fell 10/10 at 0.66 s"
   changes: []
-frames: 4_000_000
+frames: 6_000_000
 task:
   episode_length_s: 3.0
   rewards:
@@ -37,4 +38,7 @@ curriculum:
       when: {frames: 2_000_000}
       set: {task.rewards.velocity_after_kick.weight: -0.5, task.rewards.height_after_kick.weight: -5.0,
             task.rewards.alive.weight: 0.3}
+    - name: no_falls
+      when: {frames: 4_000_000}
+      set: {task.rewards.fall.weight: -200.0}
   schedules: []
