@@ -5,6 +5,7 @@ pretrained policies that ship in the package."""
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import pytest
 import torch
@@ -12,7 +13,7 @@ import torch
 import bezlab
 from bezlab import policies
 from bezlab.cli import eval_main, run_scripted_eval
-from bezlab.envs.factory import compose_config
+from bezlab.envs.factory import compose_config, config_dir, env_from_config
 from bezlab.evaluation.episodes import run_episodes
 from bezlab.evaluation.policy import load_policy, profile_of
 from bezlab.robot.mjcf import links
@@ -144,3 +145,16 @@ def test_mixed_goals_are_straight_or_in_the_box():
     straight = (env.goal_xy - torch.tensor([2.0, 0.0])).norm(dim=-1) < 1e-6
     assert 0.18 < straight.float().mean() < 0.32
     assert (env.goal_xy[~straight].abs() <= 1.0 + 1e-6).all()
+
+
+@pytest.mark.parametrize("recipe", sorted(p.stem for p in (Path(config_dir()) / "experiment" / "skills").glob("*.yaml")))
+def test_each_skill_recipe_composes_checks_and_builds_its_env(recipe):
+    from omegaconf import OmegaConf
+
+    from bezlab.schema import check_train
+
+    cfg = compose_config("train", [f"+experiment=skills/{recipe}"])
+    check_train(cfg)
+    assert cfg.experiment.name == f"skills/{recipe}" and cfg.experiment.change
+    env = env_from_config(OmegaConf.merge(cfg, {"num_envs": 2}))
+    assert env.num_envs == 2
