@@ -120,6 +120,15 @@ class BezEnv(EnvBase):
         return self.sim.control_dt
 
     @property
+    def fall_height(self) -> float:
+        """The torso height below which Bez has fallen, as configured (its `fall` termination,
+        else its `fall` reward), else the thesis's 0.275 m."""
+        for term in [*self.term_terms, *self.reward_terms]:
+            if term.name == "fall" and "height" in term.params:
+                return float(term.params["height"])
+        return C.FALL_HEIGHT
+
+    @property
     def action_scale(self) -> float:
         """Joint target = ready pose + action_scale * action (frozen joints stay at the ready pose)."""
         return self._action_scale

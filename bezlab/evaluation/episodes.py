@@ -16,15 +16,6 @@ def head_pitch(quat: torch.Tensor) -> torch.Tensor:
     return torch.asin((2 * (w * y - z * x)).clamp(-1, 1))
 
 
-def fall_height(env) -> float:
-    """The fall height the env is configured with (its `fall` termination, else its `fall`
-    reward), else the thesis's 0.275 m."""
-    for term in [*env.term_terms, *env.reward_terms]:
-        if term.name == "fall" and "height" in term.params:
-            return float(term.params["height"])
-    return C.FALL_HEIGHT
-
-
 LEG_JOINTS = [C.joint_index(j) for j in C.ACTUATOR_GROUPS["legs"]]
 SATURATED = 0.99  # |action| at or above this is at the bound (a policy's tanh never reaches 1)
 BALL_MOVED = 0.01  # m: the ball has been kicked once it is this far from where it started
@@ -48,7 +39,7 @@ def run_episodes(env, policy=None, follow_through_s: float | None = None,
     the torso path's end and, with a ball, the ball's start and end, its top speed, its closest
     approach to the goal (ball_goal_min_dist, m) and when it first moved (kick_time_s, NaN if never)."""
     n = env.num_envs
-    fall_z = fall_height(env)
+    fall_z = env.fall_height
     ignored = [i for i, t in enumerate(env.term_terms) if t.name in ignore_terminations]
     td = env.reset()
     s = env.state

@@ -138,7 +138,7 @@ def record_rollout(env, policy, path, steps: int = 600, env_index: int = 0,
         goal.append(sim.mocap_pos[i, 0].copy())
         qj.append(s.joint_pos[i].numpy().copy())
         target.append(s.joint_target[i].numpy().copy())
-        return bool(s.torso_pos[i, 2] < C.FALL_HEIGHT)
+        return bool(s.torso_pos[i, 2] < env.fall_height)
 
     with torch.no_grad():
         td = env.reset()
