@@ -10,8 +10,11 @@ registries, `curriculum` by `Curriculum`, `randomization` by `DomainRandomizer`.
 
 from __future__ import annotations
 
+import dataclasses
+import functools
 import math
 import re
+import typing
 from dataclasses import dataclass, field
 from typing import Any, List, Optional
 
@@ -257,29 +260,26 @@ def _check(cfg, schema) -> None:
     missing = sorted(OmegaConf.missing_keys(typed))
     if missing:
         raise ValueError(f"config lacks {missing}")
+    for key in _float_keys(schema):  # nan and inf are valid floats to YAML, never to bezlab
+        value = _select(typed, key)
+        if isinstance(value, float) and not math.isfinite(value):
+            raise ValueError(f"{key} must be a finite number, got {value!r}")
     for key, ok, what in RANGES:
         value = _select(typed, key)
-        if value is None:
-            continue
-        if isinstance(value, float) and not math.isfinite(value) or not ok(value):
+        if value is not None and not ok(value):
             raise ValueError(f"{key} must be {what}, got {value!r}")
     for key, allowed in CHOICES.items():
         value = _select(typed, key)
         if value is not None and value not in allowed:
             raise ValueError(f"{key} must be one of {list(allowed)}, got {value!r}")
-    for key in _float_keys(schema):  # nan and inf are valid floats to YAML, never to bezlab
-        value = _select(typed, key)
-        if isinstance(value, float) and not math.isfinite(value):
-            raise ValueError(f"{key} must be a finite number, got {value!r}")
     lo, hi = _select(typed, "algo.lr_min"), _select(typed, "algo.lr_max")
     if lo is not None and hi is not None and lo > hi:
         raise ValueError(f"algo.lr_min ({lo}) must not exceed algo.lr_max ({hi})")
 
 
-def _float_keys(schema, prefix: str = "") -> list[str]:
-    import dataclasses
-    import typing
-
+@functools.lru_cache(maxsize=None)
+def _float_keys(schema, prefix: str = "") -> tuple[str, ...]:
+    """The dotted keys of every float field of a schema dataclass, nested ones included."""
     keys = []
     hints = typing.get_type_hints(schema)
     for f in dataclasses.fields(schema):
@@ -289,7 +289,33 @@ def _float_keys(schema, prefix: str = "") -> list[str]:
             keys.append(prefix + f.name)
         elif dataclasses.is_dataclass(inner[0]):
             keys += _float_keys(inner[0], f"{prefix}{f.name}.")
-    return keys
+    return tuple(keys)
+
+
+_ABSENT = object()
+
+
+def merge_dotted(cfg, overrides, source: str):
+    """`cfg` (a DictConfig, changed in place and returned) with dotted overrides merged in:
+    `a.b=v` must name a key `cfg` has (a typo is a ValueError naming it), `+a.b=v` adds one,
+    `~a.b` deletes one. `source` says whose config it is, for the errors."""
+    for o in overrides:
+        key = o.lstrip("~+").split("=", 1)[0]
+        if o.startswith("~"):
+            parent, _, leaf = key.rpartition(".")
+            node = OmegaConf.select(cfg, parent) if parent else cfg
+            if node is None or leaf not in node:
+                raise ValueError(f"cannot delete {key!r}: {source} has no such key")
+            del node[leaf]
+            continue
+        if not o.startswith("+") and OmegaConf.select(cfg, key, default=_ABSENT) is _ABSENT:
+            raise ValueError(f"unknown config key {key!r} (not in {source}; add it with +{key}=...)")
+        try:
+            extra = OmegaConf.from_dotlist([o.lstrip("+")])
+        except Exception as err:  # omegaconf's grammar errors name the override
+            raise ValueError(f"bad override {o!r}: {err}") from None
+        cfg.merge_with(extra)
+    return cfg
 
 
 def check_env(cfg) -> None:

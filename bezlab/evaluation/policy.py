@@ -7,12 +7,11 @@ from collections.abc import Sequence
 from omegaconf import DictConfig, OmegaConf
 
 from bezlab.envs.factory import env_from_config
-from bezlab.schema import check_train
+from bezlab.schema import check_train, merge_dotted
 from bezlab.training import checkpoint
 from bezlab.training.models import make_actor_critic, recurrent_env
 
 
-_ABSENT = object()
 ENV_GROUPS = ("robot", "sim", "randomization")  # config groups an evaluation may swap whole
 
 
@@ -30,16 +29,7 @@ def checkpoint_config(ckpt: dict, num_envs: int, overrides: Sequence[str] = ()) 
         if name not in available(group):
             raise ValueError(f"unknown {group} profile {name!r}; available: {available(group)}")
         cfg[group] = compose_config("env", [o])[group]
-    try:
-        extra = OmegaConf.from_dotlist([o.lstrip("+") for o in overrides])
-    except Exception as err:  # omegaconf's grammar errors name the override
-        raise ValueError(f"bad override in {list(overrides)}: {err}") from None
-    for o in overrides:  # a key the run's config lacks is a typo, except new terms (`+key=...`)
-        key = o.lstrip("+").split("=", 1)[0]
-        if not o.startswith("+") and OmegaConf.select(cfg, key, default=_ABSENT) is _ABSENT:
-            raise ValueError(f"unknown config key {key!r} (not in the checkpoint's config; "
-                             f"add a new term with +{key}=...)")
-    cfg = OmegaConf.merge(cfg, extra)
+    merge_dotted(cfg, overrides, "the checkpoint's config")  # a typo is an error, +key adds one
     check_train(cfg)
     return cfg
 

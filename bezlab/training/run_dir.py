@@ -102,23 +102,9 @@ def resumed_config(resume: str, ckpt: dict, new: list[str], compose):
     if groups:
         raise ValueError(f"resume={resume}: this run saved no command line (it was trained from Python), so "
                          f"{groups} cannot be recomposed; resume without changing a config group")
-    cfg = OmegaConf.create(ckpt["config"])
-    for o in new:
-        key = override_key(o)
-        if o.startswith("~"):
-            parent, _, leaf = key.rpartition(".")
-            node = OmegaConf.select(cfg, parent) if parent else cfg
-            if node is None or leaf not in node:
-                raise ValueError(f"resume={resume}: cannot delete {key!r}, the run's config has no such key")
-            del node[leaf]
-        else:
-            if not o.startswith("+") and OmegaConf.select(cfg, key, default=_ABSENT) is _ABSENT:
-                raise ValueError(f"unknown config key {key!r} (not in the run's config; add it with +{key}=...)")
-            cfg = OmegaConf.merge(cfg, OmegaConf.from_dotlist([o.lstrip("+")]))
-    return cfg, None
+    from bezlab.schema import merge_dotted
 
-
-_ABSENT = object()
+    return merge_dotted(OmegaConf.create(ckpt["config"]), new, "the run's config"), None
 
 
 def drop_logged_after(log_dir: Path, frames: int) -> None:
