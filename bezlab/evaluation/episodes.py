@@ -40,7 +40,9 @@ def run_episodes(env, policy=None, follow_through_s: float | None = None,
     approach to the goal (ball_goal_min_dist, m) and when it first moved (kick_time_s, NaN if never)."""
     n = env.num_envs
     fall_z = env.fall_height
-    ignored = [i for i, t in enumerate(env.term_terms) if t.name in ignore_terminations]
+    # the terminations that still end an attempt (a mask over env.term_terms), None: all of them
+    kept = torch.tensor([t.name not in ignore_terminations for t in env.term_terms], dtype=torch.bool)
+    kept = None if kept.all() else kept
     td = env.reset()
     s = env.state
     start_dist = (env.goal_xy - s.torso_pos[:, :2]).norm(dim=-1)
@@ -97,10 +99,8 @@ def run_episodes(env, policy=None, follow_through_s: float | None = None,
                 moved = (s.ball_pos[:, :2] - ball_start[:, :2]).norm(dim=-1) > BALL_MOVED
                 kick_step = torch.where(live & moved & (kick_step < 0), step, kick_step)
             done = nxt["done"].squeeze(-1)
-            if ignored:  # done only by what is not ignored: the time limit, unstable, other terms
+            if kept is not None:  # done only by what is not ignored: the time limit, unstable, other terms
                 fired = torch.stack([nxt["termination_terms", t.name].squeeze(-1) for t in env.term_terms], -1)
-                kept = torch.ones(fired.shape[-1], dtype=torch.bool)
-                kept[ignored] = False
                 done = nxt["truncated"].squeeze(-1) | (fired & kept).any(-1)
             if follow_steps is not None:
                 done = done | ((kick_step >= 0) & (step - kick_step >= follow_steps))

@@ -44,6 +44,7 @@ def adapt_lr(optim: torch.optim.Optimizer, kl: float, algo: Mapping) -> float:
 
 
 def check_finite(what: str, value: torch.Tensor) -> None:
+    """FloatingPointError naming `what` if `value` (a scalar tensor) is NaN or inf."""
     if not torch.isfinite(value).all():
         raise FloatingPointError(f"non-finite {what} ({float(value):.3g})")
 

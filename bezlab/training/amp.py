@@ -14,9 +14,15 @@ from collections.abc import Mapping
 import torch
 from tensordict import TensorDict, TensorDictBase
 
-from bezlab.amp.clip import TransitionSampler
-from bezlab.objectives.amp import (AMPDiscriminatorLoss, combine_rewards, make_discriminator,
-                                   make_policy_replay_buffer, transition_pairs)
+from bezlab.amp.sampler import TransitionSampler
+from bezlab.objectives.amp import (
+    AMPDiscriminatorLoss,
+    combine_rewards,
+    make_discriminator,
+    make_policy_replay_buffer,
+    transition_pairs,
+)
+from bezlab.objectives.ppo import check_finite
 
 
 def discriminator_step(loss: AMPDiscriminatorLoss, optim: torch.optim.Optimizer, expert: torch.Tensor,
@@ -75,8 +81,7 @@ class AMPStyle:
             return {}
         policy = self.buffer.sample(self.batch_size)["policy"]
         out = discriminator_step(self.loss, self.optim, self.sampler.sample(self.batch_size), policy)
-        if not torch.isfinite(out["loss_discriminator"]).all():
-            raise FloatingPointError(f"non-finite AMP discriminator loss ({float(out['loss_discriminator']):.3g})")
+        check_finite("AMP discriminator loss", out["loss_discriminator"].detach())
         return {f"amp/{k}": float(out[k].detach()) for k in (*self.loss.DIAGNOSTIC_KEYS, "loss_discriminator")}
 
     def state_dict(self) -> dict:
