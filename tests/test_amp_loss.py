@@ -169,7 +169,7 @@ def test_replay_buffer_and_transition_pairs():
 def test_judge_scores_reference_motion_above_a_shaken_copy_of_it():
     """A fresh judge trained on the jump clip against two sets of transitions ranks the clip's
     own transitions above the same transitions with joint-velocity noise."""
-    from bezlab.amp.clip import TransitionSampler
+    from bezlab.amp.sampler import TransitionSampler
     from bezlab.amp.judge import judge_style
     from bezlab.amp.observations import AMP_OBS_SLICES
 

@@ -11,7 +11,8 @@
 The discriminator loss and the style reward are in `bezlab.objectives.amp`.
 """
 
-from bezlab.amp.clip import Frames, MotionClip, TransitionSampler, available_clips, load_clip
+from bezlab.amp.clip import Frames, MotionClip, available_clips, load_clip
+from bezlab.amp.sampler import TransitionSampler
 from bezlab.amp.kinematics import KEY_NAMES, KEY_POINTS, BezKinematics, bez_model
 from bezlab.amp.observations import (AMP_OBS_DIM, AMP_OBS_SLICES, amp_observation, amp_observation_from_sim,
                                      amp_observation_from_state, amp_observation_names)

@@ -20,7 +20,7 @@ from collections.abc import Mapping, Sequence
 import torch
 from torchrl.envs.utils import ExplorationType, set_exploration_type
 
-from bezlab.amp.clip import TransitionSampler
+from bezlab.amp.sampler import TransitionSampler
 from bezlab.objectives.amp import AMPDiscriminatorLoss, make_discriminator, transition_pairs
 from bezlab.training.amp import discriminator_step
 
