@@ -339,3 +339,16 @@ def test_a_sweep_launched_again_skips_finished_jobs_and_continues_unfinished_one
     assert checkpoint.load(sweep / "1")["final"] and checkpoint.load(sweep / "1")["frames"] == 128
     other = bezlab_train([*CHEAP, "frames=128", "seed=5", f"hydra.run.dir={sweep / '0'}"], tmp_path)
     assert other.returncode != 0 and "holds another run" in other.stderr
+
+
+def test_merge_dotted_changes_adds_deletes_and_names_a_typo():
+    from omegaconf import OmegaConf
+
+    from bezlab.schema import merge_dotted
+
+    cfg = merge_dotted(OmegaConf.create({"a": {"b": 1, "c": 2}}), ["a.b=3", "+a.d=4", "~a.c"], "this config")
+    assert OmegaConf.to_container(cfg) == {"a": {"b": 3, "d": 4}}
+    with pytest.raises(ValueError, match=r"unknown config key 'a\.x' \(not in this config; add it with \+a\.x="):
+        merge_dotted(cfg, ["a.x=1"], "this config")
+    with pytest.raises(ValueError, match="cannot delete 'a.c': this config has no such key"):
+        merge_dotted(cfg, ["~a.c"], "this config")
