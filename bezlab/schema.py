@@ -165,6 +165,7 @@ class Collector:
 @dataclass
 class Eval:
     episodes: int = 10
+    seed: Optional[int] = None  # None: the training seed + 1000 (never the training seed)
 
 
 @dataclass
@@ -180,6 +181,7 @@ class Train(Env):
     curriculum: Any = None
     frames: int = MISSING
     torch_threads: int = 1
+    update_threads: int = 0  # torch threads in the PPO update; 0: all cores
     resume: Optional[str] = None
     resume_force: bool = False  # resume from an older checkpoint than the run's latest, replacing it
     init_from: Optional[str] = None
@@ -204,6 +206,7 @@ RANGES = [
     ("task.action_filter_hz", lambda v: v > 0, "positive, or null for no filter"),
     ("frames", lambda v: v >= 1, "a positive integer"),
     ("torch_threads", lambda v: v >= 1, "an integer >= 1"),
+    ("update_threads", lambda v: v >= 0, "an integer >= 0 (0: all cores)"),
     ("checkpoint_every", lambda v: v >= 1, "an integer >= 1 (iterations between checkpoints)"),
     ("collector.workers", lambda v: v >= 1, "an integer >= 1"),
     ("eval.episodes", lambda v: v >= 0, "an integer >= 0 (0 skips the evaluation)"),

@@ -11,7 +11,9 @@ iterations and at the end), CSV/TensorBoard/W&B metrics, eval.json/eval.md and r
 
 from __future__ import annotations
 
+import contextlib
 import logging
+import os
 import time
 from datetime import datetime
 from pathlib import Path
@@ -78,6 +80,8 @@ def make_collector(cfg: DictConfig, env, actor, frames: int):
                                   total_frames=frames, auto_register_policy_transforms=False)
     raise ValueError(f"collector.kind must be one of ['sync', 'multisync'], got {kind!r}")
 
+EVAL_SEED_OFFSET = 1000  # the end-of-run evaluation's seed is the training seed + this
+
 
 class EnvMaker:
     """Picklable env factory for worker processes; each worker gets its own seed."""
@@ -113,8 +117,20 @@ def load_weights(module: torch.nn.Module, state: dict, source: str) -> None:
                          "keep algo.hidden, algo.lstm_hidden and task.observations as they were") from None
 
 
+@contextlib.contextmanager
+def torch_threads(n: int):
+    """torch's intra-op thread count set to `n` inside the block, restored after it."""
+    before = torch.get_num_threads()
+    torch.set_num_threads(n)
+    try:
+        yield
+    finally:
+        torch.set_num_threads(before)
+
+
 def _train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None) -> dict:
     torch.set_num_threads(int(cfg.torch_threads))
+    update_threads = int(cfg.get("update_threads", 0)) or os.cpu_count() or 1
     torch.manual_seed(cfg.seed)
     resume = checkpoint.load(cfg.resume) if cfg.resume else None
     if resume:  # never replace a later checkpoint, nor shorten the run's logs, unless told to
@@ -215,7 +231,8 @@ def _train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None) -> dict:
 
             # PPO update: extensions shape the reward (AMP's style), normaliser, GAE, minibatch epochs
             try:
-                update = ppo.update(batch)
+                with torch_threads(update_threads):  # the update has the cores MuJoCo used for collecting
+                    update = ppo.update(batch)
             except FloatingPointError as err:
                 raise FloatingPointError(
                     f"{err} at iteration {iteration}: training stopped before the policy was changed by it; the "
@@ -309,7 +326,11 @@ def main(cfg: DictConfig) -> float:
     print(f"trained {metrics['frames']} frames in {metrics['minutes']:.1f} min; "
           f"last episode return {metrics['return']:.3f}; checkpoint {ckpt}")
     if cfg.eval.episodes > 0:
-        task, results = run_eval(str(ckpt), cfg.eval.episodes, out=str(run_dir / "eval"), seed=cfg.seed)
+        eval_seed = cfg.seed + EVAL_SEED_OFFSET if cfg.eval.seed is None else int(cfg.eval.seed)
+        if eval_seed == cfg.seed:
+            log.warning("eval.seed=%d is the training seed: the evaluation replays training conditions", eval_seed)
+        task, results = run_eval(str(ckpt), cfg.eval.episodes, out=str(run_dir / "eval"), seed=eval_seed)
+        log.info("evaluation on seed %d", eval_seed)
         print(markdown_table(task, results))
     if cfg.record.steps > 0:
         summary = run_play(str(ckpt), cfg.record.steps, str(run_dir / "rollout.rrd"), seed=cfg.seed)

@@ -11,6 +11,7 @@ num_envs: 128
 seed: 0
 frames: 3_000_000        # total environment steps (robots x control steps)
 torch_threads: 1         # MuJoCo's batch threads take the cores while collecting
+update_threads: 0        # torch threads during the PPO update, when MuJoCo's are idle (0: all cores)
 resume: null             # a run directory or checkpoint.pt to continue from
 resume_force: false      # resume from an older checkpoint than the run's latest (replacing it)
 init_from: null          # a checkpoint whose policy (and normalisation) starts this run
@@ -20,6 +21,7 @@ collector:
   workers: 2
 eval:
   episodes: 10           # 0 skips the evaluation at the end
+  seed: null             # the evaluation's seed; null: seed + 1000, so it never replays the training seed
 record:
   steps: 600             # Rerun recording of one robot at the end (0: none)
   every: 0               # also record every this many iterations (0: only at the end)

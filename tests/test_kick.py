@@ -33,6 +33,8 @@ def test_velocity_to_ball_and_ball_velocity_forward():
     s = kick_state(lin_vel_world=v, ball_pos=ball_at((0.175, 0.0), (1.0, 1.0)))
     assert REWARDS["velocity_to_ball"](s).tolist() == pytest.approx([0.5, 0.7 / math.sqrt(2)])
     assert REWARDS["velocity_to_ball"](s, max_speed=0.3).tolist() == pytest.approx([0.3, 0.3])
+    # the 2nd ball has left its start (0.175, 0): after the kick, walking to it earns nothing
+    assert REWARDS["velocity_to_ball"](s, until_kicked=0.1).tolist() == pytest.approx([0.5, 0.0])
     s = kick_state(ball_pos=ball_at((0.2, 0.0), (1.0, 1.0)), ball_vel=torch.tensor([[1.0, 0.3, 0], [1.0, 0.3, 0]]))
     assert REWARDS["ball_velocity_forward"](s).tolist() == pytest.approx([1.0, -0.3])  # goal below the 2nd ball
 

@@ -7,7 +7,8 @@ In one process, at the same number of robots N and the walk task as configured (
       a random policy (uniform actions) and with the untrained actor (the policy network's
       forward pass and sampling, no updates);
   (b) training: `bezlab.train.train` with the default algo config (collection, GAE, PPO epochs,
-      checkpoints, CSV logs), for `--frames` frames.
+      checkpoints, CSV logs), for `--frames` frames, with the PPO update on all cores
+      (`update_threads=0`, the default) and, as the baseline, on one (`update_threads=1`).
 Frames are robot control steps. The ratio training / env-with-actor is the share of the time
 left to collection once PPO's updates are added; 1 - ratio is what the updates cost.
 """
@@ -86,12 +87,18 @@ def main() -> None:
     print(f"(a) env only, random policy:   {random_fps:9.0f} frames/s")
     actor_fps = collector_frames_per_s(cfg, "actor", args.frames)
     print(f"(a) env only, untrained actor: {actor_fps:9.0f} frames/s")
-    trained = train_frames_per_s(cfg, args.frames)
-    print(f"(b) training (collect + PPO):  {trained['frames_per_s']:9.0f} frames/s "
-          f"({trained['frames']} frames in {trained['loop_s']:.1f} s; last update {trained['last_update_s']:.2f} s)")
+    runs = {}
+    for threads in (1, 0):  # the baseline (update on one core) first, then the default
+        cfg.update_threads = threads
+        runs[threads] = trained = train_frames_per_s(cfg, args.frames)
+        label = "all cores" if threads == 0 else "1 thread "
+        print(f"(b) training, update on {label}: {trained['frames_per_s']:7.0f} frames/s "
+              f"({trained['frames']} frames in {trained['loop_s']:.1f} s; last update {trained['last_update_s']:.2f} s)")
+    trained = runs[0]
     ratio = trained["frames_per_s"] / actor_fps
-    print(f"ratio training / env with actor: {ratio:.2f}  (training / random policy: "
-          f"{trained['frames_per_s'] / random_fps:.2f})")
+    print(f"ratio training / env with actor: {ratio:.2f} (update on 1 thread: "
+          f"{runs[1]['frames_per_s'] / actor_fps:.2f}); training / random policy: {trained['frames_per_s'] / random_fps:.2f}")
+    print(f"speed-up of the all-core update over one thread: {trained['frames_per_s'] / runs[1]['frames_per_s']:.2f}x")
 
     if args.json:
         with open(args.json, "w") as f:
@@ -99,7 +106,7 @@ def main() -> None:
                        "algo": {k: cfg.algo[k] for k in ("name", "epochs", "minibatch", "horizon")}
                        | {"hidden": list(cfg.algo.hidden)},
                        "env_random_frames_per_s": random_fps, "env_actor_frames_per_s": actor_fps,
-                       "train": trained, "ratio_train_to_env_actor": ratio,
+                       "train": trained, "train_update_1_thread": runs[1], "ratio_train_to_env_actor": ratio,
                        "ratio_train_to_env_random": trained["frames_per_s"] / random_fps}, f, indent=2)
 
 

@@ -113,11 +113,13 @@ def out_of_bound(s: BezState, mode: str, bound: float, width: float, checkpoint:
 
 # ---------------------------------------------------------------- rewards
 @reward
-def velocity_to_ball(s: BezState, max_speed: float | None = None) -> torch.Tensor:
-    """VelocityForwardReward toward the ball: unit(ball - robot) . torso v_xy (m/s), capped at `max_speed`."""
+def velocity_to_ball(s: BezState, max_speed: float | None = None, until_kicked: float | None = None) -> torch.Tensor:
+    """VelocityForwardReward toward the ball: unit(ball - robot) . torso v_xy (m/s), capped at
+    `max_speed`; with `until_kicked`, 0 once the ball has moved that far (no chasing it after the kick)."""
     to_ball = s.ball_pos[:, :2] - s.torso_pos[:, :2]
     v = (to_ball * s.lin_vel_world[:, :2]).sum(-1) / to_ball.norm(dim=-1).clamp_min(1e-6)
-    return v if max_speed is None else v.clamp(max=max_speed)
+    v = v if max_speed is None else v.clamp(max=max_speed)
+    return v if until_kicked is None else torch.where(kicked(s, until_kicked), 0.0, v)
 
 
 @reward

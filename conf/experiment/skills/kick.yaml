@@ -1,10 +1,14 @@
 # @package _global_
 # Skill recipe: the kick in the default servos, trained on whole attempts. A training episode
-# lasts 3 s and reaching the goal area does not end it (bezlab-eval's attempt runs 2 s past the
-# first ball movement), so falling after the kick costs what falling before it does. The thesis's
-# curriculum in one run: first kick hard (the ball's speed toward the goal pays 3x, a small alive
-# bonus), then from 2 M frames stop running on after the kick (after-kick penalties switched on),
-# then from 4 M frames make a fall cost more than the kick earns (fall -10 -> -200).
+# lasts 3 s and neither reaching the goal area nor walking 0.5 m from the start ends it
+# (bezlab-eval's attempt runs 2 s past the first ball movement and ignores both), so falling
+# after the kick costs what falling before it does: it ends the episode and with it the rolling
+# ball's reward. Walking toward the ball pays only until the ball has moved 5 cm (no chasing it
+# after the kick: v2 chased it, was cut by too_far at 0.5 m in training, and fell in every
+# evaluation just after). The thesis's curriculum in one run: first kick hard (the ball's speed
+# toward the goal pays 3x, a small alive bonus), then from 1.5 M frames stand still after the
+# kick (after-kick penalties switched on), then from 3 M frames make a fall cost more than the
+# kick earns (fall -10 -> -200).
 # Target (issue 12): >= 1.5 m/s, 10/10 accurate, fell <= 1/10 with the 2 s follow-through.
 defaults:
   - override /task: kick
@@ -13,14 +17,14 @@ defaults:
 experiment:
   name: skills/kick
   parent: null
-  change: "kick on whole attempts: 3 s episodes, no ball-in-goal termination; kick hard, then after-kick penalties"
-  note: "v1 (alive 0.5, after-kick penalties from the start, 4 M frames): 0.31 m/s, 0/10 accurate, fell 0/10; v2 at 4 M frames (two stages): 1.98 m/s, 10/10 accurate, fell 10/10 at 0.66 s"
+  change: "kick on whole attempts: 3 s episodes, no ball-in-goal or too-far termination, no reward for chasing the ball; kick hard, then after-kick penalties"
+  note: "v2 (chasing rewarded, too_far ends training episodes, 6 M frames): 1.93 m/s, 10/10 accurate, fell 10/10 at 0.8 s; v1 (alive 0.5, after-kick penalties from the start, 4 M frames): 0.31 m/s, 0/10 accurate, fell 0/10; v2 at 4 M frames (two stages): 1.98 m/s, 10/10 accurate, fell 10/10 at 0.66 s"
   changes: []
-frames: 6_000_000
+frames: 5_000_000
 task:
   episode_length_s: 3.0
   rewards:
-    velocity_to_ball: {weight: 1.0, max_speed: 0.5}
+    velocity_to_ball: {weight: 1.0, max_speed: 0.5, until_kicked: 0.05}
     ball_velocity_forward: {weight: 3.0}
     win: {weight: 0.2, bonus: 100.0, time_scaled: false}
     velocity_after_kick: {weight: 0.0, distance: 0.1}
@@ -31,14 +35,15 @@ task:
     action_rate: {weight: -0.01}
   terminations:
     ball_in_goal: null
+    too_far: null
 curriculum:
   stages:
     - {name: kick_hard, set: {}}
     - name: follow_through
-      when: {frames: 2_000_000}
+      when: {frames: 1_500_000}
       set: {task.rewards.velocity_after_kick.weight: -0.5, task.rewards.height_after_kick.weight: -5.0,
             task.rewards.alive.weight: 0.3}
     - name: no_falls
-      when: {frames: 4_000_000}
+      when: {frames: 3_000_000}
       set: {task.rewards.fall.weight: -200.0}
   schedules: []
