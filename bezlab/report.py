@@ -2,6 +2,8 @@
 
     bezlab-report multirun/2026-12-13/10-00-00            # report.md, report.csv, curves.png there
     bezlab-report outputs/2026-12-13/10-00-00 --out /tmp  # a single run, or a folder of runs
+    bezlab-report sweeps/kick --out experiments/results --name kick_sweep   # kick_sweep.md, .csv, _curves.png
+    bezlab-report sweeps/kick_lowfriction --against sweeps/kick            # deltas against another sweep
 
 A row per run: its experiment (the `experiment.name` of its config, else its overrides), the
 experiment's change, a status ("ok", or why not), the last episode return, the task's metrics
@@ -29,7 +31,7 @@ def find_runs(root: Path) -> list[Path]:
     multirun = (root / "multirun.yaml").exists()
     for child in sorted(p for p in root.iterdir() if p.is_dir() and not p.name.startswith(".")):
         found = find_runs(child)
-        runs += found or ([child] if multirun and child.name.isdigit() else [])
+        runs += found or ([child] if multirun else [])
     return runs
 
 
@@ -106,6 +108,8 @@ def read_run(run: Path) -> dict:
     return {
         "name": exp.get("name") or (chosen[0] if chosen else None), "overrides": overrides,
         "change": exp.get("change", ""), "note": exp.get("note", ""), "status": status or "ok",
+        "parent": exp.get("parent"), "claim": exp.get("claim") or "", "task": (cfg.get("task") or {}).get("name")
+        if isinstance(cfg, dict) and isinstance(cfg.get("task"), dict) else None,
         "return": returns[-1][1] if returns else None, "metrics": metrics,
         "frames": int(ckpt["frames"]) if ckpt and "frames" in ckpt else (int(frames[-1][1]) if frames else None),
         "minutes": minutes[-1][1] if minutes else None, "curve": returns,
@@ -181,30 +185,46 @@ def plot_curves(rows: list[dict], path: Path) -> None:
     plt.close(fig)
 
 
-def write_report(root: Path, out: Path | None = None) -> tuple[list[dict], str]:
-    """report.md, report.csv and curves.png for the runs under root (into out, else root)."""
+def write_report(root: Path, out: Path | None = None, name: str = "report",
+                 against: Path | None = None) -> tuple[list[dict], str]:
+    """<name>.md, <name>.csv and the curves PNG for the runs under root (into out, else root);
+    `against`: another sweep whose experiments the deltas are taken against."""
+    from bezlab.compare import RULE, comparison_table, experiments, pooled_spread, verdict
+
     root = Path(root)
     out = Path(out) if out else root
     out.mkdir(parents=True, exist_ok=True)
     rows, shared = collect(root)
     if not rows:
         raise SystemExit(f"bezlab-report: no runs under {root}")
+    ref_rows = collect(Path(against))[0] if against is not None else None
     columns = table_columns(rows)
     table = markdown(rows, columns)
+    task = next((r["task"] for r in rows if r.get("task")), None)
     ok = sum(r["status"] == "ok" for r in rows)
-    header = [f"# bezlab report: {root.resolve()}", "",
-              f"{datetime.now():%Y-%m-%d %H:%M}: {len(rows)} runs, {ok} ok."]
+    curves = "curves.png" if name == "report" else f"{name}_curves.png"
+    command = " ".join(["bezlab-report", str(root), *(["--out", str(out)] if out != root else []),
+                        *(["--name", name] if name != "report" else []),
+                        *(["--against", str(against)] if against is not None else [])])
+    header = [f"# bezlab report: {root.resolve()}", "", f"Regenerate: `{command}`", "",
+              f"{datetime.now():%Y-%m-%d %H:%M}: {len(rows)} runs, {ok} ok. Curves: `{curves}`."]
     if shared:
         header.append("All runs: " + " ".join(f"`{o}`" for o in shared))
-    (out / "report.md").write_text("\n".join(header) + "\n\n" + table + "\n")
-    with open(out / "report.csv", "w", newline="") as f:
+    compared = ["", "## Experiments compared" + (f" with {Path(against).resolve()}" if against else ""), "",
+                RULE, "", comparison_table(rows, task, ref_rows)]
+    (out / f"{name}.md").write_text("\n".join(header) + "\n\n## Runs\n\n" + table + "\n" + "\n".join(compared) + "\n")
+    exps = experiments(rows)
+    refs = experiments(ref_rows) if ref_rows is not None else None
+    pooled = pooled_spread({**exps, **(refs or {})})
+    with open(out / f"{name}.csv", "w", newline="") as f:
         writer = csv.writer(f)
-        writer.writerow(["run", *columns, "note", "overrides"])
+        writer.writerow(["run", *columns, "note", "claim", "agreement", "overrides"])
         for r in rows:
             values = [cell(r, c) for c in columns]
-            writer.writerow([r["run"], *("" if v is None else v for v in values), r["note"],
-                             " ".join(r["overrides"])])
-    plot_curves(rows, out / "curves.png")
+            exp = exps[r.get("name") or r["experiment"]]
+            writer.writerow([r["run"], *("" if v is None else v for v in values), r["note"], r["claim"],
+                             verdict(exp, exps, pooled, refs), " ".join(r["overrides"])])
+    plot_curves(rows, out / curves)
     return rows, table
 
 
@@ -212,13 +232,17 @@ def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(prog="bezlab-report", description=__doc__.split("\n\n")[0])
     parser.add_argument("path", type=Path, help="a multirun dir, a run dir, or a folder of runs")
     parser.add_argument("--out", type=Path, default=None, help="where to write (default: path)")
+    parser.add_argument("--name", default="report", help="file names: <name>.md, <name>.csv (default: report)")
+    parser.add_argument("--against", type=Path, default=None,
+                        help="another sweep: deltas against its run of the same experiment, not the parent")
     args = parser.parse_args(argv)
-    if not args.path.is_dir():
-        parser.error(f"not a directory: {args.path}")
-    rows, table = write_report(args.path, args.out)
+    for path in (args.path, args.against):
+        if path is not None and not path.is_dir():
+            parser.error(f"not a directory: {path}")
+    rows, table = write_report(args.path, args.out, args.name, args.against)
     print(table)
     out = args.out or args.path
-    print(f"\nwrote {out / 'report.md'}, {out / 'report.csv'}, {out / 'curves.png'}")
+    print(f"\nwrote {out / (args.name + '.md')}, {out / (args.name + '.csv')}")
 
 
 if __name__ == "__main__":

@@ -21,6 +21,7 @@ from pathlib import Path
 import hydra
 import torch
 from hydra.core.hydra_config import HydraConfig
+from hydra.types import RunMode
 from omegaconf import DictConfig, OmegaConf, open_dict
 from torchrl.collectors import Collector, MultiSyncCollector
 from torchrl.record.loggers import get_logger
@@ -31,7 +32,7 @@ from bezlab.curricula.curriculum import rewards_it_sets
 from bezlab.envs.factory import compose_config, config_dir, env_from_config
 from bezlab.objectives.ppo import PPO
 from bezlab.schema import check_train
-from bezlab.training import checkpoint
+from bezlab.training import checkpoint, sweep
 from bezlab.training.run_dir import (RunLock, check_resume_source, drop_logged_after, resumed_config,
                                       run_overrides)
 from bezlab.training.amp import AMPStyle
@@ -61,6 +62,7 @@ def _resume_subdir(resume) -> str:
 
 OmegaConf.register_new_resolver("bezlab_run_dir", _resume_run_dir, replace=True)
 OmegaConf.register_new_resolver("bezlab_output_subdir", _resume_subdir, replace=True)
+OmegaConf.register_new_resolver("bezlab_job_subdir", sweep.job_subdir, replace=True)
 
 
 def make_collector(cfg: DictConfig, env, actor, frames: int):
@@ -295,28 +297,31 @@ def run_dir_of(cfg: DictConfig) -> Path:
     return Path(HydraConfig.get().runtime.output_dir)
 
 
-@hydra.main(config_path=str(config_dir()), config_name="train", version_base=None)
-def main(cfg: DictConfig) -> float:
+def run(cfg: DictConfig, run_dir: Path, overrides: list[str], sweep_dir: Path | None = None) -> float:
+    """One job, start to end: skip it if it is finished, go on if it is not, train its parent
+    experiment first if it starts from it, train, then evaluate and record. Returns the return."""
     from bezlab.cli import run_eval, run_play
     from bezlab.evaluation.metrics import markdown_table
 
-    run_dir = run_dir_of(cfg)
-    overrides = list(HydraConfig.get().overrides.task)
-    if not cfg.resume and (run_dir / "checkpoint.pt").exists():  # a sweep launched again into its own dir
-        done = checkpoint.load(run_dir)
-        if done.get("overrides") != run_overrides(overrides):
-            raise ValueError(f"{run_dir} holds another run (overrides {done.get('overrides')}); choose a new "
-                             "hydra.run.dir / hydra.sweep.dir, or resume=<that run>")
-        if done.get("final") and int(done["frames"]) >= int(cfg.frames):
-            print(f"already finished: {run_dir} ({done['frames']} frames); skipped")
-            log.info("already finished (%d frames): skipped", done["frames"])
+    if not cfg.resume:  # a sweep launched again into its own dir
+        sweep.wait_until_free(run_dir)  # e.g. a parallel job trains it as its parent
+        done = sweep.finished(run_dir, overrides, int(cfg.frames))
+        if done:
+            print(f"already finished: {run_dir} ({checkpoint.load(run_dir)['frames']} frames); skipped")
+            log.info("already finished: skipped")
             return float("nan")
-        print(f"continuing the unfinished run in {run_dir} from {done['frames']} frames")
-        with open_dict(cfg):
-            cfg.resume = str(run_dir)
+        if done is False:
+            print(f"continuing the unfinished run in {run_dir} from {checkpoint.load(run_dir)['frames']} frames")
+            with open_dict(cfg):
+                cfg.resume = str(run_dir)
     if cfg.resume:  # recompose the run's config: its own command line, then this one's on top
         cfg, overrides = resumed_config(cfg.resume, checkpoint.load(cfg.resume), overrides,
                                         lambda o: compose_config("train", o))
+    elif (cfg.get("experiment") or {}).get("init_from_parent") and not cfg.init_from:
+        parent = sweep.parent_checkpoint(cfg, overrides, sweep_dir, lambda c, d, o: run(c, d, o, sweep_dir),
+                                         lambda o: compose_config("train", o))
+        with open_dict(cfg):
+            cfg.init_from = parent
     try:
         metrics = train(cfg, run_dir, run_overrides(overrides) if overrides is not None else None)
     except Exception as err:  # the run's log says why it ended (bezlab-report shows the last line)
@@ -337,6 +342,13 @@ def main(cfg: DictConfig) -> float:
         print(f"recording: rerun {summary['path']}")
     return float(metrics["return"])
 
+
+@hydra.main(config_path=str(config_dir()), config_name="train", version_base=None)
+def main(cfg: DictConfig) -> float:
+    hydra_cfg = HydraConfig.get()
+    multirun = hydra_cfg.mode == RunMode.MULTIRUN
+    return run(cfg, run_dir_of(cfg), list(hydra_cfg.overrides.task),
+               Path(hydra_cfg.sweep.dir) if multirun else None)
 
 if __name__ == "__main__":
     main()

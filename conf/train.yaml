@@ -29,3 +29,5 @@ hydra:
   run:                   # a resume goes on in the run's own directory (no new empty one)
     dir: ${bezlab_run_dir:${resume},outputs/${now:%Y-%m-%d}/${now:%H-%M-%S}}
   output_subdir: ${bezlab_output_subdir:${resume}}   # .hydra, or .hydra/resume_<time> for a resume
+  sweep:                 # a sweep job's folder is named by its overrides (kick_22__seed-1): jobs find each other
+    subdir: ${bezlab_job_subdir:${hydra.overrides.task}}

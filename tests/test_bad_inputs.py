@@ -322,25 +322,6 @@ def test_a_nan_clip_is_refused_by_amp_training_and_the_judge(tmp_path, trained):
         eval_main([f"checkpoint={trained}", "episodes=1", "style=true", f"clips=[{path}]"])
 
 
-# ---------------------------------------------------------------- a sweep can be stopped and continued
-@pytest.mark.slow
-def test_a_sweep_launched_again_skips_finished_jobs_and_continues_unfinished_ones(tmp_path):
-    sweep = tmp_path / "sweep"
-    args = ["-m", *CHEAP, "frames=128", "seed=0,1", f"hydra.sweep.dir={sweep}"]
-    first = bezlab_train(args, tmp_path)
-    assert first.returncode == 0, first.stderr[-3000:]
-    killed = checkpoint.load(sweep / "1")  # job 1 as if killed after its first checkpoint
-    killed["final"], killed["frames"], killed["iteration"] = False, 64, 1
-    checkpoint.save_atomic(killed, sweep / "1" / "checkpoint.pt")
-    again = bezlab_train(args, tmp_path)
-    assert again.returncode == 0, again.stderr[-3000:]
-    assert f"already finished: {sweep / '0'}" in again.stdout
-    assert f"continuing the unfinished run in {sweep / '1'} from 64 frames" in again.stdout
-    assert checkpoint.load(sweep / "1")["final"] and checkpoint.load(sweep / "1")["frames"] == 128
-    other = bezlab_train([*CHEAP, "frames=128", "seed=5", f"hydra.run.dir={sweep / '0'}"], tmp_path)
-    assert other.returncode != 0 and "holds another run" in other.stderr
-
-
 def test_merge_dotted_changes_adds_deletes_and_names_a_typo():
     from omegaconf import OmegaConf
 

@@ -48,9 +48,16 @@ def fake_sweep(root: Path) -> None:
     (root / "2").mkdir()
 
 
-def md_rows(text: str) -> list[list[str]]:
-    lines = [ln for ln in text.splitlines() if ln.startswith("|")]
-    return [[c.strip() for c in ln.strip("|").split(" | ")] for ln in lines[2:]]
+def md_rows(text: str, table: int = 0) -> list[list[str]]:
+    """The cells of the `table`-th markdown table in text (header and rule left out)."""
+    tables, current = [], None
+    for ln in text.splitlines():
+        if ln.startswith("|"):
+            current = current if current is not None else tables.append([]) or tables[-1]
+            current.append(ln)
+        else:
+            current = None
+    return [[c.strip() for c in ln.strip("|").split(" | ")] for ln in tables[table][2:]]
 
 
 def test_natural_sort_key():

@@ -23,17 +23,19 @@ INVOCATION_KEYS = ("resume", "resume_force")
 
 
 class RunLock:
-    """`with RunLock(run_dir):` holds the run directory for this process or raises at once."""
+    """`with RunLock(run_dir):` holds the run directory for this process or raises at once
+    (`wait=True`: waits for the process that holds it)."""
 
-    def __init__(self, run_dir: str | os.PathLike):
+    def __init__(self, run_dir: str | os.PathLike, wait: bool = False):
         self.path = Path(run_dir) / ".lock"
+        self.wait = wait
         self._file = None
 
     def __enter__(self) -> RunLock:
         self.path.parent.mkdir(parents=True, exist_ok=True)
         f = open(self.path, "a+")
         try:
-            fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            fcntl.flock(f, fcntl.LOCK_EX if self.wait else fcntl.LOCK_EX | fcntl.LOCK_NB)
         except BlockingIOError:
             f.seek(0)
             owner = f.read().strip() or "?"

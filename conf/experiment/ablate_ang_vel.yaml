@@ -7,8 +7,10 @@ defaults:
 experiment:
   name: ablate_ang_vel
   parent: ablate_base
+  init_from_parent: false
   change: "without ang_vel"
   note: ""
+  claim: ""
   changes: [task.observations.ang_vel, task.observations.ang_vel.noise]
 task:
   observations:

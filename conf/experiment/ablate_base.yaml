@@ -4,6 +4,8 @@
 experiment:
   name: ablate_base
   parent: null
+  init_from_parent: false
   change: "all observation terms"
   note: ""
+  claim: ""
   changes: []

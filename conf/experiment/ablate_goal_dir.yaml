@@ -7,8 +7,10 @@ defaults:
 experiment:
   name: ablate_goal_dir
   parent: ablate_base
+  init_from_parent: false
   change: "without goal_dir"
   note: ""
+  claim: ""
   changes: [task.observations.goal_dir, task.observations.goal_dir.noise]
 task:
   observations:

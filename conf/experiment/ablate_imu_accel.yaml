@@ -7,8 +7,10 @@ defaults:
 experiment:
   name: ablate_imu_accel
   parent: ablate_base
+  init_from_parent: false
   change: "without imu_accel"
   note: ""
+  claim: ""
   changes: [task.observations.imu_accel, task.observations.imu_accel.noise]
 task:
   observations:

@@ -7,8 +7,10 @@ defaults:
 experiment:
   name: ablate_joint_pos
   parent: ablate_base
+  init_from_parent: false
   change: "without joint_pos"
   note: ""
+  claim: ""
   changes: [task.observations.joint_pos, task.observations.joint_pos.noise]
 task:
   observations:

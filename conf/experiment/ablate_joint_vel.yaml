@@ -7,8 +7,10 @@ defaults:
 experiment:
   name: ablate_joint_vel
   parent: ablate_base
+  init_from_parent: false
   change: "without joint_vel"
   note: ""
+  claim: ""
   changes: [task.observations.joint_vel, task.observations.joint_vel.noise]
 task:
   observations:

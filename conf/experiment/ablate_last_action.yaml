@@ -7,8 +7,10 @@ defaults:
 experiment:
   name: ablate_last_action
   parent: ablate_base
+  init_from_parent: false
   change: "without last_action"
   note: ""
+  claim: ""
   changes: [task.observations.last_action, task.observations.last_action.noise]
 task:
   observations:

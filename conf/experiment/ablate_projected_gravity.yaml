@@ -7,8 +7,10 @@ defaults:
 experiment:
   name: ablate_projected_gravity
   parent: ablate_base
+  init_from_parent: false
   change: "without projected_gravity"
   note: ""
+  claim: ""
   changes: [task.observations.projected_gravity, task.observations.projected_gravity.noise]
 task:
   observations:

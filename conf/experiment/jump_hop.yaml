@@ -9,8 +9,10 @@ defaults:
 experiment:
   name: jump_hop
   parent: null
+  init_from_parent: false
   change: "jump task with an airborne reward (1.0) and an alive reward (0.2), PPO without AMP"
   note: "2 M frames, 6.8 min: 1.6 flights an attempt, torso rise 0.059 m, 1.4 m backwards, fell 4/10"
+  claim: ""
   changes: []
 task:
   rewards:

@@ -9,8 +9,10 @@ defaults:
 experiment:
   name: kick_1
   parent: kick_base
+  init_from_parent: false
   change: "Setting up"
   note: ""
+  claim: ""
   changes: []
 task:
   rewards:

@@ -9,8 +9,10 @@ defaults:
 experiment:
   name: kick_10
   parent: kick_8
+  init_from_parent: false
   change: "8 + new feet"
   note: ""
+  claim: ""
   changes: [robot.feet]
 robot:
   feet: cleats

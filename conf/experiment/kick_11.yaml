@@ -9,8 +9,10 @@ defaults:
 experiment:
   name: kick_11
   parent: kick_9
+  init_from_parent: false
   change: "9 + new feet"
   note: ""
+  claim: ""
   changes: [robot.feet]
 robot:
   feet: cleats

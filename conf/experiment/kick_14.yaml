@@ -9,8 +9,10 @@ defaults:
 experiment:
   name: kick_14
   parent: kick_12
+  init_from_parent: false
   change: "12 + new velocity calculations"
   note: "Same but a little worse"
+  claim: ""
   changes: [task.rewards.velocity_to_ball.max_speed]
 # "new velocity calculations": read as the robot's velocity reward capped at 0.5 m/s
 task:

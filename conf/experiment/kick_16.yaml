@@ -9,8 +9,10 @@ defaults:
 experiment:
   name: kick_16
   parent: kick_13
+  init_from_parent: false
   change: "13 + normalize feet scale to 0.01"
   note: "I don't think norm works"
+  claim: ""
   changes: [task.rewards.ground.weight]
 # the ground reward normalised over the 8 corners: 0.01 / 8
 task:

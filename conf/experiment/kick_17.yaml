@@ -9,8 +9,10 @@ defaults:
 experiment:
   name: kick_17
   parent: kick_15
+  init_from_parent: false
   change: "15 + scale feet 0.01 => 0.02"
   note: "more stable"
+  claim: ""
   changes: [task.rewards.ground.weight]
 task:
   rewards:

@@ -9,8 +9,10 @@ defaults:
 experiment:
   name: kick_18
   parent: kick_15
+  init_from_parent: false
   change: "15 + old feet"
   note: "cleats does not work"
+  claim: "kick_velocity_m_s lower"   # the note, as a test: bezlab.compare
   changes: [robot.feet]
 robot:
   feet: flat

@@ -9,8 +9,10 @@ defaults:
 experiment:
   name: kick_2
   parent: kick_1
+  init_from_parent: false
   change: "Setting up"
   note: ""
+  claim: ""
   changes: [task.rewards.death.weight]
 task:
   rewards:

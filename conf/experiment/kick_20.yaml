@@ -9,8 +9,10 @@ defaults:
 experiment:
   name: kick_20
   parent: kick_13
+  init_from_parent: false
   change: "13 + new bounding functions for ball angle = 0.3"
   note: "maybe not big enough"
+  claim: ""
   changes: [task.terminations.ball_out_of_bound.mode, task.terminations.ball_out_of_bound.bound]
 task:
   terminations:

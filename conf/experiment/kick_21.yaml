@@ -9,8 +9,10 @@ defaults:
 experiment:
   name: kick_21
   parent: kick_13
+  init_from_parent: false
   change: "13 + new bound function for ball angle using vectors"
   note: "much better"
+  claim: "accuracy_of_10 higher"   # the note, as a test: bezlab.compare
   changes: [task.terminations.ball_out_of_bound.bound]
 # the ball's displacement within 0.5 rad of the goal vector
 task:

@@ -9,8 +9,10 @@ defaults:
 experiment:
   name: kick_24
   parent: kick_23
+  init_from_parent: false
   change: "23 + win => 100 -(100 -time)"
   note: "better"
+  claim: "accuracy_of_10 higher"   # the note, as a test: bezlab.compare
   changes: [task.rewards.win.weight]
 task:
   rewards:

@@ -9,8 +9,10 @@ defaults:
 experiment:
   name: kick_26
   parent: kick_24
+  init_from_parent: false
   change: "24 + new dist height + 10* death scale"
   note: "too restricting"
+  claim: "kick_velocity_m_s lower"   # the note, as a test: bezlab.compare
   changes: [task.rewards.height.weight, task.rewards.death.scale]
 task:
   rewards:

@@ -9,8 +9,10 @@ defaults:
 experiment:
   name: kick_28
   parent: kick_24
+  init_from_parent: false
   change: "24 + variable bound"
   note: ""
+  claim: ""
   changes: [task.terminations.ball_out_of_bound.mode, curriculum.schedules]
 # variable bound: task.params.bound follows a schedule, tightening from 1.57 rad to 0.3
 task:

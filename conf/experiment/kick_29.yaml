@@ -9,8 +9,10 @@ defaults:
 experiment:
   name: kick_29
   parent: kick_28
+  init_from_parent: false
   change: "28 + bound = 0.01"
   note: ""
+  claim: ""
   changes: [curriculum.schedules]
 # variable bound: task.params.bound follows a schedule, tightening from 1.57 rad to 0.01
 task:

@@ -9,8 +9,10 @@ defaults:
 experiment:
   name: kick_3
   parent: kick_2
+  init_from_parent: false
   change: "Setting up"
   note: ""
+  claim: ""
   changes: [task.rewards.ground.weight]
 task:
   rewards:

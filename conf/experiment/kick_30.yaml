@@ -9,8 +9,10 @@ defaults:
 experiment:
   name: kick_30
   parent: kick_29
+  init_from_parent: false
   change: "29 + bound = 0.008"
   note: ""
+  claim: ""
   changes: [curriculum.schedules]
 # variable bound: task.params.bound follows a schedule, tightening from 1.57 rad to 0.008
 task:

@@ -9,8 +9,10 @@ defaults:
 experiment:
   name: kick_31
   parent: kick_30
+  init_from_parent: false
   change: "30 + bound = 0.009"
   note: ""
+  claim: ""
   changes: [curriculum.schedules]
 # variable bound: task.params.bound follows a schedule, tightening from 1.57 rad to 0.009
 task:

@@ -9,8 +9,10 @@ defaults:
 experiment:
   name: kick_32
   parent: kick_24
+  init_from_parent: false
   change: "24 + var bound"
   note: "Best option"
+  claim: "accuracy_of_10 highest"   # the note, as a test: bezlab.compare
   changes: [task.terminations.ball_out_of_bound.mode, curriculum.schedules, curriculum.stages]
 # 32 differs from 28 by relaxing the bound after tightening it to 5 degrees (MISSION: "then
 # relax them"); the schedule runs during the tighten stage only

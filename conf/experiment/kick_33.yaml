@@ -9,8 +9,10 @@ defaults:
 experiment:
   name: kick_33
   parent: kick_25
+  init_from_parent: false
   change: "25 + var bound"
   note: ""
+  claim: ""
   changes: [task.terminations.ball_out_of_bound.mode, curriculum.schedules, curriculum.stages]
 # variable bound: task.params.bound follows a schedule, tightening from 1.57 rad to 0.087, then relaxing to 0.3
 task:

@@ -9,8 +9,10 @@ defaults:
 experiment:
   name: kick_4
   parent: kick_3
+  init_from_parent: false
   change: "Setting up"
   note: ""
+  claim: ""
   changes: [task.rewards.ball_velocity_forward.weight]
 task:
   rewards:

@@ -9,8 +9,10 @@ defaults:
 experiment:
   name: kick_5
   parent: kick_4
+  init_from_parent: false
   change: "no ground reward"
   note: ""
+  claim: ""
   changes: [task.rewards.ground.weight]
 task:
   rewards:

@@ -9,8 +9,10 @@ defaults:
 experiment:
   name: kick_6
   parent: kick_4
+  init_from_parent: false
   change: "0.01 * ground"
   note: ""
+  claim: ""
   changes: [task.rewards.ground.weight]
 task:
   rewards:

@@ -9,8 +9,10 @@ defaults:
 experiment:
   name: kick_7
   parent: kick_6
+  init_from_parent: false
   change: "new feet and 0.01 * ball velocity"
   note: ""
+  claim: ""
   changes: [robot.feet, task.rewards.ball_velocity_forward.weight]
 robot:
   feet: cleats   # new feet: the cleated sensor foot

@@ -9,8 +9,10 @@ defaults:
 experiment:
   name: kick_8
   parent: kick_5
+  init_from_parent: false
   change: "5 but optimized"
   note: ""
+  claim: ""
   changes: [algo.lr, frames]
 # "optimized": read as PPO tuned for the kick, learning rate 1e-4 and twice the frames
 algo:

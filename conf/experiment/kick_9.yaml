@@ -9,8 +9,10 @@ defaults:
 experiment:
   name: kick_9
   parent: kick_6
+  init_from_parent: false
   change: "6 but optimized"
   note: ""
+  claim: ""
   changes: [algo.lr, frames]
 # "optimized": read as PPO tuned for the kick, learning rate 1e-4 and twice the frames
 algo:

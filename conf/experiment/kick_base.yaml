@@ -8,6 +8,8 @@ defaults:
 experiment:
   name: kick_base
   parent: null
+  init_from_parent: false
   change: "the thesis's kick formulation"
   note: ""
+  claim: ""
   changes: []

@@ -8,8 +8,10 @@ defaults:
 experiment:
   name: walk_1
   parent: walk_base
+  init_from_parent: false
   change: "0.1 velocity forward"
   note: ""
+  claim: ""
   changes: [task.rewards.velocity_forward.weight]
 task:
   rewards:

@@ -8,8 +8,10 @@ defaults:
 experiment:
   name: walk_2
   parent: walk_1
+  init_from_parent: false
   change: "0.5 velocity forward"
   note: ""
+  claim: ""
   changes: [task.rewards.velocity_forward.weight]
 task:
   rewards:

@@ -8,8 +8,10 @@ defaults:
 experiment:
   name: walk_3
   parent: walk_2
+  init_from_parent: false
   change: "1 velocity forward and change win state bounds 0.01 => 0.1"
   note: "best balance"
+  claim: "pitch_deg lowest"   # the note, as a test: bezlab.compare
   changes: [task.rewards.velocity_forward.weight, task.rewards.goal_reached.distance, task.terminations.goal_reached.distance]
 task:
   rewards:

@@ -8,8 +8,10 @@ defaults:
 experiment:
   name: walk_4
   parent: walk_3
+  init_from_parent: false
   change: "10 velocity forward"
   note: "Most like a sprint"
+  claim: "velocity_straight_m_s highest"   # the note, as a test: bezlab.compare
   changes: [task.rewards.velocity_forward.weight]
 task:
   rewards:

@@ -8,8 +8,10 @@ defaults:
 experiment:
   name: walk_5
   parent: walk_3
+  init_from_parent: false
   change: "3 + 100*goal + new distance height"
   note: ""
+  claim: ""
   changes: [task.rewards.goal_reached.weight, task.rewards.height.weight]
 task:
   rewards:

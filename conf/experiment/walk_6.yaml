@@ -8,8 +8,10 @@ defaults:
 experiment:
   name: walk_6
   parent: walk_4
+  init_from_parent: false
   change: "4 + 100*goal + new distance height"
   note: ""
+  claim: ""
   changes: [task.rewards.goal_reached.weight, task.rewards.height.weight]
 task:
   rewards:

@@ -9,8 +9,10 @@ defaults:
 experiment:
   name: walk_base
   parent: null
+  init_from_parent: false
   change: "thesis walk formulation, win bound 0.01 m"
   note: ""
+  claim: ""
   changes: []
 task:
   rewards:

@@ -17,8 +17,10 @@ defaults:
 experiment:
   name: skills/kick
   parent: null
+  init_from_parent: false
   change: "kick on whole attempts: 3 s episodes, no ball-in-goal or too-far termination, no reward for chasing the ball; kick hard, then after-kick penalties"
   note: "v2 (chasing rewarded, too_far ends training episodes, 6 M frames): 1.93 m/s, 10/10 accurate, fell 10/10 at 0.8 s; v1 (alive 0.5, after-kick penalties from the start, 4 M frames): 0.31 m/s, 0/10 accurate, fell 0/10; v2 at 4 M frames (two stages): 1.98 m/s, 10/10 accurate, fell 10/10 at 0.66 s"
+  claim: ""
   changes: []
 frames: 5_000_000
 task:

@@ -11,8 +11,10 @@ defaults:
 experiment:
   name: skills/walk
   parent: null
+  init_from_parent: false
   change: "default walk, velocity cap 0.5 -> 0.7 m/s, fall -10 -> -30, straight then mixed goals"
   note: "v1 (cap 0.8, fall -10, straight then random goals, 4 M frames): 0.50 / 0.29 m/s, fell 8/10 straight"
+  claim: ""
   changes: []
 frames: 4_000_000
 task:

@@ -12,8 +12,10 @@ defaults:
 experiment:
   name: skills/walk_thesis_pd
   parent: null
+  init_from_parent: false
   change: "default walk in robot=thesis_pd sim=thesis, forward-velocity cap 1.3 m/s, straight then random goals"
   note: ""
+  claim: ""
   changes: []
 frames: 3_000_000
 task:
