@@ -142,6 +142,7 @@ class Algo:
     lr_min: float = MISSING
     lr_max: float = MISSING
     critic_coef: float = MISSING
+    critic_warmup: int = 0  # first updates that train the critic only (e.g. under a pretrained actor)
     entropy_coef: float = MISSING
     loss_critic_type: str = MISSING
     max_grad_norm: float = MISSING

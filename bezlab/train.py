@@ -110,6 +110,16 @@ def train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None = None) ->
         return _train(cfg, run_dir, overrides)
 
 
+def init_source(init_from: str) -> str:
+    """The checkpoint `init_from` names: a run dir or checkpoint file, or `policy:<name>`, a
+    pretrained skill shipped in the package (bezlab.policies)."""
+    if str(init_from).startswith("policy:"):
+        from bezlab import policies
+
+        return str(policies.path(str(init_from).split(":", 1)[1]))
+    return str(init_from)
+
+
 def load_weights(module: torch.nn.Module, state: dict, source: str) -> None:
     """load_state_dict with an error that says what to keep when the shapes differ."""
     try:
@@ -149,9 +159,12 @@ def _train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None) -> dict:
     env = recurrent_env(base_env, actor)  # adds the LSTM's state to the env for an LSTM policy
     recurrent = lstm_of(actor) is not None
     if cfg.init_from and not resume:  # warm start: an earlier stage's policy and normalisation
-        start = checkpoint.load(cfg.init_from)
+        start = checkpoint.load(init_source(cfg.init_from))
         load_weights(actor, start["actor"], f"init_from={cfg.init_from}")
-        load_weights(critic, start["critic"], f"init_from={cfg.init_from}")
+        if "critic" in start:
+            load_weights(critic, start["critic"], f"init_from={cfg.init_from}")
+        else:  # a shipped policy keeps its actor only
+            log.info("init_from=%s has no critic: the critic starts fresh", cfg.init_from)
     amp = AMPStyle(amp_cfg, base_env.control_dt, cfg.seed, robot=cfg.robot) if amp_cfg is not None else None
     ppo = PPO(actor, critic, norm, cfg.algo, extensions=[amp] if amp is not None else [], recurrent=recurrent)
 

@@ -14,7 +14,7 @@ torch_threads: 1         # MuJoCo's batch threads take the cores while collectin
 update_threads: 0        # torch threads during the PPO update, when MuJoCo's are idle (0: all cores)
 resume: null             # a run directory or checkpoint.pt to continue from
 resume_force: false      # resume from an older checkpoint than the run's latest (replacing it)
-init_from: null          # a checkpoint whose policy (and normalisation) starts this run
+init_from: null          # a checkpoint whose policy (and normalisation) starts this run; policy:<name>: a shipped one
 checkpoint_every: 20     # iterations between checkpoints (and one at the end)
 collector:
   kind: sync             # sync: one process | multisync: MultiSyncCollector over `workers` processes

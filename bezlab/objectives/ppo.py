@@ -56,6 +56,9 @@ class PPO:
         self.actor, self.critic, self.norm, self.algo = actor, critic, norm, algo
         self.extensions = list(extensions)
         self.recurrent = recurrent
+        # updates that train the critic alone (a fresh critic under a pretrained actor would
+        # otherwise push the actor with advantages that mean nothing yet)
+        self.critic_warmup, self.updates = int(algo.get("critic_warmup", 0) or 0), 0
         self.loss = ClipPPOLoss(actor, critic, clip_epsilon=algo["clip_epsilon"],
                                 entropy_coeff=algo["entropy_coef"], critic_coeff=algo["critic_coef"],
                                 loss_critic_type=algo["loss_critic_type"],
@@ -83,7 +86,8 @@ class PPO:
             for idx in torch.randperm(data.shape[0]).split(rows):
                 with set_recurrent_mode(self.recurrent):
                     out = self.loss(data[idx])
-                loss = sum(v for k, v in out.items() if k.startswith("loss_"))
+                warming = self.updates < self.critic_warmup
+                loss = sum(v for k, v in out.items() if k.startswith("loss_") and (k == "loss_critic" or not warming))
                 check_finite("loss", loss.detach())
                 self.optim.zero_grad()
                 loss.backward()
@@ -93,7 +97,9 @@ class PPO:
                 kls.append(float(out["kl_approx"]))
                 for ext in self.extensions:
                     metrics |= ext.update()
-            lr = adapt_lr(self.optim, sum(kls[-3:]) / len(kls[-3:]), algo)
+            lr = (self.optim.param_groups[0]["lr"] if warming  # the actor did not move: no KL to adapt to
+                  else adapt_lr(self.optim, sum(kls[-3:]) / len(kls[-3:]), algo))
+        self.updates += 1
         return {**metrics, "loss/objective": float(out["loss_objective"].detach()),
                 "loss/critic": float(out["loss_critic"].detach()), "kl": sum(kls) / len(kls), "lr": lr,
                 "grad_norm": float(grad_norm), "policy_std": float(batch["scale"].mean())}

@@ -17,6 +17,7 @@ kl_target: 0.008          # adaptive learning rate (rl_games' rule); null keeps 
 lr_min: 1.0e-5
 lr_max: 1.0e-2
 critic_coef: 1.0
+critic_warmup: 0           # first updates that train the critic only (init_from a policy without one)
 entropy_coef: 0.0
 loss_critic_type: l2
 max_grad_norm: 1.0

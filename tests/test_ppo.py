@@ -1,0 +1,54 @@
+"""The PPO object: a critic warm-up leaves the actor as it was while the critic learns, and a
+run started from a shipped policy (init_from=policy:<name>) keeps its actor under a fresh critic."""
+
+from __future__ import annotations
+
+import torch
+
+from bezlab.envs.factory import compose_config, env_from_config
+from bezlab.objectives.ppo import PPO
+from bezlab.train import train
+from bezlab import policies
+from bezlab.training import checkpoint
+from bezlab.training.models import make_actor_critic
+
+
+def weights(module: torch.nn.Module) -> dict[str, torch.Tensor]:
+    """The trainable parameters (the observation normaliser's running statistics left out)."""
+    return {k: v.detach().clone() for k, v in module.named_parameters()}
+
+
+def changed(before: dict, after: dict) -> bool:
+    return any(not torch.equal(before[k], after[k]) for k in before)
+
+
+def rollout(env, actor):
+    with torch.no_grad():
+        return env.rollout(8, actor, break_when_any_done=False)  # [robots, steps]
+
+
+def test_critic_warmup_trains_the_critic_only_then_both():
+    cfg = compose_config("train", ["num_envs=8", "algo.horizon=8", "algo.minibatch=64", "algo.hidden=[16,16]",
+                                   "algo.critic_warmup=1"])
+    env = env_from_config(cfg, seed=0)
+    actor, critic, norm = make_actor_critic(env.obs_dim, env.action_spec, cfg.algo)
+    ppo = PPO(actor, critic, norm, cfg.algo)
+    lr = ppo.optim.param_groups[0]["lr"]
+    a0, c0 = weights(actor), weights(critic)
+    ppo.update(rollout(env, actor))
+    a1, c1 = weights(actor), weights(critic)
+    assert not changed(a0, a1) and changed(c0, c1)
+    assert ppo.optim.param_groups[0]["lr"] == lr  # no KL to adapt to while the actor stands still
+    ppo.update(rollout(env, actor))
+    assert changed(a1, weights(actor))
+
+
+def test_init_from_a_shipped_policy_keeps_its_actor_under_a_fresh_critic(tmp_path):
+    shipped = checkpoint.load(policies.path("walk"))
+    cfg = compose_config("train", [*shipped["overrides"], "num_envs=8", "algo.horizon=8", "frames=128",
+                                   "init_from=policy:walk", "algo.critic_warmup=100", "eval.episodes=0",
+                                   "record.steps=0"])
+    train(cfg, tmp_path)
+    actor = checkpoint.load(tmp_path)["actor"]
+    linear = [k for k in shipped["actor"] if k.endswith("weight")]
+    assert linear and all(torch.equal(actor[k], shipped["actor"][k]) for k in linear)
