@@ -123,9 +123,12 @@ def velocity_to_ball(s: BezState, max_speed: float | None = None, until_kicked: 
 
 
 @reward
-def ball_velocity_forward(s: BezState, max_speed: float | None = None) -> torch.Tensor:
-    """BallVelocityForwardReward: unit(goal - ball) . ball v_xy (m/s), capped at `max_speed`."""
-    to_goal = s.goal_xy - s.ball_pos[:, :2]
+def ball_velocity_forward(s: BezState, max_speed: float | None = None, from_start: bool = False) -> torch.Tensor:
+    """BallVelocityForwardReward: unit(goal - ball) . ball v_xy (m/s), capped at `max_speed`;
+    `from_start`: along the line from the ball's start to the goal, so a ball rolling on past the
+    goal is not punished (with no ball-in-goal termination, unit(goal - ball) flips there and
+    falling at that moment pays)."""
+    to_goal = s.goal_xy - (s.ball_start_xy if from_start else s.ball_pos[:, :2])
     v = (to_goal * s.ball_vel[:, :2]).sum(-1) / to_goal.norm(dim=-1).clamp_min(1e-6)
     return v if max_speed is None else v.clamp(max=max_speed)
 
