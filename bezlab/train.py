@@ -173,6 +173,7 @@ def _train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None) -> dict:
         load_weights(actor, resume["actor"], f"resume={cfg.resume}")
         load_weights(critic, resume["critic"], f"resume={cfg.resume}")
         ppo.optim.load_state_dict(resume["optim"])
+        ppo.updates = int(resume.get("updates", resume["iteration"]))  # a critic warm-up is not redone
         frames_done, iteration = resume["frames"], resume["iteration"]
         minutes_before = resume.get("minutes", 0.0)
         if amp is not None:
@@ -204,7 +205,7 @@ def _train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None) -> dict:
                                          f"the last good checkpoint is {run_dir / 'checkpoint.pt'}")
         checkpoint.save_atomic({
             "actor": actor.state_dict(), "critic": critic.state_dict(), "optim": ppo.optim.state_dict(),
-            "frames": frames_done, "iteration": iteration, "final": final,
+            "frames": frames_done, "iteration": iteration, "updates": ppo.updates, "final": final,
             "config": plain_cfg, "overrides": overrides, "obs_dim": base_env.obs_dim,
             "curriculum": curriculum.state_dict(),
             "minutes": minutes_before + (time.perf_counter() - start_time) / 60,
