@@ -47,6 +47,22 @@ def test_airborne_only_when_no_corner_touches():
     assert REWARDS["airborne"](s).tolist() == [1.0, 0.0, 0.0]
 
 
+def test_feet_air_time_pays_each_landing_its_air_time_and_forgets_on_reset():
+    """A class term with state: robot 0 lifts its left foot for 30 steps (0.25 s) and lands;
+    robot 1 does the same but is reset in the middle, so its landing counts only what followed."""
+    term = REWARDS.bind("feet_air_time", {"threshold": 0.1}, "task.rewards")
+    down, left_up = [1.0] * 8, [-1.0] * 4 + [1.0] * 4
+    contact = lambda *rows: state(n=2, foot_contact=torch.tensor(rows))
+    assert term(contact(down, down)).tolist() == [0.0, 0.0]
+    for step in range(30):
+        assert term(contact(left_up, left_up)).tolist() == [0.0, 0.0]  # nothing until a foot lands
+        if step == 19:
+            term.reset(torch.tensor([1]))  # robot 1 starts a new episode in the air
+    dt = state().dt
+    assert term(contact(down, down)).tolist() == pytest.approx([30 * dt - 0.1, 10 * dt - 0.1])
+    assert term(contact(down, down)).tolist() == [0.0, 0.0]  # one landing, paid once
+
+
 def test_action_rate_and_torque():
     s = state(action=torch.tensor([[1.0] * 18, [0.0] * 18]), joint_torque=torch.full((2, 18), 0.5))
     assert REWARDS["action_rate"](s).tolist() == pytest.approx([18.0, 0.0])
@@ -96,3 +112,14 @@ def test_imu_at_rest_reads_one_g_up_and_no_rotation():
     s = env.state
     assert s.accel[:, 2].tolist() == pytest.approx([9.81, 9.81], abs=0.3)  # standing still: +1 g up
     assert s.ang_vel.abs().max() < 0.05
+
+
+def test_the_env_resets_a_stateful_term_with_its_robots():
+    import bezlab
+
+    env = bezlab.make_env("walk", 2, overrides=["task.rewards.feet_air_time.weight=1.0"])
+    env.rollout(3, break_when_any_done=False)
+    term = next(t for t in env.reward_terms if t.name == "feet_air_time")
+    term.fn.air_time.fill_(1.0)
+    env.reset()
+    assert term.fn.air_time.tolist() == [[0.0, 0.0], [0.0, 0.0]]

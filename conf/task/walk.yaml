@@ -38,6 +38,7 @@ rewards:
   goal_reached: {weight: 0.0, distance: 0.1}   # win bonus at the goal
   action_rate: {weight: -0.01}
   torque: {weight: 0.0}
+  feet_air_time: {weight: 0.0, threshold: 0.25}   # per landing foot: seconds in the air - threshold (stateful)
 terminations:
   fall: {height: 0.275}
   goal_reached: {distance: 0.1}

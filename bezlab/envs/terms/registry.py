@@ -1,4 +1,13 @@
-"""Named terms: small functions `(state, **params) -> tensor [N]` looked up by their config key."""
+"""Named terms looked up by their config key: small functions `(state, **params) -> tensor [N]`,
+or, for a term that keeps state between steps (e.g. how long each foot has been in the air),
+a class built with the params, called with the state, and told which robots were reset:
+
+    @reward
+    class feet_air_time:
+        def __init__(self, threshold: float = 0.25): ...
+        def __call__(self, s: BezState) -> torch.Tensor: ...   # [N]
+        def reset(self, ids: torch.Tensor) -> None: ...        # robots `ids` start a new episode
+"""
 
 from __future__ import annotations
 
@@ -33,6 +42,7 @@ class Registry(dict):
         self.kind = kind
 
     def register(self, fn: Callable) -> Callable:
+        """Add a term function, or a term class (built with its params, `reset(ids)` optional)."""
         if fn.__name__ in self:
             raise ValueError(f"{self.kind} term {fn.__name__!r} is registered twice")
         self[fn.__name__] = fn
@@ -43,12 +53,14 @@ class Registry(dict):
         if name not in self:
             raise ValueError(f"unknown {self.kind} term {field}.{name}; available: {sorted(self)}")
         fn = self[name]
-        accepted = list(inspect.signature(fn).parameters)[1:]
+        stateful = inspect.isclass(fn)
+        target = fn.__init__ if stateful else fn  # a class takes its params when it is built
+        accepted = list(inspect.signature(target).parameters)[1:]
         unknown = set(params) - set(accepted)
         if unknown:
             raise ValueError(f"{field}.{name} has unknown parameters {sorted(unknown)}; "
                              f"{name} takes {accepted}")
-        signature = inspect.signature(fn)
+        signature = inspect.signature(target)
         try:
             signature.bind(None, **params)
         except TypeError as err:
@@ -58,7 +70,7 @@ class Registry(dict):
             annotation = str(signature.parameters[key].annotation)  # a string: postponed annotations
             if annotation.startswith("float") and not (value is None and "None" in annotation):
                 params[key] = config_number(value, f"{field}.{name}.{key}")
-        return Term(name, fn, params)
+        return Term(name, fn(**params), {}) if stateful else Term(name, fn, params)
 
 
 @dataclass
@@ -69,3 +81,9 @@ class Term:
 
     def __call__(self, state):
         return self.fn(state, **self.params)
+
+    def reset(self, ids) -> None:
+        """Tell a stateful term that robots `ids` start a new episode (a plain function keeps none)."""
+        reset = getattr(self.fn, "reset", None)
+        if reset is not None:
+            reset(ids)

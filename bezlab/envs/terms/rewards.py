@@ -80,3 +80,26 @@ def yaw_rate(s: BezState) -> torch.Tensor:
 def airborne(s: BezState) -> torch.Tensor:
     """1 when no sole corner touches the floor (both feet in the air): a jump's flight phase."""
     return (s.foot_contact < 0).all(-1).float()
+
+
+@reward
+class feet_air_time:
+    """Per landing foot, seconds it spent in the air minus `threshold` (legged_gym's stepping
+    reward); stateful: each robot's air times start at 0 when it is reset."""
+
+    def __init__(self, threshold: float = 0.25):
+        self.threshold = threshold
+        self.air_time: torch.Tensor | None = None  # [N, 2] seconds since each foot left the floor
+
+    def __call__(self, s: BezState) -> torch.Tensor:
+        touching = (s.foot_contact.view(-1, 2, 4) > 0).any(-1)  # [N, 2]: any sole corner down
+        if self.air_time is None or self.air_time.shape[0] != s.num_envs:
+            self.air_time = torch.zeros(s.num_envs, 2)
+        landing = touching & (self.air_time > 0)  # down now, in the air the step before
+        reward = ((self.air_time - self.threshold) * landing).sum(-1)
+        self.air_time = torch.where(touching, 0.0, self.air_time + s.dt)
+        return reward
+
+    def reset(self, ids: torch.Tensor) -> None:
+        if self.air_time is not None:
+            self.air_time[ids] = 0.0
