@@ -3,7 +3,7 @@
 # Stoppable: run it again and finished jobs are skipped, unfinished ones continue (the sweep
 # dirs are fixed). kick_22 ("+ checkpoint") trains after kick_21 in the same sweep by itself.
 #
-#   bash experiments/sweeps/thesis.sh [SWEEPS_DIR (default sweeps)] [FRAMES (default 750000)]
+#   bash experiments/sweeps/thesis.sh [SWEEPS_DIR (default sweeps)] [FRAMES (default 500000)]
 #
 # Two jobs at a time on the joblib launcher, each on one core (sim.nthread=1, update_threads=1),
 # one seed for every experiment and a second seed for kick_8, kick_24 and walk_3, which gives the
@@ -11,7 +11,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 SWEEPS=${1:-sweeps}
-FRAMES=${2:-750000}
+FRAMES=${2:-500000}
 PY=${PYTHON:-.venv/bin/python}
 COMMON=(frames="$FRAMES" record.steps=0 eval.episodes=10 hydra/launcher=joblib hydra.launcher.n_jobs=2
         sim.nthread=1 update_threads=1)
