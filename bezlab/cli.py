@@ -1,4 +1,4 @@
-"""bezlab-eval and bezlab-play: key=value command lines over a training checkpoint.
+"""bezlab-eval, bezlab-play and bezlab-export: key=value command lines over a training checkpoint.
 
     bezlab-eval checkpoint=outputs/.../checkpoint.pt episodes=10
     bezlab-eval checkpoint=... physics=low_friction      # + held-out physics and the gap
@@ -6,6 +6,7 @@
     bezlab-eval checkpoint=... style=true   # + an AMP run's style: a fresh judge, trained vs untrained
     bezlab-eval checkpoint=... style=true clips=[walk]   # the same for a run without AMP
     bezlab-play checkpoint=... steps=600 out=walk.rrd  # then: rerun walk.rrd
+    bezlab-export checkpoint=... out=walk.onnx   # the policy as ONNX for the robot (bezlab.deploy.export)
 Any other `a.b=c` argument overrides the run's config (e.g. task.params.goal_mode=random), and
 `robot=<profile>` / `sim=<profile>` / `randomization=<name>` swap a whole config group (e.g.
 `bezlab-eval checkpoint=... robot=thesis_pd sim=thesis`).
@@ -14,6 +15,7 @@ Any other `a.b=c` argument overrides the run's config (e.g. task.params.goal_mod
 from __future__ import annotations
 
 import functools
+import json
 import sys
 from pathlib import Path
 
@@ -103,10 +105,10 @@ def run_eval(checkpoint: str, episodes: int = 10, overrides: list[str] = (), out
 
 def scripted_overrides(motion: str, task: str, overrides: list[str] = ()) -> list[str]:
     """The config overrides a scripted motion is evaluated under: its own (where the ball sits,
-    bezlab.motions.keyframes.SCRIPTED_TASK_OVERRIDES), then `overrides`, then task.action_scale
+    bezlab.motion.keyframes.SCRIPTED_TASK_OVERRIDES), then `overrides`, then task.action_scale
     raised to what the motion needs if the task's is smaller (the motion would be clipped)."""
     from bezlab.envs.factory import env_config
-    from bezlab.motions.keyframes import SCRIPTED_TASK_OVERRIDES, load_motion
+    from bezlab.motion.keyframes import SCRIPTED_TASK_OVERRIDES, load_motion
 
     need = load_motion(motion).required_action_scale()
     out = [*SCRIPTED_TASK_OVERRIDES.get(motion, []), *overrides]
@@ -117,10 +119,10 @@ def scripted_overrides(motion: str, task: str, overrides: list[str] = ()) -> lis
 
 def run_scripted_eval(motion: str, task: str, episodes: int = 10, overrides: list[str] = (),
                       out: str | None = None, seed: int = 0) -> tuple[str, dict]:
-    """(task, the task's thesis metrics) for a scripted keyframe motion (bezlab/motions/data);
+    """(task, the task's thesis metrics) for a scripted keyframe motion (bezlab/motion/keyframes_data);
     writes <out>.json and <out>.md."""
     from bezlab.envs.factory import env_config, env_from_config
-    from bezlab.motions.keyframes import KeyframePlayer, load_motion
+    from bezlab.motion.keyframes import KeyframePlayer, load_motion
 
     if int(episodes) <= 0:
         raise ValueError(f"episodes must be positive, got {episodes}")
@@ -152,7 +154,7 @@ def eval_main(argv: list[str] | None = None) -> None:
         print(OmegaConf.to_yaml(OmegaConf.create({"json": results})))
         return
     if opts["style"]:  # the clips to judge against, checked before any episode runs
-        from bezlab.amp.judge import judge_checkpoint, reference_clips
+        from bezlab.evaluation.style import judge_checkpoint, reference_clips
 
         clips = reference_clips(opts["checkpoint"], opts["clips"])
     task, results = run_eval(opts["checkpoint"], opts["episodes"], overrides, opts["out"], opts["seed"])
@@ -199,3 +201,21 @@ def play_main(argv: list[str] | None = None) -> None:
     summary = run_play(opts["checkpoint"], opts["steps"], opts["out"], overrides, opts["seed"], opts["robot"])
     print(f"wrote {summary['path']} ({summary['steps']} steps, return {summary['return']:.3f}, "
           f"fell: {summary['fell']}); open it with: rerun {summary['path']}")
+
+
+def export_main(argv: list[str] | None = None) -> None:
+    from bezlab.deploy.export import EXPORT_KEYS, export
+
+    opts, overrides = parse(sys.argv[1:] if argv is None else argv, EXPORT_KEYS, "bezlab-export")
+    out = None if opts["out"] is None else str(opts["out"])
+    if out is None and opts["policy"] is not None:  # never write into the installed package
+        out = f"{opts['policy']}.onnx"
+    try:
+        onnx_path, json_path = export(str(opts["checkpoint"]), out, overrides, int(opts["opset"]))
+    except FileNotFoundError as err:
+        raise SystemExit(f"bezlab-export: {err}") from None
+    meta = json.loads(json_path.read_text())
+    terms = ", ".join(f"{t['name']}[{t['size']}]" for t in meta["observation"])
+    print(f"wrote {onnx_path} and {json_path}: {meta['task']} policy, obs_dim {meta['obs_dim']} "
+          f"({terms}), {meta['control_hz']:g} Hz, action_scale {meta['action_scale']}, "
+          f"frozen {meta['frozen_joints']}")

@@ -30,14 +30,14 @@ from tqdm import tqdm
 from bezlab.curricula import Curriculum
 from bezlab.curricula.curriculum import rewards_it_sets
 from bezlab.envs.factory import compose_config, config_dir, env_from_config
+from bezlab.nn.models import lstm_of, make_actor_critic, recurrent_env
+from bezlab.objectives.amp.extension import AMPStyle
 from bezlab.objectives.ppo import PPO
 from bezlab.schema import check_train
 from bezlab.training import checkpoint, sweep
+from bezlab.training.episodes import EpisodeTracker
 from bezlab.training.run_dir import (RunLock, check_resume_source, drop_logged_after, resumed_config,
                                       run_overrides)
-from bezlab.training.amp import AMPStyle
-from bezlab.training.episodes import EpisodeTracker
-from bezlab.training.models import lstm_of, make_actor_critic, recurrent_env
 
 log = logging.getLogger("bezlab.train")
 # Above this share of unstable robot-steps in a batch, warn; above UNSTABLE_STOP for
@@ -165,7 +165,10 @@ def _train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None) -> dict:
             load_weights(critic, start["critic"], f"init_from={cfg.init_from}")
         else:  # a shipped policy keeps its actor only
             log.info("init_from=%s has no critic: the critic starts fresh", cfg.init_from)
-    amp = AMPStyle(amp_cfg, base_env.control_dt, cfg.seed, robot=cfg.robot) if amp_cfg is not None else None
+    amp = None
+    if amp_cfg is not None:  # a discriminator to start from is read here, where the run dirs are
+        judge = checkpoint.load(amp_cfg.discriminator_from) if amp_cfg.get("discriminator_from") else None
+        amp = AMPStyle(amp_cfg, base_env.control_dt, cfg.seed, robot=cfg.robot, start=judge)
     ppo = PPO(actor, critic, norm, cfg.algo, extensions=[amp] if amp is not None else [], recurrent=recurrent)
 
     frames_done, iteration, minutes_before = 0, 0, 0.0

@@ -169,9 +169,9 @@ def test_replay_buffer_and_transition_pairs():
 def test_judge_scores_reference_motion_above_a_shaken_copy_of_it():
     """A fresh judge trained on the jump clip against two sets of transitions ranks the clip's
     own transitions above the same transitions with joint-velocity noise."""
-    from bezlab.amp.sampler import TransitionSampler
-    from bezlab.amp.judge import judge_style
-    from bezlab.amp.observations import AMP_OBS_SLICES
+    from bezlab.evaluation.style import judge_style
+    from bezlab.motion.features import AMP_OBS_SLICES
+    from bezlab.motion.sampler import TransitionSampler
 
     clip = TransitionSampler(["jump"], dt=1 / 120, k=2, seed=3).sample(2048)
     shaken = clip.clone()
@@ -183,19 +183,21 @@ def test_judge_scores_reference_motion_above_a_shaken_copy_of_it():
 
 
 def test_discriminator_from_needs_an_amp_checkpoint(tmp_path):
-    from bezlab.training import checkpoint
-    from bezlab.training.amp import AMPStyle
     from bezlab.envs.factory import compose_config
+    from bezlab.objectives.amp import AMPStyle
+    from bezlab.training import checkpoint
 
     checkpoint.save_atomic({"actor": {}}, tmp_path / "checkpoint.pt")
     cfg = compose_config("train", ["algo=amp", f"algo.amp.discriminator_from={tmp_path}"]).algo.amp
     with pytest.raises(ValueError, match="not an AMP run's checkpoint"):
+        AMPStyle(cfg, 1 / 120, start=checkpoint.load(tmp_path))
+    with pytest.raises(ValueError, match="pass that run's checkpoint"):
         AMPStyle(cfg, 1 / 120)
 
 
 def test_pose_error_is_zero_on_the_clip_and_grows_with_a_shaken_copy():
-    from bezlab.amp.clip import load_clip
-    from bezlab.amp.judge import pose_error
+    from bezlab.evaluation.style import pose_error
+    from bezlab.motion.clip import load_clip
 
     obs = load_clip("walk").amp_observations()
     pairs = torch.cat([obs[:-1], obs[1:]], -1)

@@ -45,7 +45,7 @@ def test_amp_run_trains_the_discriminator_beside_ppo(amp_run):
 def test_amp_style_reward_replaces_the_task_reward_for_the_jump(tmp_path):
     """task_weight 0: the PPO return is the style reward alone, and it is positive."""
     from bezlab.envs.factory import env_from_config
-    from bezlab.training.amp import AMPStyle
+    from bezlab.objectives.amp import AMPStyle
     from omegaconf import open_dict
 
     cfg = compose_config("train", TINY)
@@ -89,7 +89,7 @@ def test_eval_style_judges_the_run_against_an_untrained_policy(amp_run, capsys):
 
 
 def test_eval_style_of_a_run_without_amp_needs_clips(tmp_path):
-    from bezlab.amp.judge import reference_clips
+    from bezlab.evaluation.style import reference_clips
     from bezlab.training import checkpoint
 
     checkpoint.save_atomic({"config": {"algo": {"name": "ppo"}}}, tmp_path / "checkpoint.pt")

@@ -309,7 +309,7 @@ def test_float64_and_nan_actions_step_and_nothing_non_finite_leaves(tmp_path, mo
 
 # ---------------------------------------------------------------- a NaN clip never reaches training
 def test_a_nan_clip_is_refused_by_amp_training_and_the_judge(tmp_path, trained):
-    from bezlab.amp.clip import load_clip
+    from bezlab.motion.clip import load_clip
 
     clip = load_clip("walk")
     clip.joint_pos[5, 3] = float("nan")

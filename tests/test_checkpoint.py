@@ -6,9 +6,9 @@ import pytest
 import torch
 from tensordict import TensorDict
 
+from bezlab.nn.normalization import RunningNorm
 from bezlab.training import checkpoint
 from bezlab.training.episodes import EpisodeTracker
-from bezlab.training.normalization import RunningNorm
 
 
 # ---------------------------------------------------------------- checkpoint.save_atomic / load

@@ -13,13 +13,13 @@ from torchrl.envs import SerialEnv
 from torchrl.envs.utils import check_env_specs
 
 import bezlab
-from bezlab.amp import sources as S
-from bezlab.amp.clip import load_clip
-from bezlab.amp.retarget import main as retarget_main
+from bezlab.deploy.export import _last_action_lag
 from bezlab.envs import BezEnv, env_config
 from bezlab.envs.factory import available
 from bezlab.envs.tasks.kick import KickTask
-from bezlab.export import _last_action_lag
+from bezlab.motion.clip import load_clip
+from bezlab.motion.retarget import sources as S
+from bezlab.motion.retarget.cli import main as retarget_main
 
 ROOT = Path(__file__).resolve().parents[1]
 

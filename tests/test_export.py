@@ -15,14 +15,15 @@ import torch
 pytest.importorskip("onnx")
 pytest.importorskip("onnxruntime")
 
-from bezlab import export  # noqa: E402
+from bezlab.cli import export_main  # noqa: E402
+from bezlab.deploy import export  # noqa: E402
+from bezlab.deploy.robot_runner import PolicyRunner  # noqa: E402
 from bezlab.envs.factory import compose_config  # noqa: E402
 from bezlab.evaluation.policy import load_policy  # noqa: E402
 from bezlab.robot import constants as C  # noqa: E402
-from bezlab.robot_runner import PolicyRunner  # noqa: E402
 from bezlab.training import checkpoint  # noqa: E402
 
-RUNNER = Path(__file__).resolve().parents[1] / "bezlab" / "robot_runner.py"
+RUNNER = Path(__file__).resolve().parents[1] / "bezlab" / "deploy" / "robot_runner.py"
 # A tiny run whose policy moves: a unit output gain (not 0.01) and action_scale 1, so that the
 # targets reach the joint limits and the comparison is not between near-zero actions.
 TINY = ["num_envs=8", "frames=256", "algo.horizon=16", "algo.minibatch=64", "algo.hidden=[16,16]",
@@ -37,7 +38,7 @@ def exported(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("export")
     train(compose_config("train", TINY), tmp / "run")
     out = tmp / "deploy" / "policy.onnx"
-    export.main([f"checkpoint={tmp / 'run'}", f"out={out}"])
+    export_main([f"checkpoint={tmp / 'run'}", f"out={out}"])
     return tmp / "run", out
 
 
@@ -205,11 +206,11 @@ def test_runner_refuses_incomplete_readings(exported):
 
 def test_export_command_line_errors(tmp_path):
     with pytest.raises(SystemExit, match="checkpoint=<run dir or checkpoint.pt> or policy=<shipped skill> is required"):
-        export.main([])
+        export_main([])
     with pytest.raises(SystemExit, match="unknown option 'output'"):
-        export.main(["checkpoint=x", "output=y"])
+        export_main(["checkpoint=x", "output=y"])
     with pytest.raises(SystemExit, match="no checkpoint at"):
-        export.main([f"checkpoint={tmp_path}"])
+        export_main([f"checkpoint={tmp_path}"])
 
 
 def test_export_uses_the_action_scale_of_the_saved_curriculum_state(exported, tmp_path):
@@ -230,8 +231,8 @@ def test_export_uses_the_action_scale_of_the_saved_curriculum_state(exported, tm
 
 
 def test_gravity_from_quaternion_matches_the_env():
+    from bezlab.deploy.robot_runner import gravity_from_quaternion
     from bezlab.envs.state import quat_rotate_inverse
-    from bezlab.robot_runner import gravity_from_quaternion
 
     q = torch.nn.functional.normalize(torch.randn(16, 4, generator=torch.Generator().manual_seed(0)), dim=-1)
     expected = quat_rotate_inverse(q, torch.tensor([[0.0, 0.0, -1.0]]).expand(16, 3))

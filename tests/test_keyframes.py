@@ -5,7 +5,7 @@ import torch
 
 import bezlab
 from bezlab.cli import EVAL_KEYS, parse, run_scripted_eval, scripted_overrides
-from bezlab.motions import KeyframeMotion, KeyframePlayer, available_motions, load_motion, read_motion, write_motion
+from bezlab.motion import KeyframeMotion, KeyframePlayer, available_motions, load_motion, read_motion, write_motion
 from bezlab.robot import constants as C
 
 READY = torch.tensor(C.ready_pose_vector())

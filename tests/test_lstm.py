@@ -4,9 +4,9 @@ import pytest
 import torch
 
 from bezlab.envs.factory import compose_config, env_from_config
+from bezlab.nn.models import lstm_of, make_actor_critic
 from bezlab.train import train
 from bezlab.training import checkpoint
-from bezlab.training.models import lstm_of, make_actor_critic
 
 pytestmark = pytest.mark.slow  # trains policies: deselect with -m 'not slow'
 

@@ -2,9 +2,9 @@ import numpy as np
 import pytest
 import torch
 
-from bezlab.amp import (AMP_OBS_DIM, AMP_OBS_SLICES, BezKinematics, MotionClip, TransitionSampler,
-                        amp_observation_from_sim, available_clips, check_clip, load_clip, validate_clip)
-from bezlab.amp.kinematics import quat_from_axis_angle, quat_mul
+from bezlab.motion import (AMP_OBS_DIM, AMP_OBS_SLICES, BezKinematics, MotionClip, TransitionSampler,
+                           amp_observation_from_sim, available_clips, check_clip, load_clip, validate_clip)
+from bezlab.motion.kinematics import quat_from_axis_angle, quat_mul
 from bezlab.robot import constants as C
 
 FPS = 120.0
@@ -162,13 +162,13 @@ def test_save_load_roundtrip(tmp_path, walk):
 
 
 def test_make_clips_reproduces_the_jump(jump):
-    from bezlab.amp.make_clips import make_jump
+    from bezlab.motion.make_clips import make_jump
     assert np.allclose(make_jump().joint_pos, jump.joint_pos, atol=1e-8)
 
 
 def test_observations_of_a_stepping_env():
     import bezlab
-    from bezlab.amp import amp_observation_from_state
+    from bezlab.motion import amp_observation_from_state
     env = bezlab.make_env("walk", 3, seed=0)
     td = env.reset()
     for _ in range(3):
@@ -180,9 +180,9 @@ def test_observations_of_a_stepping_env():
 
 
 def test_the_validator_judges_a_clip_against_the_active_robot_profile():
-    from bezlab.amp.clip import MotionClip, load_clip
-    from bezlab.amp.validate import validate_clip
     from bezlab.envs.factory import compose_config
+    from bezlab.motion.clip import MotionClip, load_clip
+    from bezlab.motion.validate import validate_clip
 
     walk = load_clip("walk")
     fast = MotionClip(fps=walk.fps * 1.5, joint_names=walk.joint_names, root_pos=walk.root_pos,
@@ -197,8 +197,8 @@ def test_the_validator_judges_a_clip_against_the_active_robot_profile():
 
 
 def test_a_limit_to_limit_flip_is_a_continuity_problem():
-    from bezlab.amp.clip import MotionClip, load_clip
-    from bezlab.amp.validate import validate_clip
+    from bezlab.motion.clip import MotionClip, load_clip
+    from bezlab.motion.validate import validate_clip
 
     walk = load_clip("walk")
     q = walk.joint_pos.copy()

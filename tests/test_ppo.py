@@ -5,12 +5,12 @@ from __future__ import annotations
 
 import torch
 
+from bezlab import policies
 from bezlab.envs.factory import compose_config, env_from_config
+from bezlab.nn.models import make_actor_critic
 from bezlab.objectives.ppo import PPO
 from bezlab.train import train
-from bezlab import policies
 from bezlab.training import checkpoint
-from bezlab.training.models import make_actor_critic
 
 
 def weights(module: torch.nn.Module) -> dict[str, torch.Tensor]:

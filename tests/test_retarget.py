@@ -14,11 +14,12 @@ import math
 import numpy as np
 import pytest
 
-from bezlab.amp import sources as S
-from bezlab.amp.clip import MotionClip
-from bezlab.amp.make_clips import hermite5
-from bezlab.amp.retarget import RetargetOptions, main, mink_available, retarget
-from bezlab.amp.validate import validate_clip
+from bezlab.motion.clip import MotionClip
+from bezlab.motion.make_clips import hermite5
+from bezlab.motion.retarget import sources as S
+from bezlab.motion.retarget.cli import main
+from bezlab.motion.retarget.core import RetargetOptions, mink_available, retarget
+from bezlab.motion.validate import validate_clip
 from bezlab.robot import constants as C
 
 G = 9.81

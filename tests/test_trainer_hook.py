@@ -9,9 +9,9 @@ from torchrl.trainers.algorithms import PPOTrainer
 
 import bezlab
 from bezlab.envs.factory import compose_config
+from bezlab.nn.models import make_actor_critic
+from bezlab.objectives.amp import AMPStyle
 from bezlab.objectives.trainer_hook import ExtensionHook
-from bezlab.training.amp import AMPStyle
-from bezlab.training.models import make_actor_critic
 
 pytestmark = pytest.mark.slow  # trains for a few seconds
 

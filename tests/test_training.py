@@ -19,10 +19,10 @@ from omegaconf import OmegaConf
 
 from bezlab.envs.factory import compose_config, env_from_config
 from bezlab.evaluation.episodes import run_episodes
-from bezlab.train import train
+from bezlab.nn.models import make_actor_critic
 from bezlab.report import read_scalar
+from bezlab.train import train
 from bezlab.training import checkpoint
-from bezlab.training.models import make_actor_critic
 from helpers import bezlab_train, bezlab_train_cmd
 
 pytestmark = pytest.mark.slow  # trains policies: deselect with -m 'not slow'

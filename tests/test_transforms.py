@@ -28,7 +28,7 @@ def test_reward_terms_sum_needs_a_term():
 
 
 def test_transition_sampler_from_env_runs_at_the_env_rate():
-    from bezlab.amp.sampler import TransitionSampler
+    from bezlab.motion.sampler import TransitionSampler
 
     env = bezlab.make_env("walk", 2, ["sim=thesis"], amp=True)
     sampler = TransitionSampler.from_env(env, ["walk"], seed=0)

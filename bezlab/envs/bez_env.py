@@ -19,13 +19,13 @@ from tensordict import TensorDict, TensorDictBase
 from torchrl.data import Bounded, Categorical, Composite, Unbounded
 from torchrl.envs import EnvBase
 
-from bezlab.amp.observations import AMP_OBS_DIM, amp_observation_from_sim
 from bezlab.envs.randomization import DomainRandomizer, imu_bias_columns
 from bezlab.envs.sim import BezSim, build_model
 from bezlab.envs.state import BezState, read_state
 from bezlab.envs.tasks import TASKS
 from bezlab.envs.terms import OBSERVATIONS, REWARDS, TERMINATIONS
 from bezlab.envs.terms.registry import config_number
+from bezlab.motion.features import AMP_OBS_DIM, amp_observation_from_sim
 from bezlab.robot import constants as C
 
 # A robot whose speed exceeds this is numerically exploding: reset it rather than go on.

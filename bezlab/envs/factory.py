@@ -80,7 +80,7 @@ def make_env(task: str | None = None, /, num_envs: int = 64, overrides: Sequence
 
     A string `task=` keyword is the task's name; a mapping `task=` overrides the task config.
     `seed=None` uses the config's `seed` (0 by default). `device` must be "cpu" (MuJoCo's C engine).
-    `amp=True` adds ("amp_obs"), what an AMP discriminator reads (bezlab.training.amp.AMPStyle).
+    `amp=True` adds ("amp_obs"), what an AMP discriminator reads (bezlab.objectives.amp.AMPStyle).
     """
     cfg = env_config(task, num_envs, overrides, **kwargs)
     if amp:  # the discriminator's view of each state, ("amp_obs"), beside the policy's observation

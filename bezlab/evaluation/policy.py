@@ -7,9 +7,9 @@ from collections.abc import Sequence
 from omegaconf import DictConfig, OmegaConf
 
 from bezlab.envs.factory import env_from_config
+from bezlab.nn.models import make_actor_critic, recurrent_env
 from bezlab.schema import check_train, merge_dotted
 from bezlab.training import checkpoint
-from bezlab.training.models import make_actor_critic, recurrent_env
 
 
 ENV_GROUPS = ("robot", "sim", "randomization")  # config groups an evaluation may swap whole

@@ -1,1 +1,2 @@
-"""Training pieces used by `bezlab-train`: models, checkpoints, episode statistics."""
+"""Training pieces used by `bezlab-train`: checkpoints, the run directory (lock, resume), sweeps,
+episode statistics. The networks are `bezlab.nn`, the losses `bezlab.objectives`."""

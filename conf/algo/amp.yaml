@@ -1,6 +1,6 @@
 # PPO + Adversarial Motion Priors (Peng et al. 2021): the reward is
 # task_weight * task reward + style_weight * max(0, 1 - 0.25 (D(s, s') - 1)^2), D a discriminator
-# of reference transitions (clips in bezlab/amp/data) against the policy's. The env gets its
+# of reference transitions (clips in bezlab/motion/data) against the policy's. The env gets its
 # ("amp_obs") automatically. Jump: task=jump algo=amp. Walk with a style: task=walk algo=amp
 # algo.amp.clips=[walk] algo.amp.task_weight=0.5 algo.amp.style_weight=0.5
 defaults:

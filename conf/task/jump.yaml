@@ -1,5 +1,5 @@
 # Jump (thesis §Jump): AMP only. No task reward: train with algo=amp, whose style reward comes
-# from a discriminator of the built-in jump clip (bezlab/amp/data/jump.npz). The clip's lowest
+# from a discriminator of the built-in jump clip (bezlab/motion/data/jump.npz). The clip's lowest
 # torso height is 0.294 m, so the fall termination at 0.275 m stays.
 name: jump
 episode_length_s: 5.0
@@ -7,7 +7,7 @@ action_scale: 1.0          # the clip's knee moves 0.53 rad from the ready pose;
 frozen_joints: [head_motor_0, head_motor_1]
 contact_height: 0.004
 keep_rewards: []           # zero-weight reward terms computed anyway (a curriculum switches them on; bezlab-train adds those)
-amp_observation: true      # ("amp_obs") [N, 61] for the discriminator (bezlab.amp.observations)
+amp_observation: true      # ("amp_obs") [N, 61] for the discriminator (bezlab.motion.features)
 reset:
   joint_noise: 0.02
   yaw_range: 0.0

@@ -26,8 +26,8 @@ from torchrl.collectors import Collector
 from torchrl.envs.utils import RandomPolicy
 
 from bezlab.envs.factory import compose_config, env_from_config
+from bezlab.nn.models import make_actor_critic
 from bezlab.train import train
-from bezlab.training.models import make_actor_critic
 
 
 def collector_frames_per_s(cfg, policy_kind: str, frames: int) -> float:

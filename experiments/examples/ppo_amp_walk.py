@@ -11,9 +11,9 @@ from torchrl.collectors import Collector
 
 import bezlab
 from bezlab.envs.factory import compose_config
+from bezlab.nn.models import make_actor_critic
+from bezlab.objectives.amp import AMPStyle
 from bezlab.objectives.ppo import PPO
-from bezlab.training.amp import AMPStyle
-from bezlab.training.models import make_actor_critic
 
 parser = argparse.ArgumentParser()
 parser.add_argument("--frames", type=int, default=200_000)

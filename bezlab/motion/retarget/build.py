@@ -1,0 +1,230 @@
+"""One retargeting pass (`_build`): from a `HumanAnalysis` at a given amplitude and time warp to a
+robot clip, steps 3 to 7 of the `bezlab.motion.retarget.core` docstring (scaling, robot targets, inverse
+kinematics, flights, joint limits; the feet's targets are in `bezlab.motion.retarget.feet`).
+`bezlab.motion.retarget.core.retarget` calls it once per round, with a smaller amplitude or a slower warp
+each time, until the clip fits the servo limits."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from bezlab.motion.clip import MotionClip
+from bezlab.motion.ik import IKError, LegIK
+from bezlab.motion.kinematics import BezKinematics, bez_model
+from bezlab.motion.retarget.feet import _feet_targets
+from bezlab.motion.retarget.human import BezGeometry, HumanAnalysis, _interp, _Pass, _timeline
+from bezlab.motion.retarget.ik import SIDES
+from bezlab.motion.retarget.geometry import (boundary_state, gaussian_filter, hermite_correction, mat_to_quat, rot_z,
+                                             rotvec_to_mat, runs)
+from bezlab.motion.retarget.options import RetargetOptions
+from bezlab.motion.validate import GRAVITY
+from bezlab.robot import constants as C
+
+
+# ----------------------------------------------------------------------------- helpers
+def _dilate(x: np.ndarray, width: int) -> np.ndarray:
+    if width < 1:
+        return x
+    padded = np.pad(x, width, mode="edge")
+    return np.max(np.lib.stride_tricks.sliding_window_view(padded, 2 * width + 1), axis=1)
+
+
+# ----------------------------------------------------------------------------- torso
+def _torso_targets(ha: HumanAnalysis, geo: BezGeometry, opts: RetargetOptions, p: _Pass):
+    """Hip centre [n, 3], slow heading, trunk yaw [n] and trunk rotation [n, 3, 3]."""
+    hip_h = (p.pts(ha, "left_hip") + p.pts(ha, "right_hip")) / 2
+    hip_r = np.zeros((p.n, 3))
+    hip_r[:, :2] = p.Sh * hip_h[:, :2]
+    hip_r[:, 2] = geo.hip_rest_height + p.Sc * (hip_h[:, 2] - ha.floor - ha.leg_length)
+    # headings: the slow heading of the trunk kept, deviations from it scaled like other angles
+    heading_h = gaussian_filter(ha.trunk_yaw, opts.heading_smooth * ha.fps)
+    heading = _interp(heading_h, p.x)
+    yaw = gaussian_filter(heading + p.beta * (_interp(ha.trunk_yaw, p.x) - heading), p.sig)
+    tilt = gaussian_filter(p.beta * _interp(ha.trunk_tilt, p.x), p.sig)
+    R_torso = rot_z(yaw) @ rotvec_to_mat(tilt)
+    hip_r = gaussian_filter(hip_r, p.sig)
+    return hip_r, heading, yaw, R_torso
+
+
+def _lower_for_reach(geo: BezGeometry, hip_r, R_torso, feet_pos: dict, sig: float) -> np.ndarray:
+    """Torso position [n, 3] from the hip centre, lowered where a leg could not reach its foot."""
+    torso_pos = hip_r - np.einsum("tij,j->ti", R_torso, geo.hip_offset)
+    drop = np.zeros(len(torso_pos))
+    reach = 0.97 * geo.max_reach
+    for sd, sign in (("left", 1.0), ("right", -1.0)):
+        hip_j = torso_pos + np.einsum("tij,j->ti", R_torso, geo.hip_offset + np.array([0, sign * geo.hip_half_width, 0]))
+        dvec = feet_pos[sd] - hip_j
+        horiz = np.sum(dvec[:, :2] ** 2, 1)
+        need = np.sqrt(np.maximum(reach ** 2 - horiz, 0.0))
+        drop = np.maximum(drop, np.maximum(-dvec[:, 2] - need, 0.0))
+    if drop.any():
+        drop = gaussian_filter(_dilate(drop, max(1, int(round(2 * sig)))), sig)
+        torso_pos[:, 2] -= drop  # the legs are too short: bend the knees (lower the torso)
+    return torso_pos
+
+
+# ----------------------------------------------------------------------------- joints
+def _direct_joints(ha: HumanAnalysis, p: _Pass, ready: np.ndarray) -> dict:
+    """Arm and head joints [n], straight from the human's angles (no IK), within their limits."""
+    joints_direct = {}
+    for jn, series in ha.arms.items():
+        v = (1 - p.beta) * ready[C.JOINT_NAMES.index(jn)] + p.beta * _interp(series, p.x)
+        joints_direct[jn] = gaussian_filter(v, p.sig)
+    joints_direct["head_motor_1"] = gaussian_filter(p.beta * _interp(ha.head_pitch, p.x), p.sig)
+    joints_direct["head_motor_0"] = np.zeros(p.n)
+    for jn in joints_direct:
+        lo, hi = C.JOINT_LIMITS[jn]
+        joints_direct[jn] = np.clip(joints_direct[jn], lo, hi)
+    return joints_direct
+
+
+def _solve_ik(ik, ready, torso_pos, torso_quat, feet_pos, feet_quat, joints_direct):
+    """Whole-body IK frame by frame, each warm-started from the previous one: root positions
+    [n, 3], root quaternions [n, 4] and joints [n, J]."""
+    m = ik.model
+    kin = BezKinematics(m)
+    qposadr = kin.joint_qpos
+    root = kin.root_qpos
+    posture = m.qpos0.copy()
+    posture[qposadr] = ready
+    q = posture.copy()
+    q[root:root + 3] = torso_pos[0]
+    q[root + 3:root + 7] = torso_quat[0]
+    n = len(torso_pos)
+    Q = np.zeros((n, m.nq))
+    for i in range(n):
+        feet_t = {sd: (feet_pos[sd][i], feet_quat[sd][i]) for sd in SIDES}
+        for jn, v in joints_direct.items():
+            q[qposadr[C.JOINT_NAMES.index(jn)]] = v[i]
+            posture[qposadr[C.JOINT_NAMES.index(jn)]] = v[i]
+        q = ik.solve(q, torso_pos[i], torso_quat[i], feet_t, posture)
+        Q[i] = q
+    return Q[:, root:root + 3].copy(), Q[:, root + 3:root + 7].copy(), Q[:, qposadr].copy()
+
+
+MAX_LOCK_STEP = 0.3  # rad: a contact lock may move a joint this far from the previous frame
+
+
+def _lock_contacts(leg: LegIK, contact, feet_pos, feet_quat, root_pos, root_quat, joints) -> None:
+    """Exact locks for feet in contact (the project's leg IK), with the solved torso pose; joints
+    are updated in place. A frame the leg IK cannot solve, or whose solution jumps away from the
+    previous frame's (another branch of the leg's IK, a limit-to-limit flip), keeps the
+    whole-body solution, which is warm-started frame to frame."""
+    for i in range(len(joints)):
+        locked = {sd: (feet_pos[sd][i], feet_quat[sd][i]) for sd in SIDES if contact[sd][i]}
+        if locked:
+            try:
+                solved = leg.solve(root_pos[i], root_quat[i], joints[i], locked, tol=1e-10)
+            except IKError:
+                continue
+            if i == 0 or np.abs(solved - joints[i - 1]).max() <= MAX_LOCK_STEP:
+                joints[i] = solved
+
+
+# ----------------------------------------------------------------------------- flights
+def _flight_com_targets(com, idx, fps: float, n: int, blend: float):
+    """The least-squares ballistic parabola [len(idx), 3] through the COM over frames idx (the
+    last contact frame to the first one), and per frame the COM target: on the parabola, the
+    correction fading out over `blend` s of contact on each side."""
+    tau = (idx - idx[0]) / fps
+    A = np.stack([np.ones_like(tau), tau], 1)
+    par = np.zeros((len(idx), 3))
+    for ax in range(3):
+        target = com[idx, ax] + (0.5 * GRAVITY * tau ** 2 if ax == 2 else 0.0)
+        coef, *_ = np.linalg.lstsq(A, target, rcond=None)
+        par[:, ax] = A @ coef - (0.5 * GRAVITY * tau ** 2 if ax == 2 else 0.0)
+    e = par - com[idx]
+    targets = {int(i): com[i] + e[k] for k, i in enumerate(idx)}
+    nb = max(3, int(round(blend * fps)))
+    for side_dir, edge in ((-1, 0), (+1, len(idx) - 1)):
+        i_edge = int(idx[edge])
+        e0 = boundary_state(e, edge, -side_dir)
+        span = [i_edge + side_dir * k for k in range(1, nb + 1) if 0 <= i_edge + side_dir * k < n]
+        if not span:
+            continue
+        # from the edge's (e, e', e'') to 0 over the blend (per frame derivatives)
+        v0 = e0[1] * side_dir
+        a0 = e0[2]
+        corr = hermite_correction(len(span) + 1, (e0[0], v0, a0), (np.zeros(3), np.zeros(3), np.zeros(3)))
+        for k, i in enumerate(span):
+            targets[i] = com[i] + corr[k + 1]
+    return par, targets
+
+
+def _ballistic_flights(leg: LegIK, opts: RetargetOptions, fps: float, contact, feet_pos, feet_quat,
+                       root_pos, root_quat, joints) -> list:
+    """While neither foot touches, put the centre of mass on a ballistic parabola (root_pos and
+    joints updated in place, feet kept on their targets); returns facts about each flight."""
+    n = len(joints)
+    flight = ~(contact["left"] | contact["right"])
+    flights = []
+    clipk = BezKinematics(bez_model())
+    for a, b in runs(flight):
+        if not opts.ballistic or a == 0 or b == n - 1 or b - a < 2:
+            continue
+        qp = clipk.qpos(root_pos, root_quat, joints)
+        com = clipk.com(qp)
+        idx = np.arange(a - 1, b + 2)  # the last contact frame to the first one
+        par, targets = _flight_com_targets(com, idx, fps, n, opts.flight_blend)
+        for i in sorted(targets):
+            feet_t = {sd: (feet_pos[sd][i], feet_quat[sd][i]) for sd in SIDES}
+            try:
+                root_pos[i], joints[i] = leg.solve_com(targets[i], root_quat[i], joints[i], root_pos[i], feet_t,
+                                                       axes=(0, 1, 2), tol=1e-10)
+            except IKError:
+                pass
+        T_f = (b + 1 - (a - 1)) / fps
+        vz = float((par[1, 2] - par[0, 2]) * fps + 0.5 * GRAVITY / fps)
+        flights.append({"start_s": round((a - 1) / fps, 4), "end_s": round((b + 1) / fps, 4),
+                        "duration_s": round(T_f, 4), "takeoff_vz": round(vz, 4),
+                        "apex_above_takeoff_m": round(float(par[:, 2].max() - par[0, 2]), 5),
+                        "distance_m": round(float(np.linalg.norm(par[-1, :2] - par[0, :2])), 5)})
+    return flights
+
+
+# ----------------------------------------------------------------------------- one pass
+def _build(ha: HumanAnalysis, geo: BezGeometry, ik, opts: RetargetOptions, amplitude: float,
+           warp: np.ndarray, name: str, horizontal: float = 1.0) -> tuple[MotionClip, dict]:
+    s = geo.leg_length / ha.leg_length
+    Sc = amplitude * s
+    froude = math.sqrt(Sc)
+    T_h = (len(ha.trunk_yaw) - 1) / ha.fps
+    fps = opts.fps
+    x = _timeline(ha, froude, warp, fps)
+    p = _Pass(s=s, Sc=Sc, Sh=horizontal * Sc, froude=froude, beta=amplitude, x=x, n=len(x), sig=opts.smooth * fps)
+
+    # ---- robot targets: torso, feet (locked in contact), arms and head
+    hip_r, heading, yaw, R_torso = _torso_targets(ha, geo, opts, p)
+    contact = {sd: _interp(ha.contact[sd].astype(float), x) > 0.5 for sd in SIDES}
+    feet_pos, feet_R, phases = _feet_targets(ha, geo, opts, p, contact, heading, yaw)
+    torso_pos = _lower_for_reach(geo, hip_r, R_torso, feet_pos, p.sig)
+    torso_quat = mat_to_quat(R_torso)
+    feet_quat = {sd: mat_to_quat(feet_R[sd]) for sd in SIDES}
+    ready = np.array(C.ready_pose_vector())
+    joints_direct = _direct_joints(ha, p, ready)
+
+    # ---- inverse kinematics, then exact contacts and ballistic flights (one leg IK for both)
+    root_pos, root_quat, joints = _solve_ik(ik, ready, torso_pos, torso_quat, feet_pos, feet_quat, joints_direct)
+    leg = LegIK(bez_model())
+    _lock_contacts(leg, contact, feet_pos, feet_quat, root_pos, root_quat, joints)
+    flights = _ballistic_flights(leg, opts, fps, contact, feet_pos, feet_quat, root_pos, root_quat, joints)
+
+    # ---- limits
+    for k, jn in enumerate(C.JOINT_NAMES):
+        lo, hi = C.JOINT_LIMITS[jn]
+        joints[:, k] = np.clip(joints[:, k], lo, hi)
+    meta = {"generator": "bezlab.motion.retarget.core", "source": ha.motion.source, "source_format": ha.motion.meta.get("format"),
+            "ik_backend": ik.name, "human_leg_length_m": round(ha.leg_length, 5), "bez_leg_length_m": round(geo.leg_length, 5),
+            "length_scale": s, "amplitude": amplitude, "horizontal": horizontal, "effective_scale": Sc,
+            "froude_time_scale": froude,
+            "time_stretch": float(np.max(warp)), "time_stretch_min": float(np.min(warp)),
+            "time_scale": froude * float(np.max(warp)), "human_duration_s": T_h,
+            "contact_phases": {sd: [[a / fps, b / fps] for a, b in phases[sd]] for sd in SIDES},
+            "flights": flights}
+    clip = MotionClip(fps, root_pos, root_quat, joints, name=name, meta=meta)
+    if opts.debug:
+        meta["_targets"] = {"torso_pos": torso_pos, "torso_quat": torso_quat, "feet_pos": feet_pos,
+                            "feet_quat": feet_quat, "contact": contact, "x": x}
+    return clip, meta

@@ -1,0 +1,231 @@
+"""Retarget human motion capture onto Bez (`retarget`; the command line is `bezlab-retarget <source>
+--format deepmimic|bvh --out clip.npz`, in `bezlab.motion.retarget.cli`).
+
+The path from a human clip to a robot clip that `bezlab.motion.validate` accepts:
+
+1. Read the clip (`bezlab.motion.retarget.sources`: DeepMimic JSON or BVH) into key points: pelvis, hips,
+   knees, ankles, toes and heels, shoulders, elbows, hands, neck, head (metres, z up). Turn it
+   so that it starts at the origin facing +x; estimate the floor and each foot point's resting
+   height.
+2. Contacts, on the human: a foot point (toe, heel) touches while it is within `contact_height`
+   leg lengths of its resting height and slower than `contact_speed` leg lengths per second; a
+   foot is in contact while its toe or its heel touches (runs shorter than `min_phase` merged).
+3. Scale: s = Bez leg length (hip to sole, 0.1975 m) / the human's (hip-knee + knee-ankle +
+   ankle height). Displacements of the body from its rest posture scale by S = amplitude * s:
+   the hip centre (from Bez's ready-pose hip height), the feet (from Bez's ready stance);
+   trunk tilt, foot pitch, arm and head angles move from Bez's rest by `amplitude` times the
+   human's (the slow heading is kept; `horizontal` scales horizontal displacements further, which
+   gravity does not mind). Time scales by the Froude rule, t_robot = t_human * sqrt(S),
+   which keeps g: a ballistic flight stays ballistic (apex heights times S, flight times times
+   sqrt(S)). `time_stretch` > 1 slows the whole clip further (only sensible without flight).
+4. Robot targets per frame: torso pose (hip centre and trunk orientation), foot poses and arm and
+   head joints (Bez's 2-DOF arms take the human shoulder pitch in the trunk's sagittal plane and
+   the elbow flexion; the head its pitch). A foot in contact is locked: flat on the floor at one
+   place and heading for the whole phase, pitching only about its toe line (heel raised) or its
+   heel line (toes raised) by the human foot's pitch. A swinging foot moves from the lift-off
+   pivot to the touch-down pivot: it first rises (at least `swing_clearance`), moves forward while
+   clear of the floor, and pitches with the human's foot (joined smoothly, position, rate and
+   acceleration, to the contact phases). Targets are low-passed (zero-phase Gaussian, `smooth` s).
+5. Inverse kinematics per frame, warm-started from the previous one: mink (`mink.solve_ik` with
+   FrameTasks for the torso and both feet, a PostureTask toward the ready pose and the joint-limit
+   ConfigurationLimit, solver daqp) when it is installed (`pip install -e '.[retarget]'`),
+   otherwise damped least squares on MuJoCo Jacobians (`mujoco.mj_jacBody`). Feet in contact are
+   then polished onto their locks exactly by `bezlab.motion.ik.LegIK`.
+6. Flight: while neither foot touches, the whole-body centre of mass is put on the least-squares
+   parabola (acceleration exactly -g) through the retargeted one, the correction blending in and
+   out over `flight_blend` s of the neighbouring contact phases (`LegIK.solve_com`, feet kept on
+   their targets).
+7. Limits: joints are clamped to their ranges; while a joint exceeds its servo's no-load speed
+   (or the validator's acceleration bound) the clip is rebuilt (`max_rounds`, the best one kept):
+   without flight, slower as a whole (`time_stretch`, uniform); with flight, smaller (`amplitude`,
+   down to `min_amplitude`; joint speeds go about as sqrt(amplitude) at the Froude rate) and with a
+   stronger low-pass near the flights, where time must keep the Froude rate (a slowed flight is
+   no longer ballistic), while the parts more than `flight_window` s of human time away from a
+   flight are slowed locally as needed.
+8. A `MotionClip` (fps `fps`) checked by `validate_clip`; every problem is printed, and `--out` is
+   written only if there are none (or with `--force`).
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+import time
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from bezlab.motion.clip import MotionClip
+from bezlab.motion.kinematics import bez_model
+from bezlab.motion.retarget import sources as S
+
+# One pass (steps 3 to 7) is in `build`, its foot targets in `feet`; Bez's geometry, the human
+# analysis (steps 1 and 2) and the human-to-robot timeline in `human`; the options in `options`.
+# Their public names are re-exported here, where callers look for them. The command line,
+# bezlab-retarget, is `bezlab.motion.retarget.cli`.
+from bezlab.motion.retarget.build import _build, _dilate
+from bezlab.motion.retarget.geometry import gaussian_filter, runs, smoothstep
+from bezlab.motion.retarget.human import (  # noqa: F401 (BezGeometry: re-exported)
+    BezGeometry,
+    HumanAnalysis,
+    _timeline,
+    analyse_human,
+    bez_geometry,
+)
+from bezlab.motion.retarget.ik import make_ik, mink_available  # noqa: F401 (mink_available: public)
+from bezlab.motion.retarget.options import RetargetOptions
+from bezlab.motion.validate import Tolerances, servo_speed_limits, validate_clip
+from bezlab.robot import constants as C
+
+
+@dataclass
+class Retargeted:
+    clip: MotionClip
+    problems: list
+    info: dict = field(default_factory=dict)
+
+    @property
+    def ok(self) -> bool:
+        return not self.problems
+
+
+# ----------------------------------------------------------------------------- rounds
+class RetargetError(ValueError):
+    """A human clip that cannot become a clip Bez can perform (bezlab-retarget refuses it)."""
+
+
+def _over_budget(opts: RetargetOptions, warp: np.ndarray, clip: MotionClip, started: float) -> str | None:
+    """Why the automatic rounds must stop, if they must: time stretch, clip length or wall time."""
+    if warp.max() > opts.max_time_stretch:
+        return f"it needs a time stretch over {opts.max_time_stretch:g}x (max_time_stretch)"
+    if clip.duration > opts.max_duration:
+        return f"it would last {clip.duration:.0f} s, over max_duration {opts.max_duration:g} s"
+    if time.monotonic() - started > opts.max_seconds:
+        return f"the rounds took over max_seconds {opts.max_seconds:g} s"
+    return None
+
+
+def _worst_joint(clip: MotionClip, tol: Tolerances) -> str:
+    """The joint, frame and speed that most exceed the servo limit in `clip`."""
+    lim = servo_speed_limits(tol.speed_margin)
+    v = np.pad(np.abs(np.diff(clip.joint_pos, axis=0)) * clip.fps, ((0, 1), (0, 0)))
+    f, j = np.unravel_index(int(np.argmax(v / lim)), v.shape)
+    jump = abs(float(clip.joint_pos[min(f + 1, len(v) - 1), j] - clip.joint_pos[f, j]))
+    return (f"at its fastest, {C.JOINT_NAMES[j]} needs {v[f, j]:.1f} rad/s at frame {f} (t={f / clip.fps:.3f} s), "
+            f"{v[f, j] / lim[j]:.1f}x its servo's limit ({jump:.2f} rad in one frame)")
+
+
+def _frame_ratios(clip: MotionClip, tol: Tolerances) -> tuple[np.ndarray, np.ndarray]:
+    """Per frame: the largest joint speed over its servo limit, and acceleration over the bound."""
+    lim = servo_speed_limits(tol.speed_margin)
+    q = clip.joint_pos
+    mean_v = np.abs(np.diff(q, axis=0)) * clip.fps
+    v = np.maximum(np.abs(clip.joint_vel), np.maximum(np.pad(mean_v, ((0, 1), (0, 0))), np.pad(mean_v, ((1, 0), (0, 0)))))
+    acc = np.zeros_like(q)
+    if len(q) > 2:
+        acc[1:-1] = np.abs(np.diff(q, n=2, axis=0)) * clip.fps ** 2
+    return (v / lim).max(axis=1), acc.max(axis=1) / tol.max_joint_acc
+
+
+def flight_frames(ha: HumanAnalysis) -> np.ndarray:
+    """Human frames in a flight (neither foot touches, not at the clip's ends)."""
+    air = ~(ha.contact["left"] | ha.contact["right"])
+    out = np.zeros_like(air)
+    for a, b in runs(air):
+        if a > 0 and b < len(air) - 1:
+            out[a:b + 1] = True
+    return out
+
+
+def retarget(human: S.HumanMotion, options: RetargetOptions | None = None, name: str | None = None,
+             verbose: bool = False, **overrides) -> Retargeted:
+    """Retarget a HumanMotion onto Bez (see the module docstring); returns the clip, the
+    validator's problems and facts about the scaling, contacts and flights."""
+    opts = options or RetargetOptions()
+    if overrides:
+        opts = replace(opts, **overrides)
+    if opts.start is not None or opts.end is not None:
+        human = human.trim(opts.start, opts.end)
+    ha = analyse_human(human, opts)
+    geo = bez_geometry()
+    ik = make_ik(bez_model(), opts.backend, opts.ik_iterations)
+    T = len(ha.trunk_yaw)
+    fl = flight_frames(ha)
+    has_flight = bool(fl.any())
+    # frames kept at the Froude rate: each flight and `flight_window` s of contact around it
+    dist = np.full(T, np.inf)
+    if has_flight:
+        idx = np.flatnonzero(fl)
+        dist = np.min(np.abs(np.arange(T)[:, None] - idx[None, :]), axis=1) / ha.fps
+    lock_w = np.clip(dist / opts.flight_window - 1.0, 0.0, 1.0)  # 0 inside the window, 1 a window further
+    lock_w = smoothstep(lock_w)
+    amp = 1.0 if opts.amplitude is None else float(opts.amplitude)
+    stretch0 = 1.0 if opts.time_stretch is None else float(opts.time_stretch)
+    warp = np.full(T, stretch0)
+    tol = Tolerances()
+    name = name or human.name
+    history = []
+    m = opts.speed_margin
+    best = None
+    bopts = opts
+    started = time.monotonic()
+    for rnd in range(opts.max_rounds):
+        clip, meta = _build(ha, geo, ik, bopts, amp, warp, name, 1.0 if opts.horizontal is None else opts.horizontal)
+        rv, ra = _frame_ratios(clip, tol)
+        score = max(float(rv.max()), float(ra.max()))
+        if best is None or score < best[0] - 1e-9:
+            best = (score, clip, meta)
+        x = _timeline(ha, math.sqrt(amp * geo.leg_length / ha.leg_length), warp, opts.fps)
+        locked = lock_w[np.clip(np.round(x).astype(int), 0, T - 1)] < 1e-6 if has_flight else np.zeros(len(x), bool)
+        history.append({"amplitude": round(amp, 5), "smooth_s": round(bopts.smooth, 4),
+                        "time_stretch_max": round(float(warp.max()), 4),
+                        "duration_s": round(clip.duration, 4), "speed_ratio": round(float(rv.max()), 4),
+                        "acc_ratio": round(float(ra.max()), 4)})
+        if verbose:
+            print(f"  round {rnd}: amplitude {amp:.4f}, time stretch up to {warp.max():.3f}, {clip.duration:.3f} s: "
+                  f"max speed {rv.max():.2f} of the servo limit, max acceleration {ra.max():.2f} of the bound",
+                  file=sys.stderr)
+        if not opts.auto_limits or score <= 1.0:
+            break
+        over = _over_budget(opts, warp, clip, started)
+        if over:
+            raise RetargetError(f"{name}: {over}; {_worst_joint(best[1], tol)}. Slowing down cannot remove a "
+                                "jump of a joint between frames (an IK flip), and a clip this slow is no "
+                                "longer the motion: it is refused")
+        changed = False
+        if has_flight and opts.amplitude is None and locked.any() and amp > opts.min_amplitude:
+            rvl = float(rv[locked].max())
+            if rvl > 1.0:
+                # joint speeds scale about as sqrt(amplitude) at the Froude rate (accelerations
+                # hardly change with it: those the low-pass has to handle)
+                amp = max(opts.min_amplitude, amp * float(np.clip((m / rvl) ** 2, 0.5, 0.95)))
+                changed = True
+            ral = float(ra[locked].max())
+            if ral > 1.0 and bopts.smooth < opts.max_smooth:
+                # accelerations near a flight: low-pass harder (slowing down is not allowed there)
+                bopts = replace(bopts, smooth=min(opts.max_smooth, bopts.smooth * max(1.15, math.sqrt(ral / m))))
+                changed = True
+        if opts.time_stretch is None:
+            need = np.maximum(1.0, np.maximum(rv / m, np.sqrt(ra / m)))
+            if has_flight:
+                need = np.where(locked, 1.0, need)
+            if need.max() > 1.0:
+                # back onto human frames, widened and smoothed, then kept at 1 near flights
+                hk = np.ones(T)
+                np.maximum.at(hk, np.clip(np.round(x).astype(int), 0, T - 1), need)
+                hk = gaussian_filter(_dilate(hk, int(round(0.05 * ha.fps))), 0.03 * ha.fps)
+                if not has_flight:
+                    hk = np.full(T, hk.max())
+                warp = warp * (1.0 + (np.maximum(hk, 1.0) * 1.03 - 1.0) * (lock_w if has_flight else 1.0))
+                changed = True
+        if not changed:
+            break
+    _, clip, meta = best
+    problems = validate_clip(clip)
+    info = dict(meta)
+    info["rounds"] = history
+    info["human"] = {"name": human.name, "fps": human.fps, "frames": human.num_frames,
+                     "duration_s": human.duration, "floor_m": ha.floor, **{k: v for k, v in human.meta.items()
+                                                                          if isinstance(v, (str, int, float, type(None)))}}
+    clip.meta.update({"rounds": history})
+    return Retargeted(clip, problems, info)

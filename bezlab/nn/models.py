@@ -1,0 +1,86 @@
+"""Policy and value networks (thesis: MLPs 400-200-100) as TorchRL modules.
+
+Both read "observation" through one shared `RunningNorm` (written to "observation_norm"), so
+the normalisation statistics are part of the policy's state.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+
+import torch
+from tensordict.nn import AddStateIndependentNormalScale, TensorDictModule, TensorDictSequential
+from torch import nn
+from torchrl.envs import Compose, InitTracker, TransformedEnv
+from torchrl.modules import MLP, LSTMModule, ProbabilisticActor, TanhNormal, ValueOperator
+
+from bezlab.nn.normalization import RunningNorm
+
+ACTIVATIONS = {"elu": nn.ELU, "relu": nn.ReLU, "tanh": nn.Tanh, "silu": nn.SiLU}
+
+
+def _activation(name: str) -> type[nn.Module]:
+    if name not in ACTIVATIONS:
+        raise ValueError(f"algo.activation must be one of {list(ACTIVATIONS)}, got {name!r}")
+    return ACTIVATIONS[name]
+
+
+def _mlp(obs_dim: int, out: int, algo: Mapping) -> MLP:
+    return MLP(in_features=obs_dim, out_features=out, num_cells=list(algo["hidden"]),
+               activation_class=_activation(algo["activation"]))
+
+
+def make_actor_critic(obs_dim: int, action_spec, algo: Mapping, privileged_dim: int = 0):
+    """(actor, critic, norm): a tanh-squashed Gaussian policy whose std is a learned,
+    state-independent parameter (rl_games' fixed_sigma) starting at `algo.init_std`, a value
+    network, and the RunningNorm they share. With `algo.lstm_hidden` the policy reads the
+    observation through an LSTM (TorchRL's LSTMModule; the env needs `recurrent_env`). With
+    `privileged_dim` (the env's `task.critic_observations`), the critic also reads
+    "critic_observation" through its own RunningNorm (`critic.extra_norms`, updated by PPO)."""
+    norm = RunningNorm(obs_dim)
+    norm_module = TensorDictModule(norm, in_keys=["observation"], out_keys=["observation_norm"])
+    act_dim = action_spec.shape[-1]
+    lstm = None
+    if algo.get("lstm_hidden"):
+        lstm = LSTMModule(input_size=obs_dim, hidden_size=int(algo["lstm_hidden"]),
+                          in_key="observation_norm", out_key="observation_memory")
+    body = _mlp(int(algo["lstm_hidden"]) if lstm else obs_dim, act_dim, algo)
+    with torch.no_grad():  # small first actions: the policy starts near the ready pose
+        last = [m for m in body.modules() if isinstance(m, nn.Linear)][-1]
+        last.weight.mul_(float(algo.get("init_action_gain", 0.01)))
+        last.bias.zero_()
+    head = nn.Sequential(body, AddStateIndependentNormalScale(  # exp(parameter) is the std
+        act_dim, scale_lb=1e-4, init_value=math.log(float(algo.get("init_std", 1.0)))))
+    features = "observation_memory" if lstm else "observation_norm"
+    policy_net = TensorDictSequential(
+        norm_module, *([lstm] if lstm else []),
+        TensorDictModule(head, in_keys=[features], out_keys=["loc", "scale"]))
+    actor = ProbabilisticActor(
+        policy_net, in_keys=["loc", "scale"], spec=action_spec, distribution_class=TanhNormal,
+        distribution_kwargs={"low": action_spec.space.low[0], "high": action_spec.space.high[0]},
+        return_log_prob=True,
+    )
+    if privileged_dim:
+        privileged = RunningNorm(privileged_dim)
+        critic = TensorDictSequential(
+            norm_module, TensorDictModule(privileged, in_keys=["critic_observation"], out_keys=["critic_observation_norm"]),
+            ValueOperator(_mlp(obs_dim + privileged_dim, 1, algo), in_keys=["observation_norm", "critic_observation_norm"]))
+        critic.extra_norms = {"critic_observation": privileged}
+    else:
+        critic = TensorDictSequential(
+            norm_module, ValueOperator(_mlp(obs_dim, 1, algo), in_keys=["observation_norm"]))
+    return actor, critic, norm
+
+
+def lstm_of(actor) -> LSTMModule | None:
+    return next((m for m in actor.modules() if isinstance(m, LSTMModule)), None)
+
+
+def recurrent_env(env, actor):
+    """The env with what a recurrent policy needs (TorchRL's InitTracker and the LSTM's state
+    primer), or the env itself for a feed-forward policy."""
+    lstm = lstm_of(actor)
+    if lstm is None:
+        return env
+    return TransformedEnv(env, Compose(InitTracker(), lstm.make_tensordict_primer()))
