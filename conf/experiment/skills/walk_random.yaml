@@ -10,7 +10,7 @@ experiment:
   parent: skills/walk
   init_from_parent: false
   change: "from the shipped walk: 80 % random goals, fall -60"
-  note: "the shipped walk (straight then mixed goals, 4 M frames): 0.34 m/s toward random goals over 40 attempts, 5/40 fell"
+  note: "3 M frames, 30 min beside three other trainings: random goals 0.335 m/s, fell 0/10, straight 0.482 m/s, fell 0/10 (eval seed 1000); the shipped walk on the same seed: 0.311 / 0.614 m/s, 0/10 falls; not kept (target not met, straight walk lost)"
   claim: ""
   changes: []
 init_from: policy:walk
