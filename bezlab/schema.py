@@ -83,6 +83,8 @@ class Task:
     action_scale: float = MISSING
     frozen_joints: List[str] = field(default_factory=list)
     contact_height: float = MISSING
+    fall_height: float = 0.275  # m, shared by the task's fall terms (conf/task/_base.yaml)
+    imu_noise: Any = None       # std of the IMU observations, read by the task's observation terms
     amp_observation: bool = False
     action_filter_hz: Optional[float] = None
     keep_rewards: List[str] = field(default_factory=list)  # zero-weight terms a curriculum switches on
@@ -204,6 +206,7 @@ RANGES = [
     ("task.episode_length_s", lambda v: v > 0, "positive"),
     ("task.action_scale", lambda v: 0 < v <= math.pi, "in (0, pi]"),
     ("task.contact_height", lambda v: v >= 0, ">= 0"),
+    ("task.fall_height", lambda v: v > 0, "positive (m)"),
     ("task.action_filter_hz", lambda v: v > 0, "positive, or null for no filter"),
     ("frames", lambda v: v >= 1, "a positive integer"),
     ("torch_threads", lambda v: v >= 1, "an integer >= 1"),

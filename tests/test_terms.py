@@ -123,3 +123,13 @@ def test_the_env_resets_a_stateful_term_with_its_robots():
     term.fn.air_time.fill_(1.0)
     env.reset()
     assert term.fn.air_time.tolist() == [[0.0, 0.0], [0.0, 0.0]]
+
+
+def test_one_fall_height_moves_every_fall_term_of_a_task():
+    import bezlab
+
+    env = bezlab.make_env("walk", 2, overrides=["task.fall_height=0.25"])
+    assert env.fall_height == 0.25
+    heights = {t.name: t.params["height"] for t in [*env.reward_terms, *env.term_terms] if "height" in t.params}
+    assert heights == {"fall": 0.25}  # the reward and the termination of the same name
+    assert [t.params["height"] for t in env.reward_terms if t.name == "fall"] == [0.25]

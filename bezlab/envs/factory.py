@@ -21,7 +21,7 @@ def config_dir() -> Path:
 
 def available(group: str) -> list[str]:
     """Names of the configs in a group, e.g. available("task") -> ["walk", ...]."""
-    return sorted(p.stem for p in (config_dir() / group).glob("*.yaml"))
+    return sorted(p.stem for p in (config_dir() / group).glob("*.yaml") if not p.stem.startswith("_"))  # _base: shared parts
 
 
 def compose_config(name: str, overrides: Sequence[str] = ()) -> DictConfig:

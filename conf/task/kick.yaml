@@ -7,13 +7,16 @@
 #   "feet": the foot-contact observation, `foot_contacts: {noise: 0.0}` under observations
 #           (8 values, +1 touching, -1 not); its reward counterpart is `ground`.
 #   "+ checkpoint": start from the parent experiment's policy (bezlab-train init_from=...).
+defaults:
+  - _base
+  - _self_
+
 name: kick
 episode_length_s: 15.0     # the team's kick code (episodeLength_s 15); the scripted kick takes 8.3 s
 action_scale: 1.0          # joint target = ready pose + action_scale * action, action in [-1, 1];
                            # the team's kick code added the action to the ready pose unscaled, and the
                            # scripted kick moves joints up to 1.0 rad from the ready pose
 frozen_joints: [head_motor_0, head_motor_1]   # the original code forced head actions to 0
-contact_height: 0.004      # a sole corner lower than this (m) touches the floor
 keep_rewards: []           # zero-weight reward terms computed anyway (a curriculum switches them on; bezlab-train adds those)
 reset:
   joint_noise: 0.02        # rad, Gaussian around the ready pose
@@ -28,8 +31,8 @@ params:
 observations:              # thesis observation table; noise is a Gaussian std
   joint_pos: {noise: 0.0}
   joint_vel: {noise: 0.0}
-  ang_vel: {noise: 0.0702}      # 0.804 % of the 500 deg/s gyro full scale (LSM6DSOX)
-  imu_accel: {noise: 0.0398}    # 0.203 % of the 2 g accelerometer full scale
+  ang_vel: {noise: '${task.imu_noise.ang_vel}'}
+  imu_accel: {noise: '${task.imu_noise.accel}'}
   goal_dir: {noise: 0.0}
   ball_pos: {noise: 0.0}        # ball relative to the torso, heading frame (2)
 critic_observations: {}    # privileged terms the critic reads beside the observation (e.g. lin_vel: {}, foot_contacts: {})
@@ -44,17 +47,17 @@ rewards:
   dof_velocity: {weight: 0.0}               # |joint velocities| ("dof velocity": -0.001)
   win: {weight: 0.0, radius: '${task.params.goal_radius}', bonus: 100.0,
         episode_length_s: '${task.episode_length_s}', time_scaled: true}   # "100 - (100 - time)"
-  death: {weight: 0.0, height: 0.275, scale: 1.0}    # fall punishment: weight -1, scale 1 -> 2.5 / 10
+  death: {weight: 0.0, height: '${task.fall_height}', scale: 1.0}    # fall punishment: weight -1, scale 1 -> 2.5 / 10
   ball_out_of_bound: {weight: 0.0, mode: vector, bound: 3.1416, width: 0.1, checkpoint: null, min_travel: 0.02}
   too_far: {weight: 0.0, distance: 0.5}     # the robot left its start (the team's code: 0.5 m)
   upright: {weight: 0.0}
   posture: {weight: 0.0}
   alive: {weight: 0.0}
-  fall: {weight: 0.0, height: 0.275}
+  fall: {weight: 0.0, height: '${task.fall_height}'}
   action_rate: {weight: 0.0}
   torque: {weight: 0.0}
 terminations:
-  fall: {height: 0.275}
+  fall: {height: '${task.fall_height}'}
   ball_in_goal: {radius: '${task.params.goal_radius}'}
   # Ball-angle bound, mode fixed | vector | distance | variable (bezlab.envs.terms.kick.BOUNDS):
   # fixed: the goal's bearing from the ball turned > bound; vector: the ball's displacement is

@@ -4,11 +4,14 @@
 # (alive, uprightness, posture) and an action-rate penalty.
 # Rewards: the key is the term's name in bezlab.envs.terms.rewards, `weight` its weight
 # (0 = off, costs nothing), the rest its params.
+defaults:
+  - _base
+  - _self_
+
 name: walk
 episode_length_s: 10.0
 action_scale: 0.5          # joint target = ready pose + action_scale * action, action in [-1, 1]
 frozen_joints: [head_motor_0, head_motor_1]   # the original code forced head actions to 0
-contact_height: 0.004      # a sole corner lower than this (m) touches the floor
 keep_rewards: []           # zero-weight reward terms computed anyway (a curriculum switches them on; bezlab-train adds those)
 reset:
   joint_noise: 0.02        # rad, Gaussian around the ready pose
@@ -22,8 +25,8 @@ params:
 observations:              # thesis observation table; noise is a Gaussian std
   joint_pos: {noise: 0.0}
   joint_vel: {noise: 0.0}
-  ang_vel: {noise: 0.0702}      # 0.804 % of the 500 deg/s gyro full scale (LSM6DSOX)
-  imu_accel: {noise: 0.0398}    # 0.203 % of the 2 g accelerometer full scale
+  ang_vel: {noise: '${task.imu_noise.ang_vel}'}
+  imu_accel: {noise: '${task.imu_noise.accel}'}
   goal_dir: {noise: 0.0}
   projected_gravity: {noise: 0.01}  # the IMU's orientation filter
   last_action: {noise: 0.0}
@@ -34,11 +37,11 @@ rewards:
   posture: {weight: -0.05}
   height: {weight: 0.0, target: 0.325}
   alive: {weight: 0.5}
-  fall: {weight: -10.0, height: 0.275}
+  fall: {weight: -10.0, height: '${task.fall_height}'}
   goal_reached: {weight: 0.0, distance: 0.1}   # win bonus at the goal
   action_rate: {weight: -0.01}
   torque: {weight: 0.0}
   feet_air_time: {weight: 0.0, threshold: 0.25}   # per landing foot: seconds in the air - threshold (stateful)
 terminations:
-  fall: {height: 0.275}
+  fall: {height: '${task.fall_height}'}
   goal_reached: {distance: 0.1}

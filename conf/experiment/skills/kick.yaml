@@ -35,7 +35,7 @@ task:
     height_after_kick: {weight: 0.0, target: 0.32, distance: 0.1}
     alive: {weight: 0.1}
     upright: {weight: 0.2}
-    fall: {weight: -10.0, height: 0.275}
+    fall: {weight: -10.0}
     action_rate: {weight: -0.01}
   terminations:
     ball_in_goal: null
