@@ -4,6 +4,7 @@ defaults:
   - sim: default
   - robot: bez
   - randomization: none
+  - physics: none        # a held-out profile on top of sim and robot (conf/physics/)
   - _self_
 
 num_envs: 64

@@ -29,3 +29,15 @@ def test_unknown_profile_and_gap_table():
         physics_overrides("moon")
     table = gap_table({"v": 0.5, "fell_of_10": 1}, {"v": 0.3, "fell_of_10": 4}, "low_friction")
     assert "| v | 0.500 | 0.300 | -0.200 |" in table and "| fell_of_10 | 1 | 4 | 3 |" in table
+
+
+def test_physics_profiles_are_a_hydra_group_to_train_in():
+    from bezlab.envs.factory import compose_config, env_from_config
+    from bezlab.evaluation.transfer import held_out_profiles
+
+    assert "none" not in held_out_profiles() and "low_friction" in held_out_profiles()
+    assert compose_config("train").sim.floor_friction == 1.0  # physics: none changes nothing
+    cfg = compose_config("train", ["physics=low_friction", "num_envs=2"])
+    env = env_from_config(cfg)
+    assert cfg.sim.floor_friction == 0.5 and "physics" not in cfg  # merged into sim, not a key
+    assert float(env.sim.model.geom_friction[0, 0]) == 0.5

@@ -8,10 +8,15 @@ from omegaconf import OmegaConf
 from bezlab.envs.factory import available, config_dir
 
 
+def held_out_profiles() -> list[str]:
+    """The held-out physics profiles of conf/physics/ (none, the training physics, left out)."""
+    return [p for p in available("physics") if p != "none"]
+
+
 def physics_overrides(profile: str) -> list[str]:
     """The dotted overrides of a physics profile, e.g. ['sim.floor_friction=0.5']."""
-    if profile not in available("physics"):
-        raise ValueError(f"unknown physics profile {profile!r}; available: {available('physics')}")
+    if profile not in available("physics") or profile == "none":
+        raise ValueError(f"unknown physics profile {profile!r}; available: {held_out_profiles()}")
     cfg = OmegaConf.to_container(OmegaConf.load(config_dir() / "physics" / f"{profile}.yaml"))
 
     def flat(node, prefix=""):

@@ -1,3 +1,4 @@
+# @package _global_
 # Held-out physics: tired servos - 80 % of the stall torque and no-load speed, softer loops,
 # twice the friction loss.
 robot:
