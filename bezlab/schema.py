@@ -94,6 +94,7 @@ class Task:
     critic_observations: Any = None  # privileged terms for the critic only: term -> params
     rewards: Any = None        # term -> {weight, params}
     terminations: Any = None   # term -> params
+    events: Any = None         # name -> {mode: reset | interval, <params>} (bezlab.envs.events)
 
 
 @dataclass

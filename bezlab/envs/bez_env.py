@@ -19,6 +19,7 @@ from tensordict import TensorDict, TensorDictBase
 from torchrl.data import Bounded, Categorical, Composite, Unbounded
 from torchrl.envs import EnvBase
 
+from bezlab.envs.events import Events, ResetStart
 from bezlab.envs.randomization import DomainRandomizer, imu_bias_columns
 from bezlab.envs.sim import BezSim, build_model
 from bezlab.envs.state import BezState, read_state
@@ -80,6 +81,7 @@ class BezEnv(EnvBase):
         self.max_steps = int(round(episode_s / self.sim.control_dt))
         self.gen = torch.Generator().manual_seed(0 if seed is None else seed)
         self.randomizer = DomainRandomizer(cfg.get("randomization"), self.sim, self.gen)
+        self.events = Events(task_cfg.get("events"), num_envs, self.sim.control_dt)
         cutoff = task_cfg.get("action_filter_hz")
         if cutoff is not None and config_number(cutoff, "task.action_filter_hz") <= 0:
             raise ValueError(f"task.action_filter_hz must be positive or null, got {cutoff}")
@@ -285,7 +287,9 @@ class BezEnv(EnvBase):
         if self.sim.has_ball:
             b = self.sim.ball_qpos
             qpos[:, b:b + 2] = self.ball_start_xy[ids].double().numpy()
-        self.sim.reset(idx, qpos, np.zeros((n, self.sim.model.nv)))
+        qvel = np.zeros((n, self.sim.model.nv))
+        self.events.reset(self, ids, ResetStart(qpos, qvel, yaw.double().numpy()), self.gen)
+        self.sim.reset(idx, qpos, qvel)
         self.sim.ctrl[idx] = self.sim.ready_joints
         self.sim.mocap_pos[idx, 0, :2] = self.goal_xy[ids].double().numpy()
         self.action[ids] = 0.0
@@ -361,6 +365,8 @@ class BezEnv(EnvBase):
         failed = self.sim.step()
         self._episode_np += 1
         self.randomizer.maybe_push(self.episode_step)
+        if self.events.on_interval:
+            self.events.step(self, self.gen)
         s = self._read()
         # NaN, inf or an exploding speed anywhere: numpy's min and max propagate NaN, NaN < x is False
         qvel = s._qvel.numpy()

@@ -7,3 +7,6 @@ contact_height: 0.004      # a sole corner lower than this (m) touches the floor
 imu_noise:                 # Gaussian std of the IMU observations (LSM6DSOX)
   ang_vel: 0.0702          # rad/s: 0.804 % of the 500 deg/s gyro full scale
   accel: 0.0398            # g: 0.203 % of the 2 g accelerometer full scale
+events: {}                 # name: {mode: reset | interval, ...} (bezlab/envs/events.py), e.g.
+                           #   reference_state: {mode: reset, clips: [jump], share: 0.5}
+                           #   push: {mode: interval, interval_s: [2.0, 4.0], speed: 0.3}

@@ -35,11 +35,13 @@ def config_number(value, field: str, kind: type = float):
 
 
 class Registry(dict):
-    """A name -> function table; `@registry.register` adds a function under its own name."""
+    """A name -> function table; `@registry.register` adds a function under its own name. A
+    term's params are the arguments after its first (the state); with `keyword_only`, those
+    after `*` (events, whose leading arguments differ by mode)."""
 
-    def __init__(self, kind: str):
+    def __init__(self, kind: str, keyword_only: bool = False):
         super().__init__()
-        self.kind = kind
+        self.kind, self.keyword_only = kind, keyword_only
 
     def register(self, fn: Callable) -> Callable:
         """Add a term function, or a term class (built with its params, `reset(ids)` optional)."""
@@ -55,14 +57,22 @@ class Registry(dict):
         fn = self[name]
         stateful = inspect.isclass(fn)
         target = fn.__init__ if stateful else fn  # a class takes its params when it is built
-        accepted = list(inspect.signature(target).parameters)[1:]
+        signature = inspect.signature(target)
+        by_keyword = self.keyword_only and not stateful
+        accepted = ([n for n, p in signature.parameters.items() if p.kind is p.KEYWORD_ONLY] if by_keyword
+                    else list(signature.parameters)[1:])
         unknown = set(params) - set(accepted)
         if unknown:
             raise ValueError(f"{field}.{name} has unknown parameters {sorted(unknown)}; "
                              f"{name} takes {accepted}")
-        signature = inspect.signature(target)
         try:
-            signature.bind(None, **params)
+            if by_keyword:
+                missing = [n for n in accepted if signature.parameters[n].default is inspect.Parameter.empty
+                           and n not in params]
+                if missing:
+                    raise TypeError(f"missing a required argument: {missing[0]!r}")
+            else:
+                signature.bind(None, **params)
         except TypeError as err:
             raise ValueError(f"{field}.{name}: {err}; {name} takes {accepted}") from None
         params = dict(params)
