@@ -36,7 +36,7 @@ def test_a_task_is_one_class_and_one_config():
         def reset(self, env, ids, gen):
             angle = torch.rand(len(ids), generator=gen) * 2 * math.pi
             r = float(self.cfg.get("radius", 1.0))
-            env.goal_xy[ids] = env.start_xy[ids] + r * torch.stack([angle.cos(), angle.sin()], -1)
+            self.goal_xy[ids] = env.start_xy[ids] + r * torch.stack([angle.cos(), angle.sin()], -1)
 
     TASKS["circle"] = CircleTask
     try:

@@ -95,9 +95,8 @@ class BezEnv(EnvBase):
         self.ready_pose = torch.tensor(C.ready_pose_vector(), dtype=torch.float32)
         self.lower = torch.tensor(self.sim.lower, dtype=torch.float32)
         self.upper = torch.tensor(self.sim.upper, dtype=torch.float32)
-        self.goal_xy, self.start_xy = torch.zeros(n, 2), torch.zeros(n, 2)
-        self.start_heading = torch.zeros(n)
-        self.ball_start_xy = torch.zeros(n, 2)
+        self.start_xy, self.start_heading = torch.zeros(n, 2), torch.zeros(n)  # each robot's own start
+        self.task.allocate(n)  # the task's buffers: goals, ball starts
         self.action = torch.zeros(n, C.NUM_JOINTS)
         self.prev_action = torch.zeros(n, C.NUM_JOINTS)
         # control steps since each robot's reset, counted in numpy (cheaper per op right after the
@@ -120,6 +119,16 @@ class BezEnv(EnvBase):
     def control_dt(self) -> float:
         """Seconds per env step (one control step: `sim.substeps` physics steps)."""
         return self.sim.control_dt
+
+    @property
+    def goal_xy(self) -> torch.Tensor:
+        """Each robot's goal in the floor plane, [N, 2] m (the task's buffer)."""
+        return self.task.goal_xy
+
+    @property
+    def ball_start_xy(self) -> torch.Tensor:
+        """Where each robot's ball started, [N, 2] m (the task's buffer; zeros without a ball)."""
+        return self.task.ball_start_xy
 
     @property
     def fall_height(self) -> float:

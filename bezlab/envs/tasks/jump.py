@@ -14,4 +14,4 @@ class JumpTask(Task):
     def reset(self, env, ids, gen):
         heading = env.start_heading[ids]
         d = float(self.cfg.get("goal_distance", 1.0))
-        env.goal_xy[ids] = env.start_xy[ids] + d * torch.stack([torch.cos(heading), torch.sin(heading)], -1)
+        self.goal_xy[ids] = env.start_xy[ids] + d * torch.stack([torch.cos(heading), torch.sin(heading)], -1)

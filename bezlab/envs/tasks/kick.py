@@ -71,9 +71,9 @@ class KickTask(Task):
         noise = float(self.get("ball_noise"))
         if noise > 0:
             lateral = lateral + (torch.rand(n, generator=gen) * 2 - 1) * noise
-        env.ball_start_xy[ids] = start + fwd * float(self.get("ball_distance")) + left * lateral[:, None]
+        self.ball_start_xy[ids] = start + fwd * float(self.get("ball_distance")) + left * lateral[:, None]
         gx, gy = (float(x) for x in self.get("goal"))
-        env.goal_xy[ids] = start + fwd * gx + left * gy
+        self.goal_xy[ids] = start + fwd * gx + left * gy
 
     @property
     def goal_radius(self) -> float:

@@ -36,7 +36,7 @@ class WalkTask(Task):
         d = float(self.cfg.get("distance", 2.0))
         fixed = torch.stack([torch.cos(heading), torch.sin(heading)], -1) * d
         if self.goal_mode == "fixed":
-            env.goal_xy[ids] = start + fixed
+            self.goal_xy[ids] = start + fixed
             return
         half = float(self.cfg.get("box", 2.0)) / 2
         offset = (torch.rand(n, 2, generator=gen) * 2 - 1) * half
@@ -46,4 +46,4 @@ class WalkTask(Task):
         if self.goal_mode == "mixed":
             straight = torch.rand(n, 1, generator=gen) < float(self.cfg.get("fixed_share", 0.5))
             offset = torch.where(straight, fixed, offset)
-        env.goal_xy[ids] = start + offset
+        self.goal_xy[ids] = start + offset
