@@ -56,3 +56,20 @@ def test_the_critic_group_reads_privileged_terms_the_policy_never_sees(tmp_path)
     first = [v for k, v in critic.items() if k.endswith("weight")][0]
     assert first.shape[-1] == plain.obs_dim + 11
     assert float([v for k, v in critic.items() if k.endswith("count")][-1]) == 64  # its normaliser saw the batch
+
+
+def test_amp_transition_pairs_match_the_rollouts_own_pairs():
+    from torchrl.envs import TransformedEnv
+
+    import bezlab
+    from bezlab.envs.transforms import AMPTransitionPairs
+    from bezlab.objectives.amp import transition_pairs
+
+    env = TransformedEnv(bezlab.make_env("walk", 3, amp=True, seed=0), AMPTransitionPairs())
+    rollout = env.rollout(6, break_when_any_done=False)
+    pairs = rollout["next", "amp", "policy"]
+    assert pairs.shape == (3, 6, 2 * rollout["amp_obs"].shape[-1])
+    torch.testing.assert_close(pairs.reshape(-1, pairs.shape[-1]), transition_pairs(rollout, drop_unstable=False))
+    check_env_specs(env)
+    with pytest.raises(KeyError, match="amp=True"):
+        TransformedEnv(bezlab.make_env("walk", 2), AMPTransitionPairs()).observation_spec
