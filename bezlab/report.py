@@ -19,6 +19,8 @@ import re
 from datetime import datetime
 from pathlib import Path
 
+from bezlab.training.sweep import EXPERIMENT  # +experiment/<family>=<name>
+
 FIXED = ["experiment", "change", "status", "return"]
 
 
@@ -92,7 +94,7 @@ def read_run(run: Path) -> dict:
     if isinstance(exp, dict) and isinstance(exp.get("experiment"), dict):
         exp = exp["experiment"]  # an experiment file without `# @package _global_`
     exp = exp if isinstance(exp, dict) else {}
-    chosen = [o.split("=", 1)[1] for o in overrides if re.match(r"\+?experiment=", o)]
+    chosen = [o.split("=", 1)[1] for o in overrides if EXPERIMENT.match(o)]
     metrics = {}
     if status is None and not ckpt.get("final", False):
         status = f"incomplete: checkpoint not final (iteration {ckpt.get('iteration', '?')})"
@@ -131,7 +133,7 @@ def collect(root: Path) -> tuple[list[dict], list[str]]:
     lists = [r["overrides"] for r in rows if r["overrides"]]
     shared = [o for o in lists[0] if all(o in other for other in lists)] if len(lists) > 1 else []
     for row in rows:  # the name, plus what sets this run apart from the others (e.g. seed=1)
-        own = [o for o in row["overrides"] if o not in shared and not re.match(r"\+?experiment=", o)]
+        own = [o for o in row["overrides"] if o not in shared and not EXPERIMENT.match(o)]
         parts = ([row["name"]] if row["name"] else []) + own
         row["experiment"] = " ".join(parts) or row["run"]
     job = [int(r["run"]) if r["run"].isdigit() else 0 for r in rows]

@@ -41,9 +41,9 @@ def fake_sweep(root: Path) -> None:
     (root / "multirun.yaml").write_text("hydra: {}\n")
     config = ("experiment:\n  name: kick_10\n  parent: kick_2\n"
               "  change: 'ball | closer'\n  note: from the table\nseed: 0\n")
-    write_run(root / "0", config, ["+experiment=kick_10", "frames=1024"], final=True, frames=1024,
+    write_run(root / "0", config, ["+experiment/kick=kick_10", "frames=1024"], final=True, frames=1024,
               returns=[1.0, 2.0, 3.5, 4.25], evals={"kick_velocity": 1.5, "fell_of_10": 2})
-    write_run(root / "1", "", ["+experiment=kick_2", "frames=1024"], final=False, frames=512,
+    write_run(root / "1", "", ["+experiment/kick=kick_2", "frames=1024"], final=False, frames=512,
               returns=[0.5, 1.5])
     (root / "2").mkdir()
 
@@ -106,7 +106,7 @@ def test_report_of_a_real_tiny_multirun(tmp_path):
     """bezlab-train -m over three experiments, then bezlab-report over the sweep (about 20 s)."""
     sweep = tmp_path / "sweep"
     env = {**os.environ, "HYDRA_FULL_ERROR": "1", "RL_WARNINGS": "False"}
-    train = [str(BIN / "bezlab-train"), "-m", "+experiment=walk_1,walk_2,walk_3", "num_envs=8", "frames=1024",
+    train = [str(BIN / "bezlab-train"), "-m", "+experiment/walk=walk_1,walk_2,walk_3", "num_envs=8", "frames=1024",
              "algo.horizon=16", "algo.minibatch=128", "algo.hidden=[16,16]", "eval.episodes=2",
              "record.steps=0", "task.episode_length_s=0.5", f"hydra.sweep.dir={sweep}"]
     proc = subprocess.run(train, cwd=tmp_path, env=env, capture_output=True, text=True, timeout=120)

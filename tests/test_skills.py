@@ -153,7 +153,7 @@ def test_each_skill_recipe_composes_checks_and_builds_its_env(recipe):
 
     from bezlab.schema import check_train
 
-    cfg = compose_config("train", [f"+experiment=skills/{recipe}"])
+    cfg = compose_config("train", [f"+experiment/skills={recipe}"])
     check_train(cfg)
     assert cfg.experiment.name == f"skills/{recipe}" and cfg.experiment.change
     env = env_from_config(OmegaConf.merge(cfg, {"num_envs": 2}))

@@ -15,11 +15,11 @@ CHEAP = ["num_envs=8", "algo.horizon=8", "algo.minibatch=64", "algo.hidden=[16,1
 
 
 def test_job_folders_are_named_by_their_overrides():
-    assert job_subdir(["+experiment=kick_22", "seed=1", "frames=1000"]) == "kick_22__frames-1000__seed-1"
-    assert job_subdir(["seed=1", "+experiment=skills/kick", "hydra.launcher.n_jobs=2"]) == "skills-kick__seed-1"
+    assert job_subdir(["+experiment/kick=kick_22", "seed=1", "frames=1000"]) == "kick_22__frames-1000__seed-1"
+    assert job_subdir(["seed=1", "+experiment/skills=kick", "hydra.launcher.n_jobs=2"]) == "skills-kick__seed-1"
     assert job_subdir(["algo.hidden=[16,16]"]) == "algo.hidden-_16_16_"  # usable as resume=<folder>
     assert job_subdir([]) == "default"
-    assert with_experiment(["+experiment=kick_22", "seed=1"], "kick_21") == ["+experiment=kick_21", "seed=1"]
+    assert with_experiment(["+experiment/kick=kick_22", "seed=1"], "kick_21") == ["+experiment/kick=kick_21", "seed=1"]
 
 
 @pytest.mark.slow
@@ -47,11 +47,11 @@ def test_a_child_experiment_trains_after_its_parent_in_one_sweep(tmp_path):
     kick_21 first, and kick_21's own job then finds itself finished."""
     sweep = tmp_path / "sweep"
     shared = [*CHEAP, "frames=128"]
-    out = bezlab_train(["-m", "+experiment=kick_22,kick_21", *shared, f"hydra.sweep.dir={sweep}"], tmp_path,
+    out = bezlab_train(["-m", "+experiment/kick=kick_22,kick_21", *shared, f"hydra.sweep.dir={sweep}"], tmp_path,
                        timeout=300)
     assert out.returncode == 0, out.stderr[-3000:]
-    parent = sweep / job_subdir(["+experiment=kick_21", *shared])
-    child = sweep / job_subdir(["+experiment=kick_22", *shared])
+    parent = sweep / job_subdir(["+experiment/kick=kick_21", *shared])
+    child = sweep / job_subdir(["+experiment/kick=kick_22", *shared])
     assert "kick_22 starts from kick_21's policy: training kick_21 first" in out.stdout
     assert f"already finished: {parent}" in out.stdout
     first, second = checkpoint.load(parent), checkpoint.load(child)
@@ -59,5 +59,5 @@ def test_a_child_experiment_trains_after_its_parent_in_one_sweep(tmp_path):
     assert second["config"]["init_from"] == str(parent / "checkpoint.pt")
     assert (parent / "checkpoint.pt").stat().st_mtime < (child / "checkpoint.pt").stat().st_mtime
     # a child alone, outside a sweep, is told where its parent's policy must come from
-    alone = bezlab_train(["+experiment=kick_22", *shared, f"hydra.run.dir={tmp_path / 'alone'}"], tmp_path)
+    alone = bezlab_train(["+experiment/kick=kick_22", *shared, f"hydra.run.dir={tmp_path / 'alone'}"], tmp_path)
     assert alone.returncode != 0 and "init_from=<a run of kick_21>" in alone.stderr

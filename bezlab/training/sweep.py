@@ -20,7 +20,7 @@ from pathlib import Path
 from bezlab.training import checkpoint
 from bezlab.training.run_dir import RunLock, override_key, run_overrides
 
-EXPERIMENT = re.compile(r"^\+?\+?experiment=")
+EXPERIMENT = re.compile(r"^\+{0,2}experiment(/[\w-]+)?=")  # +experiment/<family>=<name>
 UNSAFE = re.compile(r"[^A-Za-z0-9_.\-]")
 
 
@@ -29,14 +29,50 @@ def job_subdir(overrides) -> str:
     `key-value`, joined by "__" (`kick_22__frames-1000000__seed-1`); characters a Hydra override
     value cannot hold unquoted become "_", so the folder can be passed back as resume=<it>."""
     overrides = [str(o) for o in run_overrides(list(overrides or []))]
-    names = [EXPERIMENT.sub("", o) for o in overrides if EXPERIMENT.match(o)]
+    names = [experiment_label(o) for o in overrides if EXPERIMENT.match(o)]
     rest = sorted(o.lstrip("+").replace("=", "-", 1) for o in overrides if not EXPERIMENT.match(o))
     return UNSAFE.sub("_", "__".join(names + rest).replace("/", "-")) or "default"
 
 
+def experiments() -> list[str]:
+    """Every experiment as `<family>/<name>` (conf/experiment/<family>/<name>.yaml), e.g. kick/kick_12."""
+    from bezlab.envs.factory import config_dir
+
+    root = config_dir() / "experiment"
+    return sorted(f"{p.parent.name}/{p.stem}" for p in root.glob("*/*.yaml"))
+
+
+def experiment_override(experiment: str) -> str:
+    """`kick/kick_12` -> `+experiment/kick=kick_12`, the command-line choice of an experiment."""
+    if "/" not in experiment:
+        raise ValueError(f"experiment {experiment!r}: name it <family>/<name>, one of {experiments()}")
+    family, name = experiment.split("/", 1)
+    return f"+experiment/{family}={name}"
+
+
+def family_of(overrides: list[str]) -> str | None:
+    """The experiment family an override list chooses from (`+experiment/kick=...` -> kick)."""
+    for o in overrides:
+        m = EXPERIMENT.match(o)
+        if m and m.group(1):
+            return m.group(1)[1:]
+    return None
+
+
+def experiment_label(override: str) -> str:
+    """`+experiment/kick=kick_22` -> kick_22, `+experiment/skills=kick` -> skills-kick: the
+    experiment's name, with its family in front unless the name already starts with it."""
+    m = EXPERIMENT.match(override)
+    family, name = (m.group(1) or "/")[1:], override[m.end():]
+    return name if not family or name.startswith(family) else f"{family}-{name}"
+
+
 def with_experiment(overrides: list[str], name: str) -> list[str]:
-    """The same overrides with the experiment `name` instead of this one's."""
-    return [f"+experiment={name}" if EXPERIMENT.match(o) else o for o in run_overrides(overrides)]
+    """The same overrides with the experiment `name` (`kick_21` in this one's family, or
+    `<family>/<name>`) instead of this one's."""
+    overrides = run_overrides(overrides)
+    chosen = name if "/" in name else f"{family_of(overrides)}/{name}"
+    return [experiment_override(chosen) if EXPERIMENT.match(o) else o for o in overrides]
 
 
 def finished(run_dir: Path, overrides: list[str], frames: int) -> bool | None:
@@ -68,8 +104,10 @@ def parent_checkpoint(cfg, overrides: list[str], sweep_dir: Path | None,
     if not parent:
         raise ValueError(f"experiment {exp.get('name')} has init_from_parent: true but no experiment.parent")
     if sweep_dir is None:
+        family = family_of(overrides) or "<family>"
         raise ValueError(f"experiment {exp.get('name')} starts from {parent}'s policy: give init_from=<a run of "
-                         f"{parent}>, or run both in one sweep (bezlab-train -m '+experiment={parent},{exp.name}')")
+                         f"{parent}>, or run both in one sweep (bezlab-train -m '+experiment/{family}="
+                         f"{parent.split('/')[-1]},{str(exp.get('name')).split('/')[-1]}')")
     parent_overrides = with_experiment(overrides, parent)
     parent_dir = Path(sweep_dir) / job_subdir(parent_overrides)
     parent_cfg = compose(parent_overrides)

@@ -1,5 +1,5 @@
 # Walk to a goal as the thesis states it: its observation table and VelocityForwardReward alone,
-# with fall termination. The thesis's walk experiments (conf/experiment/walk_*) start here.
+# with fall termination. The thesis's walk experiments (conf/experiment/walk/) start here.
 # Rewards: the key is the term's name in bezlab.envs.terms.rewards, `weight` its weight
 # (0 = off, costs nothing), the rest its params.
 defaults:

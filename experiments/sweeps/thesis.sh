@@ -16,10 +16,10 @@ PY=${PYTHON:-.venv/bin/python}
 COMMON=(frames="$FRAMES" record.steps=0 eval.episodes=10 hydra/launcher=joblib hydra.launcher.n_jobs=2
         sim.nthread=1 update_threads=1)
 
-"$PY" -m bezlab.train -m '+experiment=glob(kick_*,exclude=kick_base)' seed=0 "${COMMON[@]}" hydra.sweep.dir="$SWEEPS/kick"
-"$PY" -m bezlab.train -m '+experiment=glob(walk_*,exclude=walk_base)' seed=0 "${COMMON[@]}" hydra.sweep.dir="$SWEEPS/walk"
-"$PY" -m bezlab.train -m '+experiment=kick_8,kick_24' seed=1 "${COMMON[@]}" hydra.sweep.dir="$SWEEPS/kick"
-"$PY" -m bezlab.train -m '+experiment=walk_3' seed=1 "${COMMON[@]}" hydra.sweep.dir="$SWEEPS/walk"
+"$PY" -m bezlab.train -m '+experiment/kick=glob(*,exclude=kick_base)' seed=0 "${COMMON[@]}" hydra.sweep.dir="$SWEEPS/kick"
+"$PY" -m bezlab.train -m '+experiment/walk=glob(*,exclude=walk_base)' seed=0 "${COMMON[@]}" hydra.sweep.dir="$SWEEPS/walk"
+"$PY" -m bezlab.train -m '+experiment/kick=kick_8,kick_24' seed=1 "${COMMON[@]}" hydra.sweep.dir="$SWEEPS/kick"
+"$PY" -m bezlab.train -m '+experiment/walk=walk_3' seed=1 "${COMMON[@]}" hydra.sweep.dir="$SWEEPS/walk"
 
 "$PY" -m bezlab.report "$SWEEPS/kick" --out experiments/results --name kick_sweep
 "$PY" -m bezlab.report "$SWEEPS/walk" --out experiments/results --name walk_sweep
