@@ -9,7 +9,7 @@
     bezlab-export checkpoint=... out=walk.onnx   # the policy as ONNX for the robot (bezlab.deploy.export)
 Any other `a.b=c` argument overrides the run's config (e.g. task.params.goal_mode=random), and
 `robot=<profile>` / `sim=<profile>` / `randomization=<name>` swap a whole config group (e.g.
-`bezlab-eval checkpoint=... robot=thesis_pd sim=thesis`).
+`bezlab-eval checkpoint=... robot=thesis_pd sim=thesis`). `-h` or `--help` lists the keys.
 """
 
 from __future__ import annotations
@@ -19,13 +19,13 @@ import json
 import sys
 from pathlib import Path
 
-import torch
 from omegaconf import OmegaConf
 
-from bezlab.evaluation.metrics import evaluate, markdown_table, write_reports
-from bezlab.evaluation.policy import ENV_GROUPS, load_policy, profile_of
-from bezlab.evaluation.transfer import gap_table, physics_overrides
-
+# Every entry point reads key=value arguments with `parse_keys` (bezlab-train through Hydra):
+# bezlab-eval, -play and -export here (`parse`), bezlab-report (bezlab.report.main) and
+# bezlab-retarget (`retarget_main`). The evaluation stack (torch, the envs) is imported where it
+# is used, so that importing this module for its parser stays cheap.
+HELP_ARGS = ("-h", "--help")
 EVAL_KEYS = {"checkpoint": None, "policy": None, "episodes": 10, "out": None, "seed": 0, "scripted": None, "task": None,
              "physics": None, "style": False, "clips": None}
 PLAY_KEYS = {"checkpoint": None, "policy": None, "steps": 600, "out": None, "seed": 0, "robot": 0}
@@ -44,22 +44,92 @@ def clear_errors(command: str):
     return wrap
 
 
-def parse(argv: list[str], defaults: dict, command: str) -> tuple[dict, list[str]]:
-    """Split key=value arguments into this command's options and config overrides."""
+def _shown(value) -> str:
+    return "true" if value is True else "false" if value is False else str(value)
+
+
+def usage(command: str, defaults: dict, doc: str = "", helps: dict | None = None,
+          overrides: bool = False) -> str:
+    """The text of `<command> --help`: the command's docstring and its keys with their defaults."""
+    helps = helps or {}
+    lines = [f"usage: {command} key=value ..." + (" [a.b=c config overrides]" if overrides else "")]
+    if doc:
+        lines += ["", doc.strip("\n")]
+    width = max(map(len, defaults)) + 2
+    lines += ["", "keys:"]
+    for key, default in defaults.items():
+        text = helps.get(key, "")
+        if default is not None:
+            text = f"{text} (default: {_shown(default)})".strip()
+        lines.append(f"  {key:<{width}}{text}".rstrip())
+    return "\n".join(lines)
+
+
+def _value(arg: str, key: str, text: str, kind, default, command: str):
+    """The value of `key=text`, read as OmegaConf reads a command line, then checked against `kind`:
+    bool, float, str (a path or a name: kept as written, null for none), or a tuple of the allowed
+    words; None (no kind) takes it as read."""
+    try:
+        value = OmegaConf.from_dotlist([arg])[key]
+    except Exception as err:  # e.g. a YAML alias (`*x`) or an unresolvable ${...}
+        raise SystemExit(f"{command}: cannot read {arg!r}: {str(err).splitlines()[0]}") from None
+    if kind is None or (value is None and default is None):
+        return value
+    if value is None:
+        raise SystemExit(f"{command}: {key}= needs a value (default: {_shown(default)})")
+    if kind is bool:
+        if not isinstance(value, bool):
+            raise SystemExit(f"{command}: {key}= must be true or false, got {text!r}")
+        return value
+    if kind is float:
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise SystemExit(f"{command}: {key}= must be a number, got {text!r}")
+        return float(value)
+    if not isinstance(value, (str, bool, int, float)):
+        raise SystemExit(f"{command}: {key}= must be a single value, got {text!r}")
+    value = value if isinstance(value, str) else text  # `name=2024` or `name=on`, as written
+    if isinstance(kind, tuple) and value not in kind:
+        raise SystemExit(f"{command}: {key}= must be one of {', '.join(kind)}, got {text!r}")
+    return value
+
+
+def parse_keys(argv: list[str], defaults: dict, command: str, doc: str = "", helps: dict | None = None,
+               kinds: dict | None = None, groups: tuple[str, ...] | None = None) -> tuple[dict, list[str]]:
+    """Split key=value arguments into this command's options (over `defaults`) and config overrides.
+
+    With `groups` (config group names, e.g. robot, sim), an `a.b=c` argument or a group is a config
+    override; without, every key must be one of `defaults`. `kinds` checks a key's value (see
+    `_value`). `-h`/`--help` prints `usage` and exits; anything else not key=value, or an unknown
+    key, is an error naming the keys."""
+    argv = list(argv)
+    if any(arg in HELP_ARGS for arg in argv):
+        print(usage(command, defaults, doc, helps, groups is not None))
+        raise SystemExit(0)
+    kinds = kinds or {}
     options, overrides = dict(defaults), []
     for arg in argv:
         if "=" not in arg:
+            also = ", or config overrides like task.x=y" if groups is not None else ""
             raise SystemExit(f"{command}: arguments are key=value, got {arg!r}; "
-                             f"options: {', '.join(defaults)}, or config overrides like task.x=y")
+                             f"options: {', '.join(defaults)}{also}")
         key, value = arg.split("=", 1)
-        if key in ENV_GROUPS and not (key in defaults and value.lstrip("-").isdigit()):
+        if groups is not None and key in groups and not (key in defaults and value.lstrip("-").isdigit()):
             overrides.append(arg)  # a profile, e.g. robot=thesis_pd (bezlab-play's robot=<int> is an index)
         elif key in defaults:
-            options[key] = OmegaConf.from_dotlist([arg])[key]
-        elif "." in key:
+            options[key] = _value(arg, key, value, kinds.get(key), defaults[key], command)
+        elif groups is not None and "." in key:
             overrides.append(arg)
         else:
             raise SystemExit(f"{command}: unknown option {key!r}; options: {', '.join(defaults)}")
+    return options, overrides
+
+
+def parse(argv: list[str], defaults: dict, command: str) -> tuple[dict, list[str]]:
+    """Split key=value arguments into this command's options and config overrides, and check
+    that they name one policy: checkpoint=, policy= (or scripted= with task=)."""
+    from bezlab.evaluation.policy import ENV_GROUPS
+
+    options, overrides = parse_keys(argv, defaults, command, doc=__doc__, groups=ENV_GROUPS)
     if options.get("policy") is not None:  # a pretrained skill shipped in the package
         from bezlab import policies
 
@@ -86,6 +156,11 @@ def parse(argv: list[str], defaults: dict, command: str) -> tuple[dict, list[str
 def run_eval(checkpoint: str, episodes: int = 10, overrides: list[str] = (), out: str | None = None,
              seed: int = 0) -> tuple[str, dict]:
     """(task, the task's thesis metrics) for a checkpoint; writes <out>.json and <out>.md."""
+    import torch
+
+    from bezlab.evaluation.metrics import evaluate, write_reports
+    from bezlab.evaluation.policy import load_policy, profile_of
+
     if int(episodes) <= 0:
         raise ValueError(f"episodes must be positive, got {episodes}")
     torch.set_num_threads(1)
@@ -121,7 +196,11 @@ def run_scripted_eval(motion: str, task: str, episodes: int = 10, overrides: lis
                       out: str | None = None, seed: int = 0) -> tuple[str, dict]:
     """(task, the task's thesis metrics) for a scripted keyframe motion (bezlab/motion/keyframes_data);
     writes <out>.json and <out>.md."""
+    import torch
+
     from bezlab.envs.factory import env_config, env_from_config
+    from bezlab.evaluation.metrics import evaluate, write_reports
+    from bezlab.evaluation.policy import profile_of
     from bezlab.motion.keyframes import KeyframePlayer, load_motion
 
     if int(episodes) <= 0:
@@ -144,6 +223,9 @@ def run_scripted_eval(motion: str, task: str, episodes: int = 10, overrides: lis
 
 @clear_errors("bezlab-eval")
 def eval_main(argv: list[str] | None = None) -> None:
+    from bezlab.evaluation.metrics import markdown_table
+    from bezlab.evaluation.transfer import gap_table, physics_overrides
+
     opts, overrides = parse(sys.argv[1:] if argv is None else argv, EVAL_KEYS, "bezlab-eval")
     if opts["scripted"] is not None:
         task, results = run_scripted_eval(opts["scripted"], opts["task"], opts["episodes"], overrides,
@@ -181,8 +263,10 @@ def eval_main(argv: list[str] | None = None) -> None:
 def run_play(checkpoint: str, steps: int = 600, out: str | None = None, overrides: list[str] = (),
              seed: int = 0, robot: int = 0) -> dict:
     """Record a deterministic rollout of the checkpoint's policy to a Rerun .rrd file."""
+    import torch
     from torchrl.envs.utils import ExplorationType, set_exploration_type
 
+    from bezlab.evaluation.policy import load_policy
     from bezlab.viz.recorder import record_rollout
 
     torch.set_num_threads(1)
@@ -219,3 +303,13 @@ def export_main(argv: list[str] | None = None) -> None:
     print(f"wrote {onnx_path} and {json_path}: {meta['task']} policy, obs_dim {meta['obs_dim']} "
           f"({terms}), {meta['control_hz']:g} Hz, action_scale {meta['action_scale']}, "
           f"frozen {meta['frozen_joints']}")
+
+
+def retarget_main(argv: list[str] | None = None) -> int:
+    """bezlab-retarget: key=value arguments (bezlab.motion.retarget.cli.KEYS), e.g.
+    `source=humanoid3d_walk format=deepmimic out=walk.npz`, run by bezlab.motion.retarget.cli.run."""
+    from bezlab.motion.retarget import cli as retarget_cli
+
+    opts, _ = parse_keys(sys.argv[1:] if argv is None else argv, retarget_cli.KEYS, "bezlab-retarget",
+                         doc=retarget_cli.__doc__, helps=retarget_cli.HELP, kinds=retarget_cli.KINDS)
+    return retarget_cli.run(opts)

@@ -1,9 +1,9 @@
 """bezlab-report: one table (and one plot) over the runs of a Hydra sweep.
 
-    bezlab-report multirun/2026-12-13/10-00-00            # report.md, report.csv, curves.png there
-    bezlab-report outputs/2026-12-13/10-00-00 --out /tmp  # a single run, or a folder of runs
-    bezlab-report sweeps/kick --out experiments/results --name kick_sweep   # kick_sweep.md, .csv, _curves.png
-    bezlab-report sweeps/kick_lowfriction --against sweeps/kick            # deltas against another sweep
+    bezlab-report path=multirun/2026-12-13/10-00-00            # report.md, report.csv, curves.png there
+    bezlab-report path=outputs/2026-12-13/10-00-00 out=/tmp    # a single run, or a folder of runs
+    bezlab-report path=sweeps/kick out=experiments/results name=kick_sweep   # kick_sweep.md, .csv, _curves.png
+    bezlab-report path=sweeps/kick_lowfriction against=sweeps/kick          # deltas against another sweep
 
 A row per run: its experiment (the `experiment.name` of its config, else its overrides), the
 experiment's change, a status ("ok", or why not), the last episode return, the task's metrics
@@ -12,14 +12,23 @@ from eval.json, frames and minutes. A broken or unfinished run is a row that say
 
 from __future__ import annotations
 
-import argparse
 import csv
 import json
 import re
+import shlex
+import sys
 from datetime import datetime
 from pathlib import Path
 
+from bezlab.cli import parse_keys
+
 FIXED = ["experiment", "change", "status", "return"]
+# The command line: key=value, like every bezlab entry point (bezlab.cli.parse_keys).
+KEYS = {"path": None, "out": None, "name": "report", "against": None}
+HELP = {"path": "a multirun dir, a run dir, or a folder of runs (required)",
+        "out": "where to write (default: path)",
+        "name": "file names: <name>.md, <name>.csv, <name>_curves.png",
+        "against": "another sweep: deltas against its run of the same experiment, not the parent"}
 
 
 def find_runs(root: Path) -> list[Path]:
@@ -203,9 +212,9 @@ def write_report(root: Path, out: Path | None = None, name: str = "report",
     task = next((r["task"] for r in rows if r.get("task")), None)
     ok = sum(r["status"] == "ok" for r in rows)
     curves = "curves.png" if name == "report" else f"{name}_curves.png"
-    command = " ".join(["bezlab-report", str(root), *(["--out", str(out)] if out != root else []),
-                        *(["--name", name] if name != "report" else []),
-                        *(["--against", str(against)] if against is not None else [])])
+    command = " ".join(["bezlab-report", *map(shlex.quote, [
+        f"path={root}", *([f"out={out}"] if out != root else []), *([f"name={name}"] if name != "report" else []),
+        *([f"against={against}"] if against is not None else [])])])
     header = [f"# bezlab report: {root.resolve()}", "", f"Regenerate: `{command}`", "",
               f"{datetime.now():%Y-%m-%d %H:%M}: {len(rows)} runs, {ok} ok. Curves: `{curves}`."]
     if shared:
@@ -229,20 +238,22 @@ def write_report(root: Path, out: Path | None = None, name: str = "report",
 
 
 def main(argv: list[str] | None = None) -> None:
-    parser = argparse.ArgumentParser(prog="bezlab-report", description=__doc__.split("\n\n")[0])
-    parser.add_argument("path", type=Path, help="a multirun dir, a run dir, or a folder of runs")
-    parser.add_argument("--out", type=Path, default=None, help="where to write (default: path)")
-    parser.add_argument("--name", default="report", help="file names: <name>.md, <name>.csv (default: report)")
-    parser.add_argument("--against", type=Path, default=None,
-                        help="another sweep: deltas against its run of the same experiment, not the parent")
-    args = parser.parse_args(argv)
-    for path in (args.path, args.against):
-        if path is not None and not path.is_dir():
-            parser.error(f"not a directory: {path}")
-    rows, table = write_report(args.path, args.out, args.name, args.against)
+    opts, _ = parse_keys(sys.argv[1:] if argv is None else argv, KEYS, "bezlab-report", doc=__doc__, helps=HELP,
+                         kinds=dict.fromkeys(KEYS, str))
+    if opts["path"] is None:
+        raise SystemExit("bezlab-report: path=<a multirun dir, a run dir, or a folder of runs> is required "
+                         f"(keys: {', '.join(KEYS)})")
+    for key in ("path", "against"):
+        if opts[key] is not None and not Path(opts[key]).is_dir():
+            why = "not a directory" if Path(opts[key]).exists() else "no such directory"
+            raise SystemExit(f"bezlab-report: {key}={opts[key]}: {why}")
+    path, name = Path(opts["path"]), opts["name"]
+    out = Path(opts["out"]) if opts["out"] is not None else None
+    against = Path(opts["against"]) if opts["against"] is not None else None
+    rows, table = write_report(path, out, name, against)
     print(table)
-    out = args.out or args.path
-    print(f"\nwrote {out / (args.name + '.md')}, {out / (args.name + '.csv')}")
+    out = out or path
+    print(f"\nwrote {out / (name + '.md')}, {out / (name + '.csv')}")
 
 
 if __name__ == "__main__":

@@ -1,19 +1,22 @@
 """Bad inputs against the entry points (bezlab-train and its resume, bezlab-eval, bezlab-play,
-bezlab-report, checkpoint loading, make_env): each gives a clear error that names what is wrong,
-before anything runs, and writes nothing outside the run directory. The env's own bad inputs
-(actions of the wrong shape, dtype or value) are in tests/test_env_hardening.py."""
+bezlab-export, bezlab-report, bezlab-retarget, checkpoint loading, make_env): each gives a clear
+error that names what is wrong, before anything runs, and writes nothing outside the run directory.
+The env's own bad inputs (actions of the wrong shape, dtype or value) are in
+tests/test_env_hardening.py."""
 
 from __future__ import annotations
 
 import os
+import re
 import stat
 from pathlib import Path
 
 import pytest
 import torch
 
-from bezlab.cli import eval_main, play_main
+from bezlab.cli import eval_main, export_main, play_main, retarget_main
 from bezlab.envs.factory import compose_config
+from bezlab.report import main as report_main
 from bezlab.report import read_run
 from bezlab.train import train
 from bezlab.training import checkpoint
@@ -224,6 +227,33 @@ def test_bad_train_values_are_refused_before_anything_runs(tmp_path, override, m
 def test_the_train_command_refuses_a_bad_value_naming_it(tmp_path):
     proc = bezlab_train([*CHEAP, "frames=128", "algo.horizon=0", f"hydra.run.dir={tmp_path / 'run'}"], tmp_path)
     assert proc.returncode != 0 and "algo.horizon must be an integer >= 1" in proc.stderr
+
+
+KEY_VALUE_MAINS = [(eval_main, "bezlab-eval", ["checkpoint", "episodes", "physics"]),
+                   (play_main, "bezlab-play", ["checkpoint", "steps", "robot"]),
+                   (export_main, "bezlab-export", ["checkpoint", "out", "opset"]),
+                   (report_main, "bezlab-report", ["path", "out", "name", "against"]),
+                   (retarget_main, "bezlab-retarget", ["source", "format", "out", "force", "list"])]
+
+
+@pytest.mark.parametrize("main, command, keys", KEY_VALUE_MAINS)
+@pytest.mark.parametrize("flag", ["--help", "-h"])
+def test_every_key_value_entry_point_prints_its_keys_on_help(capsys, main, command, keys, flag):
+    with pytest.raises(SystemExit) as exit_:
+        main(["out=x", flag])
+    assert exit_.value.code == 0
+    text = capsys.readouterr().out
+    assert text.startswith(f"usage: {command} key=value ...")
+    for key in keys:
+        assert re.search(rf"^  {key}\b", text, re.M), key
+
+
+@pytest.mark.parametrize("main, command, keys", KEY_VALUE_MAINS)
+def test_every_key_value_entry_point_refuses_a_flag_naming_its_keys(main, command, keys):
+    with pytest.raises(SystemExit, match=f"^{command}: arguments are key=value, got '--out'; options: {keys[0]}, "):
+        main(["--out", "x"])
+    with pytest.raises(SystemExit, match=f"^{command}: unknown option 'nokey'; options: {keys[0]}"):
+        main(["nokey=1"])
 
 
 @pytest.mark.parametrize("main, args, message", [

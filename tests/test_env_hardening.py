@@ -19,7 +19,7 @@ from bezlab.envs.factory import available
 from bezlab.envs.tasks.kick import KickTask
 from bezlab.motion.clip import load_clip
 from bezlab.motion.retarget import sources as S
-from bezlab.motion.retarget.cli import main as retarget_main
+from bezlab.cli import retarget_main
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -203,16 +203,15 @@ def test_random_bytes_npz_is_not_a_clip(tmp_path):
 
 
 @pytest.mark.parametrize("name", ["noise.bvh", "noise.txt"])
-def test_binary_source_to_retarget_is_a_clear_error(tmp_path, capsys, name):
+def test_binary_source_to_retarget_is_a_clear_error(tmp_path, name):
     path = tmp_path / name
     path.write_bytes(bytes(range(128, 256)) * 8)
     with pytest.raises(ValueError, match=f"{re.escape(str(path))}: not a text file.*DeepMimic.*BVH"):
         S.read_source(path)
     with pytest.raises(SystemExit) as exit_:
-        retarget_main([str(path)])
-    assert exit_.value.code == 2
-    err = capsys.readouterr().err
-    assert str(path) in err and "DeepMimic" in err and "BVH" in err
+        retarget_main([f"source={path}"])
+    err = str(exit_.value.code)  # the one line the command prints to stderr, exit status 1
+    assert err.startswith("bezlab-retarget: ") and str(path) in err and "DeepMimic" in err and "BVH" in err
 
 
 def test_recorder_step_timeline_counts_the_steps_of_the_recording(tmp_path):

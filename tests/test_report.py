@@ -6,10 +6,12 @@ from __future__ import annotations
 import csv
 import json
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
 
+import pytest
 import torch
 
 from bezlab.report import main, natural_key, write_report
@@ -67,10 +69,11 @@ def test_natural_sort_key():
 def test_report_of_a_hand_built_sweep(tmp_path, capsys):
     sweep = tmp_path / "sweep"
     fake_sweep(sweep)
-    main([str(sweep), "--out", str(tmp_path / "out")])
+    main([f"path={sweep}", f"out={tmp_path / 'out'}"])
     printed = capsys.readouterr().out
     md = (tmp_path / "out" / "report.md").read_text()
     assert str(sweep.resolve()) in md.splitlines()[0]
+    assert md.splitlines()[2] == f"Regenerate: `bezlab-report path={sweep} out={tmp_path / 'out'}`"
     assert "| experiment | change | status | return | kick_velocity | fell_of_10 | frames | minutes |" in md
     rows = md_rows(md)
     assert rows == md_rows(printed)
@@ -87,6 +90,45 @@ def test_report_of_a_hand_built_sweep(tmp_path, capsys):
     assert float(table[1]["return"]) == 4.25 and table[1]["change"] == "ball | closer"
     assert table[1]["note"] == "from the table" and table[1]["kick_velocity"] == "1.5"
     assert (tmp_path / "out" / "curves.png").read_bytes()[:8] == PNG
+
+
+def test_report_takes_key_value_arguments(tmp_path, capsys):
+    """bezlab-report path=... name=... against=...: the files are named, the deltas taken against
+    the other sweep, and the Regenerate line is the same command (quoted where it must be)."""
+    sweep, other = tmp_path / "a sweep", tmp_path / "other"
+    fake_sweep(sweep)
+    fake_sweep(other)
+    main([f"path={sweep}", "name=kick_sweep", f"against={other}"])
+    capsys.readouterr()
+    md = (sweep / "kick_sweep.md").read_text()
+    assert md.splitlines()[2] == f"Regenerate: `bezlab-report 'path={sweep}' name=kick_sweep against={other}`"
+    assert f"## Experiments compared with {other.resolve()}" in md
+    assert (sweep / "kick_sweep.csv").exists() and (sweep / "kick_sweep_curves.png").exists()
+    main([f"path={other}", "name=2024"])  # a name that YAML would read as a number stays as written
+    assert (other / "2024.md").exists() and (other / "2024_curves.png").exists()
+
+
+def test_report_bad_arguments_name_the_keys(tmp_path, capsys):
+    with pytest.raises(SystemExit) as exit_:
+        main(["--help"])
+    assert exit_.value.code == 0
+    text = capsys.readouterr().out
+    assert text.startswith("usage: bezlab-report key=value")
+    assert all(f"\n  {key} " in text for key in ("path", "out", "name", "against"))
+    keys = "path, out, name, against"
+    (tmp_path / "file").write_text("")
+    for argv, message in [
+        ([], f"path=<a multirun dir, a run dir, or a folder of runs> is required (keys: {keys})"),
+        ([str(tmp_path)], f"arguments are key=value, got {str(tmp_path)!r}; options: {keys}"),
+        ([f"path={tmp_path}", "--out", "x"], f"arguments are key=value, got '--out'; options: {keys}"),
+        ([f"path={tmp_path}", "outdir=x"], f"unknown option 'outdir'; options: {keys}"),
+        ([f"path={tmp_path}", "task.x=1"], f"unknown option 'task.x'; options: {keys}"),
+        ([f"path={tmp_path / 'nope'}"], f"path={tmp_path / 'nope'}: no such directory"),
+        ([f"path={tmp_path / 'file'}"], f"path={tmp_path / 'file'}: not a directory"),
+        ([f"path={tmp_path}", f"against={tmp_path / 'nope'}"], f"against={tmp_path / 'nope'}: no such directory"),
+    ]:
+        with pytest.raises(SystemExit, match=re.escape(f"bezlab-report: {message}")):
+            main(argv)
 
 
 def test_single_run_with_a_broken_checkpoint_and_no_eval(tmp_path):
@@ -111,7 +153,7 @@ def test_report_of_a_real_tiny_multirun(tmp_path):
              "record.steps=0", "task.episode_length_s=0.5", f"hydra.sweep.dir={sweep}"]
     proc = subprocess.run(train, cwd=tmp_path, env=env, capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0, proc.stderr[-4000:]
-    proc = subprocess.run([str(BIN / "bezlab-report"), str(sweep)], cwd=tmp_path, env=env,
+    proc = subprocess.run([str(BIN / "bezlab-report"), f"path={sweep}"], cwd=tmp_path, env=env,
                           capture_output=True, text=True, timeout=60)
     assert proc.returncode == 0, proc.stderr[-4000:]
 

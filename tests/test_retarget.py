@@ -17,7 +17,7 @@ import pytest
 from bezlab.motion.clip import MotionClip
 from bezlab.motion.make_clips import hermite5
 from bezlab.motion.retarget import sources as S
-from bezlab.motion.retarget.cli import main
+from bezlab.cli import retarget_main as main
 from bezlab.motion.retarget.core import RetargetOptions, mink_available, retarget
 from bezlab.motion.validate import validate_clip
 from bezlab.robot import constants as C
@@ -311,19 +311,44 @@ def test_cli_writes_only_valid_clips(tmp_path, capsys):
     data, _ = deepmimic_hop()
     src.write_text(json.dumps(data))
     out = tmp_path / "hop.npz"
-    assert main([str(src), "--format", "deepmimic", "--out", str(out), "--name", "hop"]) == 0
+    assert main([f"source={src}", "format=deepmimic", f"out={out}", "name=hop"]) == 0
     clip = MotionClip.load(out)
     assert clip.name == "hop" and validate_clip(clip) == []
     text = capsys.readouterr().out
     assert "validator: no problems" in text
-    # a clip that fails (no automatic slow-down) is not written without --force
+    # a clip that fails (no automatic slow-down) is not written without force=true
     bad = tmp_path / "bad.npz"
-    assert main([str(src), "--out", str(bad), "--no-auto", "--amplitude", "1"]) == 1
+    assert main([f"source={src}", f"out={bad}", "no_auto=true", "amplitude=1"]) == 1
     assert not bad.exists()
     assert "not writing" in capsys.readouterr().out
-    assert main([str(src), "--out", str(bad), "--no-auto", "--amplitude", "1", "--force"]) == 1
+    assert main([f"source={src}", f"out={bad}", "no_auto=true", "amplitude=1", "force=true"]) == 1
     assert bad.exists()
-    assert main(["--list"]) == 0
+    assert main(["list=true"]) == 0
+
+
+def test_cli_reads_key_value_arguments_and_names_the_keys(tmp_path, capsys):
+    """bezlab-retarget takes key=value like every entry point: --help lists the keys; a flag, an
+    unknown key, a bad value or no source is one line naming what is wrong."""
+    with pytest.raises(SystemExit) as exit_:
+        main(["--help"])
+    assert exit_.value.code == 0
+    text = capsys.readouterr().out
+    assert text.startswith("usage: bezlab-retarget key=value")
+    for key in ("source", "format", "out", "force", "list", "fps", "time_stretch", "no_auto", "bvh_scale", "bvh_up"):
+        assert re.search(rf"^  {key}\b", text, re.M), key
+    for argv, message in [
+        (["--list"], "arguments are key=value, got '--list'; options: source, format, out, force, list"),
+        (["list=true", "--out=x.npz"], "unknown option '--out'; options: source"),
+        (["sauce=walk"], "unknown option 'sauce'; options: source, format"),
+        (["source=x.txt", "format=fbx"], "format= must be one of deepmimic, bvh, got 'fbx'"),
+        (["source=x.txt", "fps=fast"], "fps= must be a number, got 'fast'"),
+        (["source=x.txt", "force=maybe"], "force= must be true or false, got 'maybe'"),
+        (["source=x.txt", "bvh_up=x"], "bvh_up= must be one of y, z, got 'x'"),
+        ([], "give a source clip: source=<clip file or DeepMimic name> (or list=true)"),
+        ([f"source={tmp_path / 'none.bvh'}"], f"No such file or directory: '{tmp_path / 'none.bvh'}'"),
+    ]:
+        with pytest.raises(SystemExit, match=f"^bezlab-retarget: .*{re.escape(message)}"):
+            main(argv)
 
 
 def test_pybullet_jump_retargets():
@@ -357,7 +382,7 @@ def test_a_clip_no_slowing_can_fix_is_refused_quickly_naming_joint_frame_and_spe
 
     t = time.monotonic()
     out = tmp_path / "spinkick.npz"
-    assert main(["humanoid3d_spinkick", "--format", "deepmimic", "--out", str(out)]) == 1
+    assert main(["source=humanoid3d_spinkick", "format=deepmimic", f"out={out}"]) == 1
     assert time.monotonic() - t < 120 and not out.exists()
     text = capsys.readouterr().out
     assert "refused: spinkick: it needs a time stretch over 4x" in text

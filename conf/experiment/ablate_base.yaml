@@ -1,6 +1,6 @@
 # @package _global_
 # Base of the observation-ablation sweep: the default walk (task=walk), all terms on.
-#   bezlab-train -m '+experiment=glob(ablate_*)'   then   bezlab-report multirun/<date>/<time>
+#   bezlab-train -m '+experiment=glob(ablate_*)'   then   bezlab-report path=multirun/<date>/<time>
 experiment:
   name: ablate_base
   parent: null

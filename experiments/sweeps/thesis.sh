@@ -21,5 +21,5 @@ COMMON=(frames="$FRAMES" record.steps=0 eval.episodes=10 hydra/launcher=joblib h
 "$PY" -m bezlab.train -m '+experiment=kick_8,kick_24' seed=1 "${COMMON[@]}" hydra.sweep.dir="$SWEEPS/kick"
 "$PY" -m bezlab.train -m '+experiment=walk_3' seed=1 "${COMMON[@]}" hydra.sweep.dir="$SWEEPS/walk"
 
-"$PY" -m bezlab.report "$SWEEPS/kick" --out experiments/results --name kick_sweep
-"$PY" -m bezlab.report "$SWEEPS/walk" --out experiments/results --name walk_sweep
+"$PY" -m bezlab.report path="$SWEEPS/kick" out=experiments/results name=kick_sweep
+"$PY" -m bezlab.report path="$SWEEPS/walk" out=experiments/results name=walk_sweep

@@ -1,17 +1,18 @@
 """bezlab-retarget: retarget a human motion-capture clip onto Bez and write it if it validates.
 
-    bezlab-retarget --list                                        # DeepMimic clips in pybullet_data
-    bezlab-retarget humanoid3d_walk --format deepmimic --out walk.npz
-    bezlab-retarget capture.bvh --format bvh --out mine.npz       # CMU/SFU-style BVH
+    bezlab-retarget list=true                                       # DeepMimic clips in pybullet_data
+    bezlab-retarget source=humanoid3d_walk format=deepmimic out=walk.npz
+    bezlab-retarget source=capture.bvh format=bvh out=mine.npz      # CMU/SFU-style BVH
+    bezlab-retarget source=capture.bvh out=mine.npz bvh_scale=0.01 bvh_up=z start=1.5 end=4
 
-The method is `bezlab.motion.retarget.core.retarget` (the module docstring walks through the steps).
+Arguments are key=value, like every bezlab entry point; `bezlab.cli.retarget_main` reads them
+(`KEYS`, `KINDS`) and `run` here does the work. The method is `bezlab.motion.retarget.core.retarget`
+(the module docstring walks through the steps).
 """
 
 from __future__ import annotations
 
-import argparse
 import json
-import sys
 from pathlib import Path
 
 from bezlab.motion.retarget import sources as S
@@ -19,46 +20,57 @@ from bezlab.motion.retarget.core import RetargetError, RetargetOptions, retarget
 from bezlab.motion.validate import clip_summary
 
 DESCRIPTION = ("Retarget human motion capture onto Bez: "
-               "`bezlab-retarget <source> --format deepmimic|bvh --out clip.npz`.")
+               "`bezlab-retarget source=<clip> format=deepmimic|bvh out=clip.npz`.")
+
+# The keys of the command line, their defaults, what each must be and what it does.
+KEYS = {"source": None, "format": None, "out": None, "force": False, "list": False, "fps": 120.0,
+        "start": None, "end": None, "name": None, "amplitude": None, "time_stretch": None, "no_auto": False,
+        "backend": "auto", "smooth": RetargetOptions.smooth, "bvh_scale": None, "bvh_up": "y"}
+KINDS = {"source": str, "format": ("deepmimic", "bvh"), "out": str, "force": bool, "list": bool, "fps": float,
+         "start": float, "end": float, "name": str, "amplitude": float, "time_stretch": float, "no_auto": bool,
+         "backend": ("auto", "mink", "dls"), "smooth": float, "bvh_scale": float, "bvh_up": ("y", "z")}
+HELP = {
+    "source": "a clip file, or a DeepMimic clip name in pybullet_data (humanoid3d_jump)",
+    "format": "deepmimic or bvh (default: from the suffix)",
+    "out": "write the clip (.npz) if it passes the validator",
+    "force": "write out= even if the validator complains",
+    "list": "list the DeepMimic clips of the installed pybullet_data",
+    "fps": "frames per second of the clip written",
+    "start": "where to begin, in s of the source clip",
+    "end": "where to stop, in s of the source clip",
+    "name": "the clip's name",
+    "amplitude": "fraction of the leg-length scaling kept (default: auto)",
+    "time_stretch": "slow down beyond Froude (default: auto)",
+    "no_auto": "do not rebuild slower/smaller for servo limits",
+    "backend": "IK: auto, mink or dls",
+    "smooth": "s, low-pass sigma",
+    "bvh_scale": "metres per BVH unit (default: guessed)",
+    "bvh_up": "the BVH's up axis: y or z",
+}
 
 
-def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="bezlab-retarget", description=DESCRIPTION)
-    ap.add_argument("source", nargs="?", help="a clip file, or a DeepMimic clip name in pybullet_data (humanoid3d_jump)")
-    ap.add_argument("--format", choices=("deepmimic", "bvh"), default=None, help="default: from the suffix")
-    ap.add_argument("--out", type=Path, default=None, help="write the clip (.npz) if it passes the validator")
-    ap.add_argument("--force", action="store_true", help="write --out even if the validator complains")
-    ap.add_argument("--list", action="store_true", help="list the DeepMimic clips of the installed pybullet_data")
-    ap.add_argument("--fps", type=float, default=120.0)
-    ap.add_argument("--start", type=float, default=None, help="s of the source clip")
-    ap.add_argument("--end", type=float, default=None, help="s of the source clip")
-    ap.add_argument("--name", default=None)
-    ap.add_argument("--amplitude", type=float, default=None, help="fraction of the leg-length scaling kept (default: auto)")
-    ap.add_argument("--time-stretch", type=float, default=None, help="slow down beyond Froude (default: auto)")
-    ap.add_argument("--no-auto", action="store_true", help="do not rebuild slower/smaller for servo limits")
-    ap.add_argument("--backend", choices=("auto", "mink", "dls"), default="auto")
-    ap.add_argument("--smooth", type=float, default=RetargetOptions.smooth, help="s, low-pass sigma")
-    ap.add_argument("--bvh-scale", type=float, default=None, help="metres per BVH unit (default: guessed)")
-    ap.add_argument("--bvh-up", choices=("y", "z"), default="y")
-    args = ap.parse_args(argv)
-    if args.list:
+def run(options: dict) -> int:
+    """bezlab-retarget with its options (`KEYS`, as checked by bezlab.cli.parse_keys): 0 if the clip
+    validates (and is written where out= is given), 1 if it was refused or has problems."""
+    args = {**KEYS, **options}
+    if args["list"]:
         clips = S.list_deepmimic_clips()
         if not clips:
             print("no pybullet_data found (pip install -e '.[retarget]' installs pybullet)")
         for c in clips:
             print(f"{c.stem}\t{c}")
         return 0
-    if not args.source:
-        ap.error("give a source clip (or --list)")
+    if not args["source"]:
+        raise SystemExit("bezlab-retarget: give a source clip: source=<clip file or DeepMimic name> (or list=true)")
     try:  # a file that is no clip of either format: a usage error naming it, not a traceback
-        human = S.read_source(args.source, args.format, scale=args.bvh_scale, up=args.bvh_up)
+        human = S.read_source(args["source"], args["format"], scale=args["bvh_scale"], up=args["bvh_up"])
     except (ValueError, FileNotFoundError) as err:
-        ap.error(str(err))
-    opts = RetargetOptions(fps=args.fps, amplitude=args.amplitude, time_stretch=args.time_stretch,
-                           auto_limits=not args.no_auto, backend=args.backend, smooth=args.smooth,
-                           start=args.start, end=args.end)
+        raise SystemExit(f"bezlab-retarget: {err}") from None
+    opts = RetargetOptions(fps=args["fps"], amplitude=args["amplitude"], time_stretch=args["time_stretch"],
+                           auto_limits=not args["no_auto"], backend=args["backend"], smooth=args["smooth"],
+                           start=args["start"], end=args["end"])
     try:
-        res = retarget(human, opts, name=args.name, verbose=True)
+        res = retarget(human, opts, name=args["name"], verbose=True)
     except RetargetError as err:  # refused, with the joint, frame and speed it needed
         print(f"refused: {err}")
         return 1
@@ -72,14 +84,10 @@ def main(argv=None) -> int:
             print(f"  - {p}")
     else:
         print("validator: no problems")
-    if args.out:
-        if res.problems and not args.force:
-            print(f"not writing {args.out} (use --force to write it anyway)")
+    if args["out"]:
+        if res.problems and not args["force"]:
+            print(f"not writing {args['out']} (use force=true to write it anyway)")
             return 1
-        path = res.clip.save(args.out)
+        path = res.clip.save(Path(args["out"]))
         print(f"wrote {path}")
     return 0 if not res.problems else 1
-
-
-if __name__ == "__main__":
-    sys.exit(main())

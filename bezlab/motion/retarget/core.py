@@ -1,5 +1,5 @@
-"""Retarget human motion capture onto Bez (`retarget`; the command line is `bezlab-retarget <source>
---format deepmimic|bvh --out clip.npz`, in `bezlab.motion.retarget.cli`).
+"""Retarget human motion capture onto Bez (`retarget`; the command line is `bezlab-retarget
+source=<clip> format=deepmimic|bvh out=clip.npz`, run by `bezlab.motion.retarget.cli`).
 
 The path from a human clip to a robot clip that `bezlab.motion.validate` accepts:
 
@@ -42,8 +42,8 @@ The path from a human clip to a robot clip that `bezlab.motion.validate` accepts
    stronger low-pass near the flights, where time must keep the Froude rate (a slowed flight is
    no longer ballistic), while the parts more than `flight_window` s of human time away from a
    flight are slowed locally as needed.
-8. A `MotionClip` (fps `fps`) checked by `validate_clip`; every problem is printed, and `--out` is
-   written only if there are none (or with `--force`).
+8. A `MotionClip` (fps `fps`) checked by `validate_clip`; every problem is printed, and `out=` is
+   written only if there are none (or with `force=true`).
 """
 
 from __future__ import annotations
@@ -62,7 +62,7 @@ from bezlab.motion.retarget import sources as S
 # One pass (steps 3 to 7) is in `build`, its foot targets in `feet`; Bez's geometry, the human
 # analysis (steps 1 and 2) and the human-to-robot timeline in `human`; the options in `options`.
 # Their public names are re-exported here, where callers look for them. The command line,
-# bezlab-retarget, is `bezlab.motion.retarget.cli`.
+# bezlab-retarget, is `bezlab.motion.retarget.cli` (its key=value arguments read by bezlab.cli).
 from bezlab.motion.retarget.build import _build, _dilate
 from bezlab.motion.retarget.geometry import gaussian_filter, runs, smoothstep
 from bezlab.motion.retarget.human import (  # noqa: F401 (BezGeometry: re-exported)
