@@ -39,6 +39,7 @@ def test_velocity_to_ball_and_ball_velocity_forward():
     assert REWARDS["ball_velocity_forward"](s).tolist() == pytest.approx([1.0, -0.3])  # goal below the 2nd ball
     # along the start -> goal line (+x from the ball's start at (0.175, 0)): past the goal still forward
     assert REWARDS["ball_velocity_forward"](s, from_start=True).tolist() == pytest.approx([1.0, 1.0])
+    assert REWARDS["ball_velocity_forward"](s, min_speed=0.0).tolist() == pytest.approx([1.0, 0.0])
 
 
 def test_ground_counts_sole_corners():

@@ -123,14 +123,16 @@ def velocity_to_ball(s: BezState, max_speed: float | None = None, until_kicked: 
 
 
 @reward
-def ball_velocity_forward(s: BezState, max_speed: float | None = None, from_start: bool = False) -> torch.Tensor:
-    """BallVelocityForwardReward: unit(goal - ball) . ball v_xy (m/s), capped at `max_speed`;
-    `from_start`: along the line from the ball's start to the goal, so a ball rolling on past the
-    goal is not punished (with no ball-in-goal termination, unit(goal - ball) flips there and
-    falling at that moment pays)."""
+def ball_velocity_forward(s: BezState, max_speed: float | None = None, min_speed: float | None = None,
+                          from_start: bool = False) -> torch.Tensor:
+    """BallVelocityForwardReward: unit(goal - ball) . ball v_xy (m/s), clamped to [`min_speed`,
+    `max_speed`]; `from_start`: along the line from the ball's start to the goal instead. Without
+    the ball-in-goal termination, unit(goal - ball) flips once the ball rolls past the goal, and
+    falling at that moment pays: `min_speed: 0` (or `from_start`, which also stops rewarding aim)
+    removes that."""
     to_goal = s.goal_xy - (s.ball_start_xy if from_start else s.ball_pos[:, :2])
     v = (to_goal * s.ball_vel[:, :2]).sum(-1) / to_goal.norm(dim=-1).clamp_min(1e-6)
-    return v if max_speed is None else v.clamp(max=max_speed)
+    return v if min_speed is None and max_speed is None else v.clamp(min=min_speed, max=max_speed)
 
 
 @reward
