@@ -10,8 +10,9 @@ The rule, written above every comparison table:
 - A claim is `experiment.claim` in the experiment's config, e.g. "kick_velocity_m_s lower,
   pitch_deg lower" against its parent, or "accuracy_of_10 highest" against every experiment
   of the sweep. It **agrees** when every stated direction holds significantly, **disagrees**
-  when any is significantly the other way, is **not significant** otherwise, and **not
-  comparable** when the runs it needs are missing or failed.
+  when any is significantly the other way, is **not significant** otherwise (with the way the
+  differences lean: the stated direction, the other, or mixed), and **not comparable** when
+  the runs it needs are missing or failed.
 """
 
 from __future__ import annotations
@@ -98,10 +99,14 @@ def verdict(exp: dict, exps: dict[str, dict], pooled: dict[str, float], against:
             d = delta(exp, other, metric, pooled)
             if d is None:
                 return f"not comparable: {metric} missing"
-            signs.append(0 if not d[1] else (1 if d[0] * want > 0 else -1))
-    if any(s < 0 for s in signs):
+            signs.append((d[1], d[0] * want > 0))  # (significant, in the stated direction)
+    if any(sig and not ok for sig, ok in signs):
         return "disagrees"
-    return "agrees" if all(s > 0 for s in signs) else "not significant"
+    if all(sig and ok for sig, ok in signs):
+        return "agrees"
+    leaning = "the stated direction" if all(ok for _, ok in signs) else (
+        "the other direction" if not any(ok for _, ok in signs) else "mixed directions")
+    return f"not significant ({leaning})"
 
 
 def comparison_table(rows: list[dict], task: str | None, against: list[dict] | None = None) -> str:

@@ -33,7 +33,7 @@ def test_seed_mean_spread_and_pooled_spread():
 
 
 @pytest.mark.parametrize("name, expected", [
-    ("faster", "agrees"), ("wrong", "disagrees"), ("close", "not significant"),
+    ("faster", "agrees"), ("wrong", "disagrees"), ("close", "not significant (the stated direction)"),
     ("orphan", "not comparable: no finished run of missing"), ("dead", "not comparable: no finished run"),
     ("best", "agrees"), ("base", "not comparable: no claim")])
 def test_verdicts(name, expected):
@@ -44,7 +44,7 @@ def test_verdicts(name, expected):
 def test_no_spread_means_nothing_is_significant():
     rows = [row("base", 1.0), row("faster", 5.0, "base", "kick_velocity_m_s higher")]
     exps = experiments(rows)
-    assert verdict(exps["faster"], exps, pooled_spread(exps)) == "not significant"
+    assert verdict(exps["faster"], exps, pooled_spread(exps)) == "not significant (the stated direction)"
 
 
 def test_against_another_sweep_compares_the_same_experiment():
