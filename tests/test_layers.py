@@ -263,3 +263,18 @@ def test_the_checker_sees_a_cycle_and_the_base_importing_up():
     assert import_cycles(imports) == [["bezlab.motion.a", "bezlab.motion.b", "bezlab.motion.c"]]
     imports["bezlab.motion.c"] = [("bezlab.motion.a", 9, True)]  # only for annotations: never runs
     assert import_cycles(imports) == []
+
+
+def private_imports(source: str) -> list[str]:
+    """`from bezlab.x import _name` in a source: a private name used outside its module."""
+    return [f"line {node.lineno}: from {node.module} import {alias.name}"
+            for node in ast.walk(ast.parse(source)) if isinstance(node, ast.ImportFrom)
+            and node.module and node.module.startswith("bezlab") for alias in node.names
+            if alias.name.startswith("_") and not alias.name.startswith("__")]
+
+
+def test_no_module_imports_another_modules_private_names():
+    found = {m: private_imports(p.read_text()) for m, p in find_modules().items()}
+    assert {m: v for m, v in found.items() if v} == {}
+    assert private_imports("from bezlab.motion.retarget.build import build_clip, _helper") == [
+        "line 1: from bezlab.motion.retarget.build import _helper"]

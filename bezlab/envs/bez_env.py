@@ -378,11 +378,11 @@ class BezEnv(EnvBase):
             self.events.step(self, self.gen)
         s = self._read()
         # NaN, inf or an exploding speed anywhere: numpy's min and max propagate NaN, NaN < x is False
-        qvel = s._qvel.numpy()
+        qvel = s.qvel.numpy()
         any_unstable = (bad_action is not None or len(failed) > 0
                         or not (-MAX_SPEED < qvel.min() and qvel.max() < MAX_SPEED))
         if any_unstable:  # reset blown-up robots now so that nothing non-finite leaves the env
-            sane = s._qvel.abs().amax(dim=1) < MAX_SPEED
+            sane = s.qvel.abs().amax(dim=1) < MAX_SPEED
             sane[failed] = False
             if bad_action is not None:  # a non-finite action: treated as a blow-up of that robot
                 sane &= ~bad_action

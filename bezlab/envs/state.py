@@ -127,6 +127,16 @@ class BezState:
     def num_envs(self) -> int:
         return self.torso_pos.shape[0]
 
+    @property
+    def qpos(self) -> torch.Tensor:
+        """The batch's generalised positions [N, nq] at this step (a view; built by `from_sim`)."""
+        return self._qpos
+
+    @property
+    def qvel(self) -> torch.Tensor:
+        """The batch's generalised velocities [N, nv] at this step (a view; built by `from_sim`)."""
+        return self._qvel
+
     @lazy
     def torso_rot(self) -> torch.Tensor:
         """Torso-to-world rotation matrices [N,3,3]; its columns are the torso axes in the world."""

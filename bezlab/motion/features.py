@@ -129,7 +129,7 @@ def amp_observation_from_state(state, model, dtype: torch.dtype = torch.float32)
     """AMP features from a `bezlab.envs.state.BezState` built by `from_sim` (its qpos snapshot) on
     `model` (the env's compiled model). Same values as `amp_observation_from_sim` at that step."""
     kin = kinematics_for(model)
-    qpos = state._qpos.double().numpy()
+    qpos = state.qpos.double().numpy()
     R = quat_to_mat(state.torso_quat.double() / state.torso_quat.double().norm(dim=-1, keepdim=True))
     ang_world = (R @ state.ang_vel.double()[..., None])[..., 0]
     return amp_observation(state.torso_pos, state.torso_quat, state.lin_vel_world, ang_world,

@@ -1,4 +1,4 @@
-"""One retargeting pass (`_build`): from a `HumanAnalysis` at a given amplitude and time warp to a
+"""One retargeting pass (`build_clip`): from a `HumanAnalysis` at a given amplitude and time warp to a
 robot clip, steps 3 to 7 of the `bezlab.motion.retarget.core` docstring (scaling, robot targets, inverse
 kinematics, flights, joint limits; the feet's targets are in `bezlab.motion.retarget.feet`).
 `bezlab.motion.retarget.core.retarget` calls it once per round, with a smaller amplitude or a slower warp
@@ -13,8 +13,8 @@ import numpy as np
 from bezlab.motion.clip import MotionClip
 from bezlab.motion.ik import IKError, LegIK
 from bezlab.motion.kinematics import BezKinematics, bez_model
-from bezlab.motion.retarget.feet import _feet_targets
-from bezlab.motion.retarget.human import BezGeometry, HumanAnalysis, _interp, _Pass, _timeline
+from bezlab.motion.retarget.feet import feet_targets
+from bezlab.motion.retarget.human import BezGeometry, HumanAnalysis, interp_frames, RetargetPass, robot_timeline
 from bezlab.motion.retarget.ik import SIDES
 from bezlab.motion.retarget.geometry import (boundary_state, gaussian_filter, hermite_correction, mat_to_quat, rot_z,
                                              rotvec_to_mat, runs)
@@ -24,7 +24,7 @@ from bezlab.robot import constants as C
 
 
 # ----------------------------------------------------------------------------- helpers
-def _dilate(x: np.ndarray, width: int) -> np.ndarray:
+def dilate(x: np.ndarray, width: int) -> np.ndarray:
     if width < 1:
         return x
     padded = np.pad(x, width, mode="edge")
@@ -32,7 +32,7 @@ def _dilate(x: np.ndarray, width: int) -> np.ndarray:
 
 
 # ----------------------------------------------------------------------------- torso
-def _torso_targets(ha: HumanAnalysis, geo: BezGeometry, opts: RetargetOptions, p: _Pass):
+def _torso_targets(ha: HumanAnalysis, geo: BezGeometry, opts: RetargetOptions, p: RetargetPass):
     """Hip centre [n, 3], slow heading, trunk yaw [n] and trunk rotation [n, 3, 3]."""
     hip_h = (p.pts(ha, "left_hip") + p.pts(ha, "right_hip")) / 2
     hip_r = np.zeros((p.n, 3))
@@ -40,9 +40,9 @@ def _torso_targets(ha: HumanAnalysis, geo: BezGeometry, opts: RetargetOptions, p
     hip_r[:, 2] = geo.hip_rest_height + p.Sc * (hip_h[:, 2] - ha.floor - ha.leg_length)
     # headings: the slow heading of the trunk kept, deviations from it scaled like other angles
     heading_h = gaussian_filter(ha.trunk_yaw, opts.heading_smooth * ha.fps)
-    heading = _interp(heading_h, p.x)
-    yaw = gaussian_filter(heading + p.beta * (_interp(ha.trunk_yaw, p.x) - heading), p.sig)
-    tilt = gaussian_filter(p.beta * _interp(ha.trunk_tilt, p.x), p.sig)
+    heading = interp_frames(heading_h, p.x)
+    yaw = gaussian_filter(heading + p.beta * (interp_frames(ha.trunk_yaw, p.x) - heading), p.sig)
+    tilt = gaussian_filter(p.beta * interp_frames(ha.trunk_tilt, p.x), p.sig)
     R_torso = rot_z(yaw) @ rotvec_to_mat(tilt)
     hip_r = gaussian_filter(hip_r, p.sig)
     return hip_r, heading, yaw, R_torso
@@ -60,19 +60,19 @@ def _lower_for_reach(geo: BezGeometry, hip_r, R_torso, feet_pos: dict, sig: floa
         need = np.sqrt(np.maximum(reach ** 2 - horiz, 0.0))
         drop = np.maximum(drop, np.maximum(-dvec[:, 2] - need, 0.0))
     if drop.any():
-        drop = gaussian_filter(_dilate(drop, max(1, int(round(2 * sig)))), sig)
+        drop = gaussian_filter(dilate(drop, max(1, int(round(2 * sig)))), sig)
         torso_pos[:, 2] -= drop  # the legs are too short: bend the knees (lower the torso)
     return torso_pos
 
 
 # ----------------------------------------------------------------------------- joints
-def _direct_joints(ha: HumanAnalysis, p: _Pass, ready: np.ndarray) -> dict:
+def _direct_joints(ha: HumanAnalysis, p: RetargetPass, ready: np.ndarray) -> dict:
     """Arm and head joints [n], straight from the human's angles (no IK), within their limits."""
     joints_direct = {}
     for jn, series in ha.arms.items():
-        v = (1 - p.beta) * ready[C.JOINT_NAMES.index(jn)] + p.beta * _interp(series, p.x)
+        v = (1 - p.beta) * ready[C.JOINT_NAMES.index(jn)] + p.beta * interp_frames(series, p.x)
         joints_direct[jn] = gaussian_filter(v, p.sig)
-    joints_direct["head_motor_1"] = gaussian_filter(p.beta * _interp(ha.head_pitch, p.x), p.sig)
+    joints_direct["head_motor_1"] = gaussian_filter(p.beta * interp_frames(ha.head_pitch, p.x), p.sig)
     joints_direct["head_motor_0"] = np.zeros(p.n)
     for jn in joints_direct:
         lo, hi = C.JOINT_LIMITS[jn]
@@ -185,20 +185,20 @@ def _ballistic_flights(leg: LegIK, opts: RetargetOptions, fps: float, contact, f
 
 
 # ----------------------------------------------------------------------------- one pass
-def _build(ha: HumanAnalysis, geo: BezGeometry, ik, opts: RetargetOptions, amplitude: float,
+def build_clip(ha: HumanAnalysis, geo: BezGeometry, ik, opts: RetargetOptions, amplitude: float,
            warp: np.ndarray, name: str, horizontal: float = 1.0) -> tuple[MotionClip, dict]:
     s = geo.leg_length / ha.leg_length
     Sc = amplitude * s
     froude = math.sqrt(Sc)
     T_h = (len(ha.trunk_yaw) - 1) / ha.fps
     fps = opts.fps
-    x = _timeline(ha, froude, warp, fps)
-    p = _Pass(s=s, Sc=Sc, Sh=horizontal * Sc, froude=froude, beta=amplitude, x=x, n=len(x), sig=opts.smooth * fps)
+    x = robot_timeline(ha, froude, warp, fps)
+    p = RetargetPass(s=s, Sc=Sc, Sh=horizontal * Sc, froude=froude, beta=amplitude, x=x, n=len(x), sig=opts.smooth * fps)
 
     # ---- robot targets: torso, feet (locked in contact), arms and head
     hip_r, heading, yaw, R_torso = _torso_targets(ha, geo, opts, p)
-    contact = {sd: _interp(ha.contact[sd].astype(float), x) > 0.5 for sd in SIDES}
-    feet_pos, feet_R, phases = _feet_targets(ha, geo, opts, p, contact, heading, yaw)
+    contact = {sd: interp_frames(ha.contact[sd].astype(float), x) > 0.5 for sd in SIDES}
+    feet_pos, feet_R, phases = feet_targets(ha, geo, opts, p, contact, heading, yaw)
     torso_pos = _lower_for_reach(geo, hip_r, R_torso, feet_pos, p.sig)
     torso_quat = mat_to_quat(R_torso)
     feet_quat = {sd: mat_to_quat(feet_R[sd]) for sd in SIDES}

@@ -63,12 +63,12 @@ from bezlab.motion.retarget import sources as S
 # analysis (steps 1 and 2) and the human-to-robot timeline in `human`; the options in `options`.
 # Their public names are re-exported here, where callers look for them. The command line,
 # bezlab-retarget, is `bezlab.motion.retarget.cli` (its key=value arguments read by bezlab.cli).
-from bezlab.motion.retarget.build import _build, _dilate
+from bezlab.motion.retarget.build import build_clip, dilate
 from bezlab.motion.retarget.geometry import gaussian_filter, runs, smoothstep
 from bezlab.motion.retarget.human import (  # noqa: F401 (BezGeometry: re-exported)
     BezGeometry,
     HumanAnalysis,
-    _timeline,
+    robot_timeline,
     analyse_human,
     bez_geometry,
 )
@@ -170,12 +170,12 @@ def retarget(human: S.HumanMotion, options: RetargetOptions | None = None, name:
     bopts = opts
     started = time.monotonic()
     for rnd in range(opts.max_rounds):
-        clip, meta = _build(ha, geo, ik, bopts, amp, warp, name, 1.0 if opts.horizontal is None else opts.horizontal)
+        clip, meta = build_clip(ha, geo, ik, bopts, amp, warp, name, 1.0 if opts.horizontal is None else opts.horizontal)
         rv, ra = _frame_ratios(clip, tol)
         score = max(float(rv.max()), float(ra.max()))
         if best is None or score < best[0] - 1e-9:
             best = (score, clip, meta)
-        x = _timeline(ha, math.sqrt(amp * geo.leg_length / ha.leg_length), warp, opts.fps)
+        x = robot_timeline(ha, math.sqrt(amp * geo.leg_length / ha.leg_length), warp, opts.fps)
         locked = lock_w[np.clip(np.round(x).astype(int), 0, T - 1)] < 1e-6 if has_flight else np.zeros(len(x), bool)
         history.append({"amplitude": round(amp, 5), "smooth_s": round(bopts.smooth, 4),
                         "time_stretch_max": round(float(warp.max()), 4),
@@ -213,7 +213,7 @@ def retarget(human: S.HumanMotion, options: RetargetOptions | None = None, name:
                 # back onto human frames, widened and smoothed, then kept at 1 near flights
                 hk = np.ones(T)
                 np.maximum.at(hk, np.clip(np.round(x).astype(int), 0, T - 1), need)
-                hk = gaussian_filter(_dilate(hk, int(round(0.05 * ha.fps))), 0.03 * ha.fps)
+                hk = gaussian_filter(dilate(hk, int(round(0.05 * ha.fps))), 0.03 * ha.fps)
                 if not has_flight:
                     hk = np.full(T, hk.max())
                 warp = warp * (1.0 + (np.maximum(hk, 1.0) * 1.03 - 1.0) * (lock_w if has_flight else 1.0))

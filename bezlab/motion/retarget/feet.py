@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 
 from bezlab.motion.retarget.geometry import gaussian_filter, rot_y, rot_z, runs, smoothstep
-from bezlab.motion.retarget.human import BezGeometry, HumanAnalysis, _interp, _Pass
+from bezlab.motion.retarget.human import BezGeometry, HumanAnalysis, interp_frames, RetargetPass
 from bezlab.motion.retarget.ik import SIDES
 from bezlab.motion.retarget.options import RetargetOptions
 
@@ -32,12 +32,12 @@ def _pivot_local(geo, side, pitch):
 
 
 # ----------------------------------------------------------------------------- feet
-def _mapped_feet(ha: HumanAnalysis, geo: BezGeometry, opts: RetargetOptions, p: _Pass, heading, yaw):
+def _mapped_feet(ha: HumanAnalysis, geo: BezGeometry, opts: RetargetOptions, p: RetargetPass, heading, yaw):
     """Per side: foot yaw [n] and the mapped ankle [n, 3], kept apart across the heading."""
     fyaws, mappeds = {}, {}
     for sd in SIDES:
         sign = 1.0 if sd == "left" else -1.0
-        fyaws[sd] = gaussian_filter(heading + p.beta * (_interp(ha.foot_yaw[sd], p.x) - heading), p.sig)
+        fyaws[sd] = gaussian_filter(heading + p.beta * (interp_frames(ha.foot_yaw[sd], p.x) - heading), p.sig)
         ank = p.pts(ha, f"{sd}_ankle")
         corr = np.stack([np.full(p.n, geo.foot_rest[sd][0]),
                          np.full(p.n, geo.foot_rest[sd][1] - sign * p.Sh * ha.hip_half_width), np.zeros(p.n)], 1)
@@ -171,7 +171,7 @@ def _place_swings(geo, opts, sd, c, airborne, ref_of, still, fyaw, mapped, pitch
         pos[idx], R[idx] = p_, R_
 
 
-def _feet_targets(ha: HumanAnalysis, geo: BezGeometry, opts: RetargetOptions, p: _Pass, contact: dict,
+def feet_targets(ha: HumanAnalysis, geo: BezGeometry, opts: RetargetOptions, p: RetargetPass, contact: dict,
                   heading, yaw):
     """Per side: foot positions [n, 3], rotations [n, 3, 3] and contact phases [(first, last)]."""
     fyaws, mappeds = _mapped_feet(ha, geo, opts, p, heading, yaw)
@@ -179,8 +179,8 @@ def _feet_targets(ha: HumanAnalysis, geo: BezGeometry, opts: RetargetOptions, p:
     airborne = ~(contact["left"] | contact["right"])
     for sd in SIDES:
         fyaw, mapped = fyaws[sd], mappeds[sd]
-        fpitch_raw = p.beta * _interp(ha.foot_pitch[sd], p.x)
-        lift_all = p.Sc * gaussian_filter(_interp(ha.foot_height[sd], p.x), p.sig)
+        fpitch_raw = p.beta * interp_frames(ha.foot_pitch[sd], p.x)
+        lift_all = p.Sc * gaussian_filter(interp_frames(ha.foot_height[sd], p.x), p.sig)
         c = contact[sd]
         pitch = gaussian_filter(_deadband(fpitch_raw, p.beta * opts.pitch_deadband), p.sig)
         pos = np.zeros((p.n, 3))

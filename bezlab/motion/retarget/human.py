@@ -1,7 +1,7 @@
 """What retargeting takes from each side: Bez's geometry (`bez_geometry`, from the MuJoCo model in
 its ready pose) and the human clip's key points, contacts and angles (`analyse_human`, steps 1
 and 2 of the `bezlab.motion.retarget.core` docstring); and how one pass samples the human clip at robot
-frames (`_timeline`, `_interp`, `_Pass`)."""
+frames (`robot_timeline`, `interp_frames`, `RetargetPass`)."""
 
 from __future__ import annotations
 
@@ -167,7 +167,7 @@ def analyse_human(h: S.HumanMotion, opts: RetargetOptions) -> HumanAnalysis:
 
 
 # ----------------------------------------------------------------------------- human time -> robot frames
-def _interp(series: np.ndarray, x: np.ndarray) -> np.ndarray:
+def interp_frames(series: np.ndarray, x: np.ndarray) -> np.ndarray:
     """Linear interpolation of a per-frame series [T, ...] at fractional frame indices x."""
     series = np.asarray(series, dtype=float)
     i0 = np.clip(np.floor(x).astype(int), 0, len(series) - 2)
@@ -175,7 +175,7 @@ def _interp(series: np.ndarray, x: np.ndarray) -> np.ndarray:
     return series[i0] * (1 - a) + series[i0 + 1] * a
 
 
-def _timeline(ha: HumanAnalysis, tscale: float, warp: np.ndarray, fps: float) -> np.ndarray:
+def robot_timeline(ha: HumanAnalysis, tscale: float, warp: np.ndarray, fps: float) -> np.ndarray:
     """Fractional human frame of each robot frame: robot time advances by tscale * warp[i] per
     human second around human frame i (warp >= 1 slows that part down)."""
     w = np.asarray(warp, dtype=float)
@@ -188,7 +188,7 @@ def _timeline(ha: HumanAnalysis, tscale: float, warp: np.ndarray, fps: float) ->
 
 
 @dataclass
-class _Pass:
+class RetargetPass:
     """The scaling and timeline of one pass, shared by all its steps."""
 
     s: float            # length scale: Bez leg length / the human's
@@ -201,5 +201,5 @@ class _Pass:
     sig: float          # low-pass sigma, robot frames
 
     def pts(self, ha: HumanAnalysis, key: str) -> np.ndarray:
-        return _interp(ha.points[key], self.x)
+        return interp_frames(ha.points[key], self.x)
 
