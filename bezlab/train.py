@@ -322,13 +322,13 @@ def run(cfg: DictConfig, run_dir: Path, overrides: list[str], sweep_dir: Path | 
 
     if not cfg.resume:  # a sweep launched again into its own dir
         sweep.wait_until_free(run_dir)  # e.g. a parallel job trains it as its parent
-        done = sweep.finished(run_dir, overrides, int(cfg.frames))
-        if done:
-            print(f"already finished: {run_dir} ({checkpoint.load(run_dir)['frames']} frames); skipped")
+        saved = sweep.saved_run(run_dir, overrides)
+        if sweep.is_finished(saved, int(cfg.frames)):
+            print(f"already finished: {run_dir} ({saved['frames']} frames); skipped")
             log.info("already finished: skipped")
             return float("nan")
-        if done is False:
-            print(f"continuing the unfinished run in {run_dir} from {checkpoint.load(run_dir)['frames']} frames")
+        if saved is not None:
+            print(f"continuing the unfinished run in {run_dir} from {saved['frames']} frames")
             with open_dict(cfg):
                 cfg.resume = str(run_dir)
     if cfg.resume:  # recompose the run's config: its own command line, then this one's on top

@@ -18,7 +18,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 from bezlab.training import checkpoint
-from bezlab.training.run_dir import RunLock, override_key, run_overrides
+from bezlab.training.run_dir import RunLock, run_overrides
 
 EXPERIMENT = re.compile(r"^\+{0,2}experiment(/[\w-]+)?=")  # +experiment/<family>=<name>
 UNSAFE = re.compile(r"[^A-Za-z0-9_.\-]")
@@ -75,17 +75,22 @@ def with_experiment(overrides: list[str], name: str) -> list[str]:
     return [experiment_override(chosen) if EXPERIMENT.match(o) else o for o in overrides]
 
 
-def finished(run_dir: Path, overrides: list[str], frames: int) -> bool | None:
-    """True: run_dir holds the final checkpoint of this run (these overrides, `frames` reached);
-    False: an unfinished checkpoint of it; None: no checkpoint. Another run's checkpoint is an
-    error (a sweep launched again into a folder that holds something else)."""
+def saved_run(run_dir: Path, overrides: list[str]) -> dict | None:
+    """The checkpoint run_dir holds of this run (these overrides), None if it holds none.
+    Another run's checkpoint is an error (a sweep launched again into a folder that holds
+    something else)."""
     if not (run_dir / "checkpoint.pt").exists():
         return None
-    done = checkpoint.load(run_dir)
-    if done.get("overrides") != run_overrides(overrides):
-        raise ValueError(f"{run_dir} holds another run (overrides {done.get('overrides')}); choose a new "
+    saved = checkpoint.load(run_dir)
+    if saved.get("overrides") != run_overrides(overrides):
+        raise ValueError(f"{run_dir} holds another run (overrides {saved.get('overrides')}); choose a new "
                          "hydra.run.dir / hydra.sweep.dir, or resume=<that run>")
-    return bool(done.get("final")) and int(done["frames"]) >= frames
+    return saved
+
+
+def is_finished(saved: dict | None, frames: int) -> bool:
+    """A saved run is finished: its final checkpoint, `frames` reached."""
+    return saved is not None and bool(saved.get("final")) and int(saved["frames"]) >= frames
 
 
 def wait_until_free(run_dir: Path) -> None:
@@ -112,7 +117,7 @@ def parent_checkpoint(cfg, overrides: list[str], sweep_dir: Path | None,
     parent_dir = Path(sweep_dir) / job_subdir(parent_overrides)
     parent_cfg = compose(parent_overrides)
     wait_until_free(parent_dir)
-    if not finished(parent_dir, parent_overrides, int(parent_cfg.frames)):
+    if not is_finished(saved_run(parent_dir, parent_overrides), int(parent_cfg.frames)):
         print(f"{exp.name} starts from {parent}'s policy: training {parent} first, in {parent_dir}")
         run(parent_cfg, parent_dir, parent_overrides)
     return str(parent_dir / "checkpoint.pt")
