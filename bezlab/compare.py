@@ -71,11 +71,16 @@ def delta(a: dict, b: dict, metric: str, pooled: dict[str, float]) -> tuple[floa
     """(a - b, significant) for one metric of two experiments; None if either lacks it."""
     if metric not in a["mean"] or metric not in b["mean"]:
         return None
-    noise = [side["spread"].get(metric, pooled.get(metric)) for side in (a, b)]
-    if any(n is None for n in noise):
-        return a["mean"][metric] - b["mean"][metric], False
     d = a["mean"][metric] - b["mean"][metric]
-    return d, abs(d) > max(noise)
+    noise = [side["spread"].get(metric, pooled.get(metric)) for side in (a, b)]
+    return d, all(n is not None for n in noise) and abs(d) > max(noise)
+
+
+def reference_of(exp: dict, exps: dict[str, dict], against: dict[str, dict] | None = None) -> tuple[str, dict | None]:
+    """(its name, the experiment) a delta of `exp` is taken against: its parent in the same
+    sweep, or with `against` (another sweep's experiments) the experiment of the same name there."""
+    name = exp["name"] if against is not None else exp["parent"]
+    return name, (against if against is not None else exps).get(name or "")
 
 
 def verdict(exp: dict, exps: dict[str, dict], pooled: dict[str, float], against: dict[str, dict] | None = None) -> str:
@@ -89,10 +94,10 @@ def verdict(exp: dict, exps: dict[str, dict], pooled: dict[str, float], against:
     for metric, word in claim:
         want = DIRECTIONS[word]
         if word in ("higher", "lower"):
-            ref = (against or exps).get(exp["name"] if against else exp["parent"])
-            others = [ref] if ref is not None and ref["ok"] else []
-            if not others:
-                return f"not comparable: no finished run of {exp['name'] if against else exp['parent']}"
+            ref_name, ref = reference_of(exp, exps, against)
+            if ref is None or not ref["ok"]:
+                return f"not comparable: no finished run of {ref_name}"
+            others = [ref]
         else:  # highest / lowest: against every other finished experiment of the sweep
             others = [e for e in exps.values() if e is not exp and e["ok"]]
         for other in others:
@@ -109,28 +114,44 @@ def verdict(exp: dict, exps: dict[str, dict], pooled: dict[str, float], against:
     return f"not significant ({leaning})"
 
 
+class Comparison:
+    """The experiments of a sweep's rows (and of `against`'s), the pooled seed spread, and each
+    experiment's verdict, computed once for the report's table and its CSV."""
+
+    def __init__(self, rows: list[dict], against: list[dict] | None = None):
+        self.exps = experiments(rows)
+        self.ref = experiments(against) if against is not None else None
+        self.pooled = pooled_spread({**self.exps, **(self.ref or {})})
+        self.verdicts = {name: verdict(exp, self.exps, self.pooled, self.ref) for name, exp in self.exps.items()}
+
+    def verdict_of(self, row: dict) -> str:
+        return self.verdicts[row.get("name") or row["experiment"]]
+
+    def table(self, task: str | None) -> str:
+        """Markdown: one row per experiment, seeds averaged, deltas vs its reference
+        (`reference_of`), '~' marking a delta within the seed spread, and the claim's verdict."""
+        exps, pooled = self.exps, self.pooled
+        metrics = [m for m in KEY_METRICS.get(task or "", []) if any(m in e["mean"] for e in exps.values())]
+        if not metrics:
+            metrics = sorted({k for e in exps.values() for k in e["mean"]})[:4]
+        vs = "the same experiment there" if self.ref is not None else "parent"
+        head = ["experiment", "seeds", "change", "thesis note", "claim", *metrics,
+                *(f"Δ {m} vs {vs}" for m in metrics), "agreement"]
+        lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+        for name, exp in exps.items():
+            other = reference_of(exp, exps, self.ref)[1]
+            cells = [name, f"{len(exp['ok'])}/{len(exp['runs'])}", exp["change"], exp["note"], exp["claim"]]
+            for m in metrics:
+                mean, spread = exp["mean"].get(m), exp["spread"].get(m)
+                cells.append("" if mean is None else f"{mean:.3g}" + (f" ± {spread / 2:.2g}" if spread is not None else ""))
+            for m in metrics:
+                d = delta(exp, other, m, pooled) if other is not None else None
+                cells.append("" if d is None else f"{d[0]:+.3g}" + ("" if d[1] else " ~"))
+            cells.append(self.verdicts[name])
+            lines.append("| " + " | ".join(str(c).replace("|", "\\|").replace("\n", " ") for c in cells) + " |")
+        return "\n".join(lines)
+
+
 def comparison_table(rows: list[dict], task: str | None, against: list[dict] | None = None) -> str:
-    """Markdown: one row per experiment, seeds averaged, deltas vs its parent (or the same
-    experiment of `against`), '~' marking a delta within the seed spread, and the claim's verdict."""
-    exps = experiments(rows)
-    ref = experiments(against) if against is not None else None
-    pooled = pooled_spread({**exps, **(ref or {})})
-    metrics = [m for m in KEY_METRICS.get(task or "", []) if any(m in e["mean"] for e in exps.values())]
-    if not metrics:
-        metrics = sorted({k for e in exps.values() for k in e["mean"]})[:4]
-    vs = "the same experiment there" if against is not None else "parent"
-    head = ["experiment", "seeds", "change", "thesis note", "claim", *metrics,
-            *(f"Δ {m} vs {vs}" for m in metrics), "agreement"]
-    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
-    for name, exp in exps.items():
-        other = (ref or {}).get(name) if ref is not None else exps.get(exp["parent"] or "")
-        cells = [name, f"{len(exp['ok'])}/{len(exp['runs'])}", exp["change"], exp["note"], exp["claim"]]
-        for m in metrics:
-            mean, spread = exp["mean"].get(m), exp["spread"].get(m)
-            cells.append("" if mean is None else f"{mean:.3g}" + (f" ± {spread / 2:.2g}" if spread is not None else ""))
-        for m in metrics:
-            d = delta(exp, other, m, pooled) if other is not None else None
-            cells.append("" if d is None else f"{d[0]:+.3g}" + ("" if d[1] else " ~"))
-        cells.append(verdict(exp, exps, pooled, ref))
-        lines.append("| " + " | ".join(str(c).replace("|", "\\|").replace("\n", " ") for c in cells) + " |")
-    return "\n".join(lines)
+    """`Comparison(rows, against).table(task)`."""
+    return Comparison(rows, against).table(task)

@@ -199,7 +199,7 @@ def write_report(root: Path, out: Path | None = None, name: str = "report",
                  against: Path | None = None) -> tuple[list[dict], str]:
     """<name>.md, <name>.csv and the curves PNG for the runs under root (into out, else root);
     `against`: another sweep whose experiments the deltas are taken against."""
-    from bezlab.compare import RULE, comparison_table, experiments, pooled_spread, verdict
+    from bezlab.compare import RULE, Comparison
 
     root = Path(root)
     out = Path(out) if out else root
@@ -207,7 +207,7 @@ def write_report(root: Path, out: Path | None = None, name: str = "report",
     rows, shared = collect(root)
     if not rows:
         raise SystemExit(f"bezlab-report: no runs under {root}")
-    ref_rows = collect(Path(against))[0] if against is not None else None
+    comparison = Comparison(rows, collect(Path(against))[0] if against is not None else None)
     columns = table_columns(rows)
     table = markdown(rows, columns)
     task = next((r["task"] for r in rows if r.get("task")), None)
@@ -221,19 +221,15 @@ def write_report(root: Path, out: Path | None = None, name: str = "report",
     if shared:
         header.append("All runs: " + " ".join(f"`{o}`" for o in shared))
     compared = ["", "## Experiments compared" + (f" with {Path(against).resolve()}" if against else ""), "",
-                RULE, "", comparison_table(rows, task, ref_rows)]
+                RULE, "", comparison.table(task)]
     (out / f"{name}.md").write_text("\n".join(header) + "\n\n## Runs\n\n" + table + "\n" + "\n".join(compared) + "\n")
-    exps = experiments(rows)
-    refs = experiments(ref_rows) if ref_rows is not None else None
-    pooled = pooled_spread({**exps, **(refs or {})})
     with open(out / f"{name}.csv", "w", newline="") as f:
         writer = csv.writer(f)
         writer.writerow(["run", *columns, "note", "claim", "agreement", "overrides"])
         for r in rows:
             values = [cell(r, c) for c in columns]
-            exp = exps[r.get("name") or r["experiment"]]
             writer.writerow([r["run"], *("" if v is None else v for v in values), r["note"], r["claim"],
-                             verdict(exp, exps, pooled, refs), " ".join(r["overrides"])])
+                             comparison.verdict_of(r), " ".join(r["overrides"])])
     plot_curves(rows, out / curves)
     return rows, table
 
