@@ -78,9 +78,7 @@ class Events:
 def push(env, ids: torch.Tensor, gen: torch.Generator, *, speed: float = 0.3) -> None:
     """Add a horizontal velocity of `speed` m/s in a random direction to the torso (a shove)."""
     angle = 2 * np.pi * torch.rand(len(ids), generator=gen).double().numpy()
-    idx, d = ids.numpy(), env.sim.root_dof
-    env.sim.qvel[idx, d] += speed * np.cos(angle)
-    env.sim.qvel[idx, d + 1] += speed * np.sin(angle)
+    env.sim.push(ids.numpy(), speed * np.stack([np.cos(angle), np.sin(angle)], -1))
 
 
 @event

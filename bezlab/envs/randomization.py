@@ -137,7 +137,7 @@ class DomainRandomizer:
             ids = due.nonzero().squeeze(-1)
             kick = draw(self.cfg["push"], (len(ids), 2), self.gen, "push")
             self.values["push"][ids] = kick
-            self.sim.qvel[ids.numpy(), self.sim.root_dof:self.sim.root_dof + 2] += kick.double().numpy()
+            self.sim.push(ids.numpy(), kick.double().numpy())
 
 
 def imu_bias_columns(obs_terms, sizes) -> tuple[list[int], list[int]]:

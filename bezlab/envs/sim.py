@@ -127,6 +127,10 @@ class BezSim:
         self._bad_state_warnings[ids] = 0
         return ids
 
+    def push(self, ids: np.ndarray, velocity_xy: np.ndarray) -> None:
+        """Add a horizontal velocity [n, 2] (m/s, world frame) to the torsos of robots `ids`: a shove."""
+        self.qvel[ids, self.root_dof:self.root_dof + 2] += velocity_xy
+
     def reset(self, ids: np.ndarray, qpos: np.ndarray, qvel: np.ndarray) -> None:
         """Reset robots `ids` to the given state, with feet placed on the floor."""
         self.steps += 1
