@@ -88,3 +88,17 @@ def test_low_pass_filter_attenuates_a_step_as_designed():
     assert targets[0] < 0.25 * scale  # the first step passes a quarter of the step at most
     with pytest.raises(ValueError, match="action_filter_hz must be positive"):
         bezlab.make_env("walk", 1, ["+task.action_filter_hz=-1"])
+
+
+def test_contact_time_randomisation_softens_each_robot_s_contacts_by_its_draw():
+    env = bezlab.make_env("walk", 6, ["randomization=robust"], seed=0)
+    td = env.reset()
+    r = td["randomization"]["contact_time"][:, 0].numpy()
+    assert ((r >= 0.5) & (r <= 3.0)).all() and r.std() > 0.1
+    solref = env.sim.batch.expanded("geom_solref")
+    assert np.allclose(solref[:, :, 0] / env.sim.model.geom_solref[None, :, 0], r[:, None], rtol=1e-5)
+    # softer contacts let the standing robot sink deeper into the floor
+    zero_step(env, td, 60)
+    z = env.sim.qpos[:, 2]
+    soft, hard = int(np.argmax(r)), int(np.argmin(r))
+    assert z[soft] < z[hard] - 1e-4

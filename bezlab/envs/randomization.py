@@ -25,6 +25,7 @@ PARAMS = {
     "mass": (1, 1.0),          # scale of all body masses
     "com": (3, 0.0),           # torso centre-of-mass offset, m
     "friction": (1, 1.0),      # scale of sliding friction of every geom
+    "contact_time": (1, 1.0),  # scale of every geom's contact time constant (solref[0]): >1 is softer
     "gravity": (3, 0.0),       # added to gravity, m/s^2
     "kp": (1, 1.0),            # scale of servo position gains
     "torque": (1, 1.0),        # scale of servo stall torque
@@ -62,6 +63,7 @@ class DomainRandomizer:
             draw(spec, (1, PARAMS[k][0]), torch.Generator(), k)
         m = sim.model
         self.nominal = {"mass": m.body_mass.copy(), "ipos": m.body_ipos.copy(), "friction": m.geom_friction.copy(),
+                        "solref": m.geom_solref.copy(),
                         "gravity": m.opt.gravity.copy(), "gain": m.actuator_gainprm.copy(),
                         "bias": m.actuator_biasprm.copy(), "force": m.actuator_forcerange.copy(),
                         "damping": m.dof_damping.copy()}
@@ -94,6 +96,12 @@ class DomainRandomizer:
             fr = np.repeat(nom["friction"][None], len(ids), 0)
             fr[:, :, 0] *= v["friction"]
             b.expand("geom_friction")[ids] = fr
+        if "contact_time" in v:
+            # MuJoCo mixes two geoms' solref by their solmix; all geoms share one here, so the
+            # contact's time constant is the drawn scale times the nominal one
+            solref = np.repeat(nom["solref"][None], len(ids), 0)
+            solref[:, :, 0] *= v["contact_time"]
+            b.expand("geom_solref")[ids] = solref
         if "gravity" in v:
             b.expand("opt.gravity")[ids] = nom["gravity"] + v["gravity"]
         if {"kp", "torque", "speed"} & v.keys():

@@ -1,0 +1,30 @@
+# @package _global_
+# Skill recipe: the shipped walk (policy:walk, made by +experiment/skills=walk) trained on across
+# physics with randomization=robust (the thesis's randomisation widened to softer/harder contacts,
+# friction down to 0.4x, tired servos): its actor and normaliser, a fresh critic fitted alone
+# first, half straight and half random goals, the walk recipe's rewards.
+# Target (issue 12): held-out physics keeping >= 80 % of the speed with at most one extra fall
+# in 10, the training physics' >= 0.6 m/s straight and fell <= 1/10 kept.
+defaults:
+  - override /randomization: robust
+  - _self_
+
+experiment:
+  name: skills/walk_robust
+  parent: skills/walk
+  init_from_parent: false
+  change: "from the shipped walk: randomization=robust, half straight and half random goals"
+  note: ""
+  claim: ""
+  changes: [init_from, randomization, frames, task.params.goal_mode]
+init_from: policy:walk
+algo:
+  critic_warmup: 10
+frames: 2_000_000
+task:
+  params:
+    goal_mode: mixed
+    fixed_share: 0.5
+  rewards:
+    velocity_forward: {max_speed: 0.7}
+    fall: {weight: -30.0}
