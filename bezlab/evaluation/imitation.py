@@ -1,0 +1,62 @@
+"""How closely a policy's motion covers a reference clip, in units one can read (rad, m).
+
+`style.pose_error` asks, for each of the policy's states, how far the nearest clip frame is: a
+policy that stands in the clip's first pose scores well on it. These measures look from the
+other side too:
+
+- `joint_distribution_distance`: per joint, the 1-D Wasserstein distance (rad) between the
+  angles the policy visits and the angles the clip visits, averaged over the joints; the same for
+  the feet's heights above the root (m). 0 when the policy spends its time in the clip's poses
+  in the clip's proportions; a robot standing still scores the clip's spread.
+- `clip_coverage_error`: for each clip frame, the nearest policy state's RMS joint-angle
+  difference, averaged over the clip: how much of the clip the policy ever performs.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import torch
+
+from bezlab.evaluation.style import FEET, JOINTS
+
+QUANTILES = torch.linspace(0.0, 1.0, 101, dtype=torch.float64)
+
+
+def _reference(clips: Sequence) -> torch.Tensor:
+    from bezlab.motion.clip import load_clip
+
+    return torch.cat([(c if not isinstance(c, str) else load_clip(c)).amp_observations() for c in clips]).double()
+
+
+def wasserstein_1d(a: torch.Tensor, b: torch.Tensor) -> torch.Tensor:
+    """W1 distance between the empirical distributions of the columns of a [n, k] and b [m, k]
+    (the mean gap between their quantiles), [k]."""
+    qa = torch.quantile(a.double(), QUANTILES, dim=0)
+    qb = torch.quantile(b.double(), QUANTILES, dim=0)
+    return (qa - qb).abs().mean(0)
+
+
+def joint_distribution_distance(policy_pairs: torch.Tensor, clips: Sequence) -> dict[str, float]:
+    """Mean per-joint W1 (rad) and per-foot height W1 (m) between the policy's states and the clips'."""
+    ref = _reference(clips)
+    states = policy_pairs[:, :policy_pairs.shape[-1] // 2].double()
+    feet_z = slice(FEET.start + 2, FEET.stop, 3)  # the z of each foot relative to the root
+    return {"joint_w1_rad": float(wasserstein_1d(states[:, JOINTS], ref[:, JOINTS]).mean()),
+            "feet_height_w1_m": float(wasserstein_1d(states[:, feet_z], ref[:, feet_z]).mean())}
+
+
+def clip_coverage_error(policy_pairs: torch.Tensor, clips: Sequence) -> float:
+    """Mean over clip frames of the nearest policy state's RMS joint-angle difference (rad)."""
+    ref = _reference(clips)
+    states = policy_pairs[:, :policy_pairs.shape[-1] // 2].double()
+    d = torch.cdist(ref[:, JOINTS], states[:, JOINTS])  # [frames, n]
+    return float(d.min(dim=1).values.mean() / (JOINTS.stop - JOINTS.start) ** 0.5)
+
+
+def imitation_scores(policy_pairs: torch.Tensor, clips: Sequence) -> dict[str, float]:
+    """All the interpretable distances of a policy's transitions to the clips, lower is closer."""
+    from bezlab.evaluation.style import pose_error
+
+    return {**pose_error(policy_pairs, clips), **joint_distribution_distance(policy_pairs, clips),
+            "coverage_rad": clip_coverage_error(policy_pairs, clips)}
