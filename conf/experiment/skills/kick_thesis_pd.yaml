@@ -1,0 +1,40 @@
+# @package _global_
+# Skill recipe: the kick in the thesis's physics (robot=thesis_pd: ideal PD drives, 2.5 N m on
+# every joint; sim=thesis: a 60 Hz policy), started from the shipped default-servo kick
+# (policy:kick: the observation is the same, only the physics and the control rate differ) with a
+# fresh critic, on the kick recipe's last-stage rewards (after-kick penalties, fall -200).
+# Target (issue 12): beat the thesis, >= 1.3 m/s, >= 9/10 accurate, fell <= 2/10 with the 2 s
+# follow-through.
+defaults:
+  - override /task: kick
+  - override /robot: thesis_pd
+  - override /sim: thesis
+  - _self_
+
+experiment:
+  name: skills/kick_thesis_pd
+  parent: skills/kick
+  init_from_parent: false
+  change: "from the shipped kick, in robot=thesis_pd sim=thesis: follow-through penalties and fall -200 from the start"
+  note: ""
+  claim: ""
+  changes: [init_from, robot, sim, frames, task.rewards]
+init_from: policy:kick
+algo:
+  critic_warmup: 10
+frames: 1_500_000
+task:
+  episode_length_s: 3.0
+  rewards:
+    velocity_to_ball: {weight: 1.0, max_speed: 0.5, until_kicked: 0.05}
+    ball_velocity_forward: {weight: 3.0, min_speed: 0.0}
+    win: {weight: 0.2, bonus: 100.0, time_scaled: false}
+    velocity_after_kick: {weight: -0.5, distance: 0.1}
+    height_after_kick: {weight: -5.0, target: 0.32, distance: 0.1}
+    alive: {weight: 0.3}
+    upright: {weight: 0.2}
+    fall: {weight: -200.0}
+    action_rate: {weight: -0.01}
+  terminations:
+    ball_in_goal: null
+    too_far: null
