@@ -29,6 +29,7 @@ CHOICES = {  # field -> allowed values, for fields that no later layer checks be
     "algo.loss_critic_type": ("l1", "l2", "smooth_l1"),
     "algo.amp.loss_type": ("lsq", "bce"),
     "robot.feet": ("flat", "cleats"),
+    "sim.backend": ("c", "warp"),
     "sim.solver": ("newton", "cg", "pgs"),
     "sim.integrator": ("implicitfast", "implicit", "euler", "rk4"),
     "sim.cone": ("pyramidal", "elliptic"),
@@ -67,6 +68,7 @@ class Robot:
 class Sim:
     control_hz: float = MISSING
     substeps: int = MISSING
+    backend: str = "c"
     nthread: int = 0
     solver: str = MISSING
     integrator: str = MISSING

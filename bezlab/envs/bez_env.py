@@ -1,7 +1,7 @@
 """BezEnv: N Bez robots in one batch-locked TorchRL environment.
 
 One `step` writes joint targets for all robots, advances MuJoCo `sim.substeps` physics steps
-on a thread pool (`mujoco.batch.Batch`), and returns the observation, the weighted sum of the
+(`sim.backend`: `c`, MuJoCo's C engine on a thread pool, or `warp`, MuJoCo Warp), and returns the observation, the weighted sum of the
 reward terms, every term's weighted value under `("reward_terms", name)`, and done flags
 (`reward_terms` and `termination_terms` are left out for a task that has none of them).
 An action is [N, 18] floating point (cast to float32, clipped to [-1, 1]); a robot whose action
@@ -21,7 +21,7 @@ from torchrl.envs import EnvBase
 
 from bezlab.envs.events import Events, ResetStart
 from bezlab.envs.randomization import DomainRandomizer, imu_bias_columns
-from bezlab.envs.sim import BezSim, build_model
+from bezlab.envs.sim import BACKENDS, BezSim, build_model
 from bezlab.envs.state import BezState, read_state
 from bezlab.envs.tasks import TASKS
 from bezlab.envs.terms import OBSERVATIONS, REWARDS, TERMINATIONS
@@ -33,6 +33,19 @@ from bezlab.robot import constants as C
 MAX_SPEED = 1e3
 
 
+def make_sim(model, sim: Mapping, num_envs: int):
+    """The simulator `sim.backend` names over `model`: BezSim (c) or WarpSim (warp)."""
+    backend = sim.get("backend", "c")
+    if backend not in BACKENDS:
+        raise ValueError(f"sim.backend must be one of {list(BACKENDS)}, got {backend!r}")
+    substeps = config_number(sim["substeps"], "sim.substeps", int)
+    if backend == "c":
+        return BezSim(model, num_envs, substeps, config_number(sim.get("nthread", 0), "sim.nthread", int))
+    from bezlab.envs.sim_warp import WarpSim  # optional: mujoco_warp is the `gpu` extra
+
+    return WarpSim(model, num_envs, substeps)
+
+
 def _params(cfg: Mapping | None, field: str) -> dict:
     if cfg is not None and not isinstance(cfg, Mapping):
         raise ValueError(f"{field} must be a mapping of parameters, got {cfg!r}")
@@ -42,7 +55,8 @@ def _params(cfg: Mapping | None, field: str) -> dict:
 class BezEnv(EnvBase):
     """Batch-locked env of `num_envs` robots; `cfg` holds `task`, `sim` and `robot` (conf/).
 
-    It runs on the CPU only (MuJoCo's C engine steps there): `device` must be "cpu". `seed=None`
+    Its tensors are on the CPU (the terms read numpy views of the physics): `device` must be
+    "cpu", also with `sim.backend=warp`, whose physics then runs on a GPU when there is one. `seed=None`
     seeds 0, so that an env built without a seed is reproducible; `env.set_seed(None)` later
     draws a fresh nondeterministic seed instead.
     """
@@ -74,9 +88,7 @@ class BezEnv(EnvBase):
         self.reset_cfg = _params(task_cfg["reset"], "task.reset")
         self.joint_noise, self.yaw_range = (config_number(self.reset_cfg.get(k, 0.0), f"task.reset.{k}")
                                             for k in ("joint_noise", "yaw_range"))
-        self.sim = BezSim(build_model(robot_cfg, sim_cfg, with_ball=self.task.uses_ball), num_envs,
-                          config_number(sim_cfg["substeps"], "sim.substeps", int),
-                          config_number(sim_cfg.get("nthread", 0), "sim.nthread", int))
+        self.sim = make_sim(build_model(robot_cfg, sim_cfg, with_ball=self.task.uses_ball), sim_cfg, num_envs)
         episode_s = config_number(task_cfg["episode_length_s"], "task.episode_length_s")
         self.max_steps = int(round(episode_s / self.sim.control_dt))
         self.gen = torch.Generator().manual_seed(0 if seed is None else seed)

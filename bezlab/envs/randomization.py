@@ -5,7 +5,8 @@ Configured under `randomization:` (conf/randomization/). Each entry names a dist
     mass: {dist: gaussian, mean: 1.0, std: 0.1}     # scale of every body's mass
     friction: {dist: uniform, low: 0.7, high: 1.3}  # scale of the floor/foot friction
 
-Physics values go into the batch's per-simulation model fields (`mujoco.batch.Batch.expand`),
+Physics values go into the batch's per-simulation model fields (`sim.expand`: MuJoCo's
+`mujoco.batch.Batch.expand`, or MuJoCo Warp's per-world model arrays),
 so robot i runs on its own masses, friction, gravity and servos. The values drawn are in the
 env's output under `("randomization", name)` [N, k]. Disabled (`enabled: false`) nothing is
 expanded and the nominal model runs unchanged.
@@ -85,7 +86,7 @@ class DomainRandomizer:
         self._write(ids)
 
     def _write(self, ids: np.ndarray) -> None:
-        b, nom, v = self.sim.batch, self.nominal, {k: x[torch.as_tensor(ids)].double().numpy() for k, x in self.values.items()}
+        b, nom, v = self.sim, self.nominal, {k: x[torch.as_tensor(ids)].double().numpy() for k, x in self.values.items()}
         if "mass" in v:
             b.expand("body_mass")[ids] = nom["mass"] * v["mass"]
         if "com" in v:

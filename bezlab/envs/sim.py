@@ -1,4 +1,9 @@
-"""N Bez robots stepped as one `mujoco.batch.Batch`, with live numpy views of their state."""
+"""N Bez robots stepped as one batch, with live numpy views of their state.
+
+`sim.backend` picks the engine: `c` (default) steps MuJoCo's C engine as a `mujoco.batch.Batch`
+(`BezSim`); `warp` steps MuJoCo Warp on a GPU, or on warp's CPU device without one
+(`bezlab.envs.sim_warp.WarpSim`, the optional extra `pip install -e ".[gpu]"`).
+"""
 
 from __future__ import annotations
 
@@ -22,6 +27,7 @@ INTEGRATORS = {"implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST,
 BAD_STATE_WARNINGS = slice(int(mujoco.mjtWarning.mjWARN_BADQPOS), int(mujoco.mjtWarning.mjWARN_BADQACC) + 1)
 NO_IDS = np.zeros(0, dtype=np.int64)
 CONES = {"pyramidal": mujoco.mjtCone.mjCONE_PYRAMIDAL, "elliptic": mujoco.mjtCone.mjCONE_ELLIPTIC}
+BACKENDS = ("c", "warp")
 
 
 def _choice(table: Mapping, value: str, field: str):
@@ -67,22 +73,13 @@ def build_model(robot: Mapping, sim: Mapping, with_ball: bool) -> mujoco.MjModel
     return model
 
 
-class BezSim:
-    """The batch and the indices bezlab reads from it; all arrays are (N, ...) numpy views."""
+class RobotLayout:
+    """Where Bez's joints, actuators, sites and bodies sit in a compiled model (both backends)."""
 
-    def __init__(self, model: mujoco.MjModel, num_envs: int, substeps: int, nthread: int = 0):
-        quiet_log_file()
+    def __init__(self, model: mujoco.MjModel, num_envs: int, substeps: int):
         self.model, self.num_envs, self.substeps = model, num_envs, substeps
         self.control_dt = model.opt.timestep * substeps
         self.steps = 0  # control steps and resets so far: a BezState knows when its snapshot is stale
-        self.batch = mujoco.batch.Batch(model, num_envs, nthread)
-        b = self.batch
-        self.qpos, self.qvel, self.ctrl, self.mocap_pos = b.qpos, b.qvel, b.ctrl, b.mocap_pos
-        # Derived fields are those of the last substep's forward pass (as after mj_step): one
-        # substep behind qpos/qvel, which is what bezlab reads for the robot's own state.
-        self.site_xpos, self.xpos, self.xquat = b.bind("site_xpos"), b.bind("xpos"), b.bind("xquat")
-        self.actuator_force = b.bind("actuator_force")
-        self._bad_state_warnings = b.warning[:, BAD_STATE_WARNINGS, 0]  # a view: counts per robot
         self.joint_qpos = np.array([model.joint(j).qposadr[0] for j in C.JOINT_NAMES])
         self.joint_dof = np.array([model.joint(j).dofadr[0] for j in C.JOINT_NAMES])
         self.actuators = np.array([model.actuator(j).id for j in C.JOINT_NAMES])
@@ -110,6 +107,24 @@ class BezSim:
         mujoco.mj_kinematics(self.model, data)
         qpos[self.root_qpos + 2] = -data.site_xpos[self.corner_sites, 2].min()
         return qpos
+
+
+class BezSim(RobotLayout):
+    """The batch and the indices bezlab reads from it; all arrays are (N, ...) numpy views."""
+
+    backend = "c"
+
+    def __init__(self, model: mujoco.MjModel, num_envs: int, substeps: int, nthread: int = 0):
+        quiet_log_file()
+        self.batch = mujoco.batch.Batch(model, num_envs, nthread)
+        b = self.batch
+        self.qpos, self.qvel, self.ctrl, self.mocap_pos = b.qpos, b.qvel, b.ctrl, b.mocap_pos
+        # Derived fields are those of the last substep's forward pass (as after mj_step): one
+        # substep behind qpos/qvel, which is what bezlab reads for the robot's own state.
+        self.site_xpos, self.xpos, self.xquat = b.bind("site_xpos"), b.bind("xpos"), b.bind("xquat")
+        self.actuator_force = b.bind("actuator_force")
+        self._bad_state_warnings = b.warning[:, BAD_STATE_WARNINGS, 0]  # a view: counts per robot
+        super().__init__(model, num_envs, substeps)
 
     def step(self) -> np.ndarray:
         """Advance every robot one control step; return the ids whose physics went bad: MuJoCo
@@ -141,3 +156,16 @@ class BezSim:
         lowest = self.site_xpos[ids][:, self.corner_sites, 2].min(axis=1)
         self.qpos[ids, self.root_qpos + 2] -= lowest - 1e-4
         self.batch.forward(ids)
+
+    def expand(self, name: str) -> np.ndarray:
+        """Model field `name` per robot [N, ...], writable (`opt.gravity` for an option)."""
+        return self.batch.expand(name)
+
+    def set_const(self, ids: np.ndarray) -> None:
+        """Recompute the constants derived from masses and inertias of robots `ids`."""
+        self.batch.set_const(ids)
+
+    def physics_step(self) -> None:
+        """The engine's stepping alone, one control step of every robot: the benchmarks' limit."""
+        self.batch.step(nstep=self.substeps)
+

@@ -2,7 +2,8 @@
 # and 2 physics steps per control step, i.e. 1/240 s.
 control_hz: 120
 substeps: 2
-nthread: 0            # mujoco.batch threads; 0 = all cores
+backend: c            # c: MuJoCo's C engine (mujoco.batch) | warp: MuJoCo Warp, GPU (pip install -e ".[gpu]")
+nthread: 0            # mujoco.batch threads (backend c); 0 = all cores
 solver: newton        # newton | cg | pgs
 integrator: implicitfast  # implicitfast | implicit | euler | rk4
 cone: pyramidal       # pyramidal | elliptic

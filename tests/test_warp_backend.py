@@ -1,0 +1,131 @@
+"""sim.backend=warp: MuJoCo Warp, here on warp's CPU device, agrees with MuJoCo's C engine.
+
+The same model, initial state and actions go through both backends. Agreement is checked for
+STEPS control steps (2 physics steps each) within TOL: float32 against float64 is exact to
+~1e-6 while no contact starts or ends, and a contact that starts a sub-step apart in the two
+engines then grows the gap (~1e-2 rad after 16 steps of random actions). The warp tests are
+slow the first time only: warp compiles its kernels (~2-3 min on 2 cores) into its cache.
+"""
+
+from __future__ import annotations
+
+import sys
+
+import numpy as np
+import pytest
+import torch
+
+import bezlab
+
+WARP = ["sim.backend=warp"]
+N, STEPS = 4, 8
+ACTION_SCALE = 0.3  # random actions in [-0.3, 0.3]: feet lift and land within the 8 steps
+TOL = {"joints": 5e-3, "torso_pos": 5e-4, "torso_quat": 2e-3}  # rad, m, quaternion components
+
+
+@pytest.fixture(scope="module")
+def walk_pair():
+    pytest.importorskip("mujoco_warp")
+    return bezlab.make_env("walk", N, seed=0), bezlab.make_env("walk", N, WARP, seed=0)
+
+
+def gaps(c_env, w_env, steps: int, scale: float, seed: int = 3) -> dict:
+    """Largest gaps between the two backends over `steps` control steps of the same actions."""
+    for env in (c_env, w_env):
+        env.set_seed(0)
+    tc, tw = c_env.reset(), w_env.reset()
+    gen = torch.Generator().manual_seed(seed)
+    sim = c_env.sim
+    r, joints = sim.root_qpos, sim.joint_qpos
+    worst = dict.fromkeys((*TOL, "contacts", "reward"), 0.0)
+    for _ in range(steps):
+        action = scale * (2 * torch.rand(c_env.num_envs, 18, generator=gen) - 1)
+        tc["action"], tw["action"] = action, action.clone()
+        oc, ow = c_env.step(tc), w_env.step(tw)
+        assert not ow["next", "unstable"].any()
+        qc, qw = c_env.sim.qpos, w_env.sim.qpos
+        for key, cols in (("joints", joints), ("torso_pos", slice(r, r + 3)), ("torso_quat", slice(r + 3, r + 7))):
+            worst[key] = max(worst[key], float(np.abs(qc[:, cols] - qw[:, cols]).max()))
+        worst["contacts"] = max(worst["contacts"],
+                                float((c_env.state.foot_contact != w_env.state.foot_contact).sum()))
+        worst["reward"] = max(worst["reward"], float((oc["next", "reward"] - ow["next", "reward"]).abs().max()))
+        tc, tw = c_env.step_mdp(oc), w_env.step_mdp(ow)
+    return worst
+
+
+def assert_agree(worst: dict, tol: dict) -> None:
+    for key, limit in tol.items():
+        assert worst[key] <= limit, f"{key}: the backends differ by {worst[key]:.2e} > {limit:.0e} ({worst})"
+    assert worst["contacts"] == 0, f"foot contacts differ: {worst}"
+
+
+def test_bad_backend_names_the_choices():
+    with pytest.raises(ValueError, match=r"sim.backend.*'c'.*'warp'"):
+        bezlab.make_env("walk", 2, ["sim.backend=jax"])
+
+
+def test_missing_mujoco_warp_says_how_to_install(monkeypatch):
+    monkeypatch.setitem(sys.modules, "mujoco_warp", None)  # `import mujoco_warp` raises ImportError
+    monkeypatch.delitem(sys.modules, "bezlab.envs.sim_warp", raising=False)
+    with pytest.raises(ImportError, match=r'pip install -e "\.\[gpu\]"'):
+        bezlab.make_env("walk", 2, WARP)
+
+
+@pytest.mark.slow
+def test_walk_matches_c_engine(walk_pair):
+    assert type(walk_pair[1].sim).__name__ == "WarpSim" and walk_pair[1].sim.backend == "warp"
+    assert_agree(gaps(*walk_pair, STEPS, ACTION_SCALE), TOL)
+
+
+@pytest.mark.slow
+def test_walk_standing_matches_c_engine_closely(walk_pair):
+    """Zero actions: no contact starts or ends, so float32 stays within 1e-5 for 24 steps."""
+    assert_agree(gaps(*walk_pair, 24, 0.0), dict.fromkeys(TOL, 1e-5))
+
+
+@pytest.mark.slow
+def test_kick_matches_c_engine():
+    pytest.importorskip("mujoco_warp")
+    pair = bezlab.make_env("kick", N, seed=0), bezlab.make_env("kick", N, WARP, seed=0)
+    assert pair[1].sim.has_ball
+    worst = gaps(*pair, STEPS, ACTION_SCALE)
+    assert_agree(worst, TOL)
+    ball = pair[0].sim.ball_qpos
+    assert np.abs(pair[0].sim.qpos[:, ball:ball + 3] - pair[1].sim.qpos[:, ball:ball + 3]).max() < 1e-4
+
+
+@pytest.mark.slow
+def test_randomized_fields_reach_warp_worlds():
+    """randomization=thesis: each world runs on its own masses, friction, gravity and servos."""
+    pytest.importorskip("mujoco_warp")
+    over = ["randomization=thesis"]
+    c_env, w_env = bezlab.make_env("walk", N, over, seed=0), bezlab.make_env("walk", N, [*over, *WARP], seed=0)
+    worst = gaps(c_env, w_env, STEPS, 0.0)  # resets both with seed 0: the same draws
+    for field in ("body_mass", "body_ipos", "geom_friction", "opt.gravity", "actuator_gainprm",
+                  "actuator_forcerange", "dof_damping", "body_subtreemass"):
+        c, w = c_env.sim.batch.expanded(field), w_env.sim.expanded(field)
+        assert w is not None and w.shape == c.shape, field
+        np.testing.assert_allclose(w, c, rtol=1e-5, atol=1e-6, err_msg=field)
+    mass = w_env.sim.expanded("body_mass")
+    np.testing.assert_allclose(mass, w_env.randomizer.nominal["mass"] * w_env.randomizer.values["mass"].numpy(),
+                               rtol=1e-5)
+    assert np.ptp(mass[:, 1]) > 0.05  # the worlds differ
+    assert_agree(worst, dict.fromkeys(TOL, 1e-5))
+
+
+@pytest.mark.slow
+def test_warp_env_specs(walk_pair):
+    from torchrl.envs.utils import check_env_specs
+
+    check_env_specs(walk_pair[1], seed=0)
+
+
+@pytest.mark.slow
+def test_blown_up_world_is_reset_alone(walk_pair):
+    env = walk_pair[1]
+    td = env.reset()
+    env.sim.qvel[1, 0] = np.nan
+    td["action"] = torch.zeros(N, 18)
+    out = env.step(td)
+    assert out["next", "unstable"][:, 0].tolist() == [False, True, False, False]
+    assert np.isfinite(env.sim.qpos).all() and torch.isfinite(out["next", "observation"]).all()
