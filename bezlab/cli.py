@@ -312,4 +312,15 @@ def retarget_main(argv: list[str] | None = None) -> int:
 
     opts, _ = parse_keys(sys.argv[1:] if argv is None else argv, retarget_cli.KEYS, "bezlab-retarget",
                          doc=retarget_cli.__doc__, helps=retarget_cli.HELP, kinds=retarget_cli.KINDS)
-    return retarget_cli.run(opts)
+    return retarget_cli.run(opts, robot=robot_profile(opts["robot"], "bezlab-retarget"))
+
+
+def robot_profile(name: str | None, command: str):
+    """The robot config `robot=<name>` names (conf/robot/<name>.yaml composed), None for none given."""
+    if name is None:
+        return None
+    from bezlab.envs.factory import available, compose_config
+
+    if name not in available("robot"):
+        raise SystemExit(f"{command}: robot= must be one of {', '.join(available('robot'))}, got {name!r}")
+    return compose_config("env", [f"robot={name}"]).robot

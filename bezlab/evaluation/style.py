@@ -34,15 +34,17 @@ def policy_transitions(env, actor, steps: int) -> torch.Tensor:
 
 def judge_style(clips: Sequence, policies: Mapping[str, torch.Tensor], dt: float, steps: int = 400,
                 batch: int = 512, hidden: Sequence[int] = (128, 128), lr: float = 3e-4,
-                gradient_penalty_coef: float = 5.0, seed: int = 0) -> dict[str, float]:
+                gradient_penalty_coef: float = 5.0, seed: int = 0, robot: Mapping | None = None) -> dict[str, float]:
     """Mean style reward max(0, 1 - 0.25 (D - 1)^2) of each policy's transitions under a fresh
-    least-squares discriminator trained for `steps` on `clips` against all `policies` equally."""
+    least-squares discriminator trained for `steps` on `clips` against all `policies` equally.
+    The clips must pass the validator for `robot` (the run's robot config; None: the default
+    servos): a NaN or implausible clip is a ValueError naming its field and frame."""
     if len(policies) < 1 or any(len(p) == 0 for p in policies.values()):
         raise ValueError(f"judge_style needs at least one policy with transitions, got "
                          f"{ {k: len(v) for k, v in policies.items()} }")
     gen = torch.Generator().manual_seed(seed)
     torch.manual_seed(seed)  # the discriminator's initial weights
-    sampler = TransitionSampler(list(clips), dt=dt, k=2, seed=seed)
+    sampler = TransitionSampler(list(clips), dt=dt, k=2, seed=seed, robot=robot)
     loss = AMPDiscriminatorLoss(make_discriminator(sampler.observation_dim, tuple(hidden)),
                                 gradient_penalty_coef=gradient_penalty_coef)
     optim = torch.optim.Adam(loss.parameters(), lr=lr)
@@ -59,13 +61,12 @@ JOINTS = slice(13, 31)  # joint positions in an AMP observation (bezlab.motion.f
 FEET = slice(49, 55)    # left and right foot relative to the root, heading frame
 
 
-def pose_error(policy_pairs: torch.Tensor, clips: Sequence) -> dict[str, float]:
+def pose_error(policy_pairs: torch.Tensor, clips: Sequence, robot: Mapping | None = None) -> dict[str, float]:
     """An interpretable distance of a policy's motion to the clips: for each of its states, the
     nearest clip frame's RMS joint-angle difference (rad) and foot-position difference (m),
-    averaged over the states. 0 for a policy that only ever takes poses of the clip."""
-    from bezlab.motion.clip import load_clip
-
-    ref = torch.cat([(c if not isinstance(c, str) else load_clip(c)).amp_observations() for c in clips])
+    averaged over the states. 0 for a policy that only ever takes poses of the clip. The clips
+    are validated for `robot` first, as `judge_style` does."""
+    ref = torch.cat([c.amp_observations() for c in TransitionSampler(list(clips), robot=robot).clips])
     states = policy_pairs[:, :policy_pairs.shape[-1] // 2]  # the first state of each (s, s') pair
     d_joint = torch.cdist(states[:, JOINTS].double(), ref[:, JOINTS].double())  # [n, frames]
     nearest = d_joint.argmin(dim=1)
@@ -100,7 +101,8 @@ def judge_checkpoint(checkpoint: str, clips: Sequence | None = None, robots: int
     torch.manual_seed(seed)
     untrained, _, _ = make_actor_critic(env.obs_dim, env.action_spec, cfg.algo)
     pairs = {"trained": policy_transitions(env, actor, steps), "untrained": policy_transitions(env, untrained, steps)}
-    scores = judge_style(clips, pairs, dt=env.control_dt, seed=seed)
+    # the clips are judged for the robot profile the run trained in
+    scores = judge_style(clips, pairs, dt=env.control_dt, seed=seed, robot=cfg.robot)
     for name, p in pairs.items():  # beside the judge's score, how far each moves from the clips' poses
-        scores |= {f"{name}_{k}": v for k, v in pose_error(p, clips).items()}
+        scores |= {f"{name}_{k}": v for k, v in pose_error(p, clips, robot=cfg.robot).items()}
     return scores

@@ -311,9 +311,11 @@ def available_clips() -> list[str]:
     return sorted(p.stem for p in data_dir().glob("*.npz"))
 
 
-def load_clip(name_or_path: str | Path, check: bool = False) -> MotionClip:
+def load_clip(name_or_path: str | Path, check: bool = False, robot=None, profile: str | None = None) -> MotionClip:
     """A built-in clip by name ("jump", "walk") or a clip file by path; with `check=True` it must
-    also pass `bezlab.motion.validate.check_clip` (ValueError naming every problem otherwise)."""
+    also pass `bezlab.motion.validate.check_clip` for the `robot` profile (a robot config, named
+    `profile` in messages; None: the default servos), a ValueError naming every problem otherwise
+    (a NaN: its field, frame and joint)."""
     p = Path(name_or_path)
     if p.suffix == ".npz" or p.exists() or p.parent != Path("."):
         if not p.exists():
@@ -327,5 +329,5 @@ def load_clip(name_or_path: str | Path, check: bool = False) -> MotionClip:
         clip = MotionClip.load(f)
     if check:
         from bezlab.motion.validate import check_clip
-        check_clip(clip)
+        check_clip(clip, robot=robot, profile=profile)
     return clip

@@ -23,13 +23,14 @@ class TransitionSampler:
     windows' AMP features as torch tensors [n, k * AMP_OBS_DIM] (frames concatenated oldest first,
     as the policy's (s, s') pairs are), or [n, k, AMP_OBS_DIM] with `flatten=False`.
     Every clip must pass `bezlab.motion.validate.check_clip` (finite, within joint limits and servo
-    speeds, ...) unless `check=False`; `robot` (a robot config) sets the servo profile it is judged by.
+    speeds, ...) unless `check=False`; `robot` (a robot config) sets the servo profile it is judged by
+    (`profile` names it in the message).
     """
 
     def __init__(self, clips: Sequence[MotionClip | str] | MotionClip | str, dt: float = 1 / C.CONTROL_HZ,
                  k: int = 2, weights: Sequence[float] | None = None, seed: int | None = None,
                  dtype: torch.dtype = torch.float32, device: str | torch.device = "cpu", check: bool = True,
-                 robot=None):
+                 robot=None, profile: str | None = None):
         if isinstance(clips, (MotionClip, str, Path)):
             clips = [clips]
         self.clips = [c if isinstance(c, MotionClip) else load_clip(c) for c in clips]
@@ -37,7 +38,7 @@ class TransitionSampler:
             from bezlab.motion.validate import check_clip
 
             for clip in self.clips:
-                check_clip(clip, robot=robot)
+                check_clip(clip, robot=robot, profile=profile)
         if not self.clips:
             raise ValueError("TransitionSampler needs at least one clip")
         if k < 1 or dt <= 0:

@@ -92,9 +92,10 @@ def acceleration_bounds(robot) -> np.ndarray:
     return p["stall"] / np.maximum(p["armature"], 1e-9)
 
 
-def profile_name(robot) -> str:
-    models = sorted({str(dict(g).get("model", "")) for g in dict(robot["servo"]).values()})
-    return "/".join(models) + " servos"
+def profile_name(robot, profile: str | None = None) -> str:
+    """How messages name a robot profile: `profile` (e.g. "thesis_pd") and its servo models."""
+    models = "/".join(sorted({str(dict(g).get("model", "")) for g in dict(robot["servo"]).values()})) + " servos"
+    return f"robot={profile} ({models})" if profile else models
 
 
 def _servo_name(joint: str) -> str:
@@ -118,11 +119,13 @@ def _per_column(check, clip, excess: np.ndarray, values: np.ndarray, names, desc
     return out
 
 
-def validate_clip(clip: MotionClip, tol: Tolerances | None = None, robot=None, **overrides) -> list[Problem]:
+def validate_clip(clip: MotionClip, tol: Tolerances | None = None, robot=None, profile: str | None = None,
+                  **overrides) -> list[Problem]:
     """Every failed plausibility check of `clip`; an empty list means it passed.
     Tolerances are `Tolerances` fields, given as an object or as keywords. With `robot` (a robot
     config, e.g. the training run's `cfg.robot`), the servo-speed and acceleration bounds are
-    that profile's, so a clip can pass for `robot=thesis_pd` and fail for the default servos."""
+    that profile's, so a clip can pass for `robot=thesis_pd` and fail for the default servos;
+    `profile` names it in the messages."""
     tol = tol or Tolerances()
     if overrides:
         tol = Tolerances(**{**tol.__dict__, **overrides})
@@ -163,13 +166,16 @@ def validate_clip(clip: MotionClip, tol: Tolerances | None = None, robot=None, *
 
     # ---------------------------------------------------------------- servo speed
     limit = servo_speed_limits(tol.speed_margin, robot)
-    servo = (lambda n: profile_name(robot)) if robot is not None else _servo_name  # noqa: E731
+    if robot is not None:  # the profile's servos: its name (and models) say which bound this is
+        servo = lambda n: f"no-load speed with {profile_name(robot, profile)}"  # noqa: E731
+    else:
+        servo = lambda n: f"{_servo_name(n)} no-load speed"  # noqa: E731
     mean_vel = np.diff(q, axis=0) * fps
     speed = np.maximum(np.abs(clip.joint_vel), np.pad(np.abs(mean_vel), ((0, 1), (0, 0))))
     problems += _per_column(
         "servo_speed", clip, speed - limit, speed, J,
         lambda n, f, v: f"{n} moves at {v:.2f} rad/s at {_where(clip, f)}; its {servo(n)} "
-                        f"no-load speed is {limit[J.index(n)]:.2f} rad/s")
+                        f"is {limit[J.index(n)]:.2f} rad/s")
 
     # ---------------------------------------------------------------- smoothness
     if len(q) >= 3:
@@ -246,12 +252,13 @@ def validate_clip(clip: MotionClip, tol: Tolerances | None = None, robot=None, *
     return problems
 
 
-def check_clip(clip: MotionClip, tol: Tolerances | None = None, robot=None, **overrides) -> MotionClip:
-    """Raise ValueError naming every problem of `clip` (for the `robot` profile, if given);
-    return the clip if it passes."""
-    problems = validate_clip(clip, tol, robot, **overrides)
+def check_clip(clip: MotionClip, tol: Tolerances | None = None, robot=None, profile: str | None = None,
+               **overrides) -> MotionClip:
+    """Raise ValueError naming every problem of `clip` (for the `robot` profile, if given, named
+    `profile`); return the clip if it passes."""
+    problems = validate_clip(clip, tol, robot, profile, **overrides)
     if problems:
-        where = "" if robot is None else f" with {profile_name(robot)}"
+        where = "" if robot is None else f" with {profile_name(robot, profile)}"
         raise ValueError(f"motion clip {clip.name!r} is not plausible for Bez{where} ({len(problems)} problems):\n"
                          + "\n".join(f"  - {p}" for p in problems))
     return clip

@@ -80,9 +80,9 @@ def _direct_joints(ha: HumanAnalysis, p: RetargetPass, ready: np.ndarray) -> dic
     return joints_direct
 
 
-def _solve_ik(ik, ready, torso_pos, torso_quat, feet_pos, feet_quat, joints_direct):
-    """Whole-body IK frame by frame, each warm-started from the previous one: root positions
-    [n, 3], root quaternions [n, 4] and joints [n, J]."""
+def _solve_ik(ik, ready, torso_pos, torso_quat, feet_pos, feet_quat, joints_direct, step: float | None = None):
+    """Whole-body IK frame by frame, each warm-started from the previous one and (with `step`)
+    kept within `step` rad of it: root positions [n, 3], root quaternions [n, 4] and joints [n, J]."""
     m = ik.model
     kin = BezKinematics(m)
     qposadr = kin.joint_qpos
@@ -99,12 +99,33 @@ def _solve_ik(ik, ready, torso_pos, torso_quat, feet_pos, feet_quat, joints_dire
         for jn, v in joints_direct.items():
             q[qposadr[C.JOINT_NAMES.index(jn)]] = v[i]
             posture[qposadr[C.JOINT_NAMES.index(jn)]] = v[i]
-        q = ik.solve(q, torso_pos[i], torso_quat[i], feet_t, posture)
+        # the first frame may go anywhere from the ready pose; later ones stay near their predecessor
+        q = ik.solve(q, torso_pos[i], torso_quat[i], feet_t, posture, step=step if i > 0 else None)
         Q[i] = q
     return Q[:, root:root + 3].copy(), Q[:, root + 3:root + 7].copy(), Q[:, qposadr].copy()
 
 
 MAX_LOCK_STEP = 0.3  # rad: a contact lock may move a joint this far from the previous frame
+LOWER = np.array([C.JOINT_LIMITS[n][0] for n in C.JOINT_NAMES])
+UPPER = np.array([C.JOINT_LIMITS[n][1] for n in C.JOINT_NAMES])
+LEGS = np.array([k for k, n in enumerate(C.JOINT_NAMES) if "_leg_" in n])
+
+
+def unwrap_towards(q: np.ndarray, ref: np.ndarray) -> np.ndarray:
+    """`q` with each angle moved by whole turns to the one nearest `ref` (a hinge is 2 pi periodic,
+    and the leg IK's unbounded iterations may land any number of turns away)."""
+    return q - 2 * np.pi * np.round((q - ref) / (2 * np.pi))
+
+
+def continuous_solution(solved: np.ndarray, previous: np.ndarray, following: np.ndarray | None = None,
+                        step: float = MAX_LOCK_STEP) -> np.ndarray | None:
+    """`solved` unwrapped towards `previous` if it is then inside the joint ranges and no joint moves
+    more than `step` from `previous` (nor from `following`, the next frame where that one is kept);
+    None otherwise (another IK branch, or a flip across a range)."""
+    q = unwrap_towards(solved, previous)
+    inside = np.all((q >= LOWER - 1e-6) & (q <= UPPER + 1e-6))
+    near = [previous] + ([] if following is None else [following])
+    return q if inside and all(np.abs(q - r).max() <= step for r in near) else None
 
 
 def _lock_contacts(leg: LegIK, contact, feet_pos, feet_quat, root_pos, root_quat, joints) -> None:
@@ -119,8 +140,10 @@ def _lock_contacts(leg: LegIK, contact, feet_pos, feet_quat, root_pos, root_quat
                 solved = leg.solve(root_pos[i], root_quat[i], joints[i], locked, tol=1e-10)
             except IKError:
                 continue
-            if i == 0 or np.abs(solved - joints[i - 1]).max() <= MAX_LOCK_STEP:
-                joints[i] = solved
+            nxt = i + 1 < len(joints) and not any(contact[sd][i + 1] for sd in SIDES)
+            ok = continuous_solution(solved, joints[i - 1] if i > 0 else joints[i], joints[i + 1] if nxt else None)
+            if ok is not None:
+                joints[i] = ok
 
 
 # ----------------------------------------------------------------------------- flights
@@ -168,16 +191,32 @@ def _ballistic_flights(leg: LegIK, opts: RetargetOptions, fps: float, contact, f
         com = clipk.com(qp)
         idx = np.arange(a - 1, b + 2)  # the last contact frame to the first one
         par, targets = _flight_com_targets(com, idx, fps, n, opts.flight_blend)
+        before = (root_pos.copy(), joints.copy())
+        ballistic = True
         for i in sorted(targets):
             feet_t = {sd: (feet_pos[sd][i], feet_quat[sd][i]) for sd in SIDES}
+            # warm-started from the previous frame as finally set: the leg IK stays on its branch
+            start = joints[i].copy()
+            if i - 1 in targets:
+                start[LEGS] = joints[i - 1, LEGS]
             try:
-                root_pos[i], joints[i] = leg.solve_com(targets[i], root_quat[i], joints[i], root_pos[i], feet_t,
-                                                       axes=(0, 1, 2), tol=1e-10)
+                rp, solved = leg.solve_com(targets[i], root_quat[i], start, root_pos[i], feet_t,
+                                           axes=(0, 1, 2), tol=1e-10)
             except IKError:
-                pass
+                solved = None
+            kept = i + 1 < n and i + 1 not in targets  # the next frame stays as it is
+            ok = None if solved is None else continuous_solution(
+                solved, joints[i - 1] if i > 0 else joints[i], joints[i + 1] if kept else None)
+            if ok is None:
+                # a COM target the legs reach only on another branch (or not at all): the whole flight
+                # keeps the IK's motion, continuous but not ballistic (the validator says so)
+                root_pos[:], joints[:] = before
+                ballistic = False
+                break
+            root_pos[i], joints[i] = rp, ok
         T_f = (b + 1 - (a - 1)) / fps
         vz = float((par[1, 2] - par[0, 2]) * fps + 0.5 * GRAVITY / fps)
-        flights.append({"start_s": round((a - 1) / fps, 4), "end_s": round((b + 1) / fps, 4),
+        flights.append({"start_s": round((a - 1) / fps, 4), "end_s": round((b + 1) / fps, 4), "ballistic": ballistic,
                         "duration_s": round(T_f, 4), "takeoff_vz": round(vz, 4),
                         "apex_above_takeoff_m": round(float(par[:, 2].max() - par[0, 2]), 5),
                         "distance_m": round(float(np.linalg.norm(par[-1, :2] - par[0, :2])), 5)})
@@ -206,7 +245,8 @@ def build_clip(ha: HumanAnalysis, geo: BezGeometry, ik, opts: RetargetOptions, a
     joints_direct = _direct_joints(ha, p, ready)
 
     # ---- inverse kinematics, then exact contacts and ballistic flights (one leg IK for both)
-    root_pos, root_quat, joints = _solve_ik(ik, ready, torso_pos, torso_quat, feet_pos, feet_quat, joints_direct)
+    root_pos, root_quat, joints = _solve_ik(ik, ready, torso_pos, torso_quat, feet_pos, feet_quat, joints_direct,
+                                            opts.max_ik_step)
     leg = LegIK(bez_model())
     _lock_contacts(leg, contact, feet_pos, feet_quat, root_pos, root_quat, joints)
     flights = _ballistic_flights(leg, opts, fps, contact, feet_pos, feet_quat, root_pos, root_quat, joints)

@@ -4,6 +4,7 @@
     bezlab-retarget source=humanoid3d_walk format=deepmimic out=walk.npz
     bezlab-retarget source=capture.bvh format=bvh out=mine.npz      # CMU/SFU-style BVH
     bezlab-retarget source=capture.bvh out=mine.npz bvh_scale=0.01 bvh_up=z start=1.5 end=4
+    bezlab-retarget source=humanoid3d_jump out=jump_pd.npz robot=thesis_pd    # judged for the PD drive
 
 Arguments are key=value, like every bezlab entry point; `bezlab.cli.retarget_main` reads them
 (`KEYS`, `KINDS`) and `run` here does the work. The method is `bezlab.motion.retarget.core.retarget`
@@ -25,10 +26,12 @@ DESCRIPTION = ("Retarget human motion capture onto Bez: "
 # The keys of the command line, their defaults, what each must be and what it does.
 KEYS = {"source": None, "format": None, "out": None, "force": False, "list": False, "fps": 120.0,
         "start": None, "end": None, "name": None, "amplitude": None, "time_stretch": None, "no_auto": False,
-        "backend": "auto", "smooth": RetargetOptions.smooth, "bvh_scale": None, "bvh_up": "y"}
+        "backend": "auto", "smooth": RetargetOptions.smooth, "bvh_scale": None, "bvh_up": "y", "robot": None,
+        "max_time_stretch": RetargetOptions.max_time_stretch, "max_seconds": RetargetOptions.max_seconds}
 KINDS = {"source": str, "format": ("deepmimic", "bvh"), "out": str, "force": bool, "list": bool, "fps": float,
          "start": float, "end": float, "name": str, "amplitude": float, "time_stretch": float, "no_auto": bool,
-         "backend": ("auto", "mink", "dls"), "smooth": float, "bvh_scale": float, "bvh_up": ("y", "z")}
+         "backend": ("auto", "mink", "dls"), "smooth": float, "bvh_scale": float, "bvh_up": ("y", "z"), "robot": str,
+         "max_time_stretch": float, "max_seconds": float}
 HELP = {
     "source": "a clip file, or a DeepMimic clip name in pybullet_data (humanoid3d_jump)",
     "format": "deepmimic or bvh (default: from the suffix)",
@@ -46,12 +49,16 @@ HELP = {
     "smooth": "s, low-pass sigma",
     "bvh_scale": "metres per BVH unit (default: guessed)",
     "bvh_up": "the BVH's up axis: y or z",
+    "robot": "the robot profile (conf/robot: bez, thesis_pd) whose servo speeds and torques the clip must fit",
+    "max_time_stretch": "the most the automatic slow-down may slow the clip (then it is refused)",
+    "max_seconds": "wall-clock budget of the automatic rounds (then the clip is refused)",
 }
 
 
-def run(options: dict) -> int:
+def run(options: dict, robot=None) -> int:
     """bezlab-retarget with its options (`KEYS`, as checked by bezlab.cli.parse_keys): 0 if the clip
-    validates (and is written where out= is given), 1 if it was refused or has problems."""
+    validates (and is written where out= is given), 1 if it was refused or has problems. `robot` is
+    the config of the profile `robot=` names (composed by bezlab.cli, which reads the configs)."""
     args = {**KEYS, **options}
     if args["list"]:
         clips = S.list_deepmimic_clips()
@@ -68,9 +75,10 @@ def run(options: dict) -> int:
         raise SystemExit(f"bezlab-retarget: {err}") from None
     opts = RetargetOptions(fps=args["fps"], amplitude=args["amplitude"], time_stretch=args["time_stretch"],
                            auto_limits=not args["no_auto"], backend=args["backend"], smooth=args["smooth"],
-                           start=args["start"], end=args["end"])
+                           start=args["start"], end=args["end"], max_time_stretch=args["max_time_stretch"],
+                           max_seconds=args["max_seconds"])
     try:
-        res = retarget(human, opts, name=args["name"], verbose=True)
+        res = retarget(human, opts, name=args["name"], verbose=True, robot=robot, profile=args["robot"])
     except RetargetError as err:  # refused, with the joint, frame and speed it needed
         print(f"refused: {err}")
         return 1
@@ -79,11 +87,11 @@ def run(options: dict) -> int:
                                      "time_stretch", "time_scale", "flights")}
     print(json.dumps({"summary": summary, "retarget": info}, default=float))
     if res.problems:
-        print(f"validator: {len(res.problems)} problem(s):")
+        print(f"validator: {len(res.problems)} problem(s)" + (f" for robot={args['robot']}" if args["robot"] else "") + ":")
         for p in res.problems:
             print(f"  - {p}")
     else:
-        print("validator: no problems")
+        print("validator: no problems" + (f" for robot={args['robot']}" if args["robot"] else ""))
     if args["out"]:
         if res.problems and not args["force"]:
             print(f"not writing {args['out']} (use force=true to write it anyway)")

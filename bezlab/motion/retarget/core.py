@@ -74,7 +74,8 @@ from bezlab.motion.retarget.human import (  # noqa: F401 (BezGeometry: re-export
 )
 from bezlab.motion.retarget.ik import make_ik, mink_available  # noqa: F401 (mink_available: public)
 from bezlab.motion.retarget.options import RetargetOptions
-from bezlab.motion.validate import Tolerances, servo_speed_limits, validate_clip
+from bezlab.motion.validate import (Tolerances, acceleration_bounds, profile_name, servo_speed_limits,
+                                    validate_clip)
 from bezlab.robot import constants as C
 
 
@@ -95,9 +96,8 @@ class RetargetError(ValueError):
 
 
 def _over_budget(opts: RetargetOptions, warp: np.ndarray, clip: MotionClip, started: float) -> str | None:
-    """Why the automatic rounds must stop, if they must: time stretch, clip length or wall time."""
-    if warp.max() > opts.max_time_stretch:
-        return f"it needs a time stretch over {opts.max_time_stretch:g}x (max_time_stretch)"
+    """Why the automatic rounds must stop, if they must: clip length or wall time (the time
+    stretch is clamped to its cap as it grows, and the rounds end when no knob can move)."""
     if clip.duration > opts.max_duration:
         return f"it would last {clip.duration:.0f} s, over max_duration {opts.max_duration:g} s"
     if time.monotonic() - started > opts.max_seconds:
@@ -105,26 +105,64 @@ def _over_budget(opts: RetargetOptions, warp: np.ndarray, clip: MotionClip, star
     return None
 
 
-def _worst_joint(clip: MotionClip, tol: Tolerances) -> str:
-    """The joint, frame and speed that most exceed the servo limit in `clip`."""
-    lim = servo_speed_limits(tol.speed_margin)
-    v = np.pad(np.abs(np.diff(clip.joint_pos, axis=0)) * clip.fps, ((0, 1), (0, 0)))
-    f, j = np.unravel_index(int(np.argmax(v / lim)), v.shape)
-    jump = abs(float(clip.joint_pos[min(f + 1, len(v) - 1), j] - clip.joint_pos[f, j]))
-    return (f"at its fastest, {C.JOINT_NAMES[j]} needs {v[f, j]:.1f} rad/s at frame {f} (t={f / clip.fps:.3f} s), "
-            f"{v[f, j] / lim[j]:.1f}x its servo's limit ({jump:.2f} rad in one frame)")
+@dataclass(frozen=True)
+class Bounds:
+    """What the rounds aim under: per-joint servo speed (rad/s) and acceleration (rad/s^2) of a
+    robot profile (the validator's, `bezlab.motion.validate`), and the profile's name for messages."""
+
+    speed: np.ndarray
+    acc: np.ndarray
+    profile: str
+
+    @classmethod
+    def of(cls, tol: Tolerances, robot=None, profile: str | None = None) -> "Bounds":
+        """The bounds of `robot` (a robot config; None: the default MX-28/AX-12 servos)."""
+        acc = np.full(C.NUM_JOINTS, tol.max_joint_acc) if robot is None else acceleration_bounds(robot)
+        label = profile_name(robot, profile) if robot is not None else (profile or "default MX-28/AX-12")
+        return cls(servo_speed_limits(tol.speed_margin, robot), acc, label)
 
 
-def _frame_ratios(clip: MotionClip, tol: Tolerances) -> tuple[np.ndarray, np.ndarray]:
+def _worst_joint(clip: MotionClip, bounds: Bounds, tol: Tolerances) -> str:
+    """The joint, frame and speed (or acceleration, whichever is further over its bound) that most
+    exceed the profile's limits in `clip`, and whether it is a flip."""
+    q = clip.joint_pos
+    v = np.pad(np.abs(np.diff(q, axis=0)) * clip.fps, ((0, 1), (0, 0)))
+    acc = np.pad(np.abs(np.diff(q, n=2, axis=0)) * clip.fps ** 2, ((1, 1), (0, 0)))
+    fv, jv = np.unravel_index(int(np.argmax(v / bounds.speed)), v.shape)
+    fa, ja = np.unravel_index(int(np.argmax(acc / bounds.acc)), acc.shape)
+    where = lambda f: f"at frame {f} (t={f / clip.fps:.3f} s)"  # noqa: E731
+    if v[fv, jv] / bounds.speed[jv] >= acc[fa, ja] / bounds.acc[ja]:
+        f, j = fv, jv
+        what = (f"at its fastest, {C.JOINT_NAMES[j]} needs {v[f, j]:.1f} rad/s {where(f)}, {v[f, j] / bounds.speed[j]:.1f}x "
+                f"its limit of {bounds.speed[j]:.2f} rad/s in the {bounds.profile} profile")
+    else:
+        f, j = fa, ja
+        what = (f"at its hardest, {C.JOINT_NAMES[j]} needs {acc[f, j]:.0f} rad/s^2 {where(f)}, "
+                f"{acc[f, j] / bounds.acc[j]:.1f}x its bound of {bounds.acc[j]:.0f} rad/s^2 in the {bounds.profile} profile")
+    jump = abs(float(q[min(f + 1, len(q) - 1), j] - q[f, j]))
+    what += f" ({jump:.2f} rad in one frame)"
+    if jump > tol.max_frame_jump:  # no slowing removes a jump between two frames
+        what += f"; that is a flip (over the {tol.max_frame_jump:g} rad continuity bound), which no slowing removes"
+    return what
+
+
+def _frame_ratios(clip: MotionClip, bounds: Bounds) -> tuple[np.ndarray, np.ndarray]:
     """Per frame: the largest joint speed over its servo limit, and acceleration over the bound."""
-    lim = servo_speed_limits(tol.speed_margin)
     q = clip.joint_pos
     mean_v = np.abs(np.diff(q, axis=0)) * clip.fps
     v = np.maximum(np.abs(clip.joint_vel), np.maximum(np.pad(mean_v, ((0, 1), (0, 0))), np.pad(mean_v, ((1, 0), (0, 0)))))
     acc = np.zeros_like(q)
     if len(q) > 2:
         acc[1:-1] = np.abs(np.diff(q, n=2, axis=0)) * clip.fps ** 2
-    return (v / lim).max(axis=1), acc.max(axis=1) / tol.max_joint_acc
+    return (v / bounds.speed).max(axis=1), (acc / bounds.acc).max(axis=1)
+
+
+def _capped(opts: RetargetOptions, amp: float, warp: np.ndarray, has_flight: bool) -> str:
+    """Which caps the automatic rounds reached, in words."""
+    parts = [f"slowed {warp.max():.2f}x (max_time_stretch {opts.max_time_stretch:g})"]
+    if has_flight:
+        parts.append(f"amplitude {amp:.3f} (min_amplitude {opts.min_amplitude:g}; flights keep the Froude rate)")
+    return "it is still too fast at the caps of the automatic slow-down: " + ", ".join(parts)
 
 
 def flight_frames(ha: HumanAnalysis) -> np.ndarray:
@@ -138,9 +176,12 @@ def flight_frames(ha: HumanAnalysis) -> np.ndarray:
 
 
 def retarget(human: S.HumanMotion, options: RetargetOptions | None = None, name: str | None = None,
-             verbose: bool = False, **overrides) -> Retargeted:
+             verbose: bool = False, robot=None, profile: str | None = None, **overrides) -> Retargeted:
     """Retarget a HumanMotion onto Bez (see the module docstring); returns the clip, the
-    validator's problems and facts about the scaling, contacts and flights."""
+    validator's problems and facts about the scaling, contacts and flights. `robot` (a robot
+    config, e.g. `conf/robot/thesis_pd.yaml` composed) sets the servo speeds and accelerations the
+    rounds aim under and the validator judges by; `profile` names it in messages. RetargetError
+    when the automatic rounds reach their caps and the clip is still too fast."""
     opts = options or RetargetOptions()
     if overrides:
         opts = replace(opts, **overrides)
@@ -163,6 +204,7 @@ def retarget(human: S.HumanMotion, options: RetargetOptions | None = None, name:
     stretch0 = 1.0 if opts.time_stretch is None else float(opts.time_stretch)
     warp = np.full(T, stretch0)
     tol = Tolerances()
+    bounds = Bounds.of(tol, robot, profile)
     name = name or human.name
     history = []
     m = opts.speed_margin
@@ -171,7 +213,7 @@ def retarget(human: S.HumanMotion, options: RetargetOptions | None = None, name:
     started = time.monotonic()
     for rnd in range(opts.max_rounds):
         clip, meta = build_clip(ha, geo, ik, bopts, amp, warp, name, 1.0 if opts.horizontal is None else opts.horizontal)
-        rv, ra = _frame_ratios(clip, tol)
+        rv, ra = _frame_ratios(clip, bounds)
         score = max(float(rv.max()), float(ra.max()))
         if best is None or score < best[0] - 1e-9:
             best = (score, clip, meta)
@@ -189,22 +231,18 @@ def retarget(human: S.HumanMotion, options: RetargetOptions | None = None, name:
             break
         over = _over_budget(opts, warp, clip, started)
         if over:
-            raise RetargetError(f"{name}: {over}; {_worst_joint(best[1], tol)}. Slowing down cannot remove a "
-                                "jump of a joint between frames (an IK flip), and a clip this slow is no "
-                                "longer the motion: it is refused")
-        changed = False
+            raise RetargetError(f"{name}: {over}; {_worst_joint(best[1], bounds, tol)}: refused")
+        before = (amp, bopts.smooth, warp.copy())
         if has_flight and opts.amplitude is None and locked.any() and amp > opts.min_amplitude:
             rvl = float(rv[locked].max())
             if rvl > 1.0:
                 # joint speeds scale about as sqrt(amplitude) at the Froude rate (accelerations
                 # hardly change with it: those the low-pass has to handle)
                 amp = max(opts.min_amplitude, amp * float(np.clip((m / rvl) ** 2, 0.5, 0.95)))
-                changed = True
             ral = float(ra[locked].max())
             if ral > 1.0 and bopts.smooth < opts.max_smooth:
                 # accelerations near a flight: low-pass harder (slowing down is not allowed there)
                 bopts = replace(bopts, smooth=min(opts.max_smooth, bopts.smooth * max(1.15, math.sqrt(ral / m))))
-                changed = True
         if opts.time_stretch is None:
             need = np.maximum(1.0, np.maximum(rv / m, np.sqrt(ra / m)))
             if has_flight:
@@ -217,11 +255,14 @@ def retarget(human: S.HumanMotion, options: RetargetOptions | None = None, name:
                 if not has_flight:
                     hk = np.full(T, hk.max())
                 warp = warp * (1.0 + (np.maximum(hk, 1.0) * 1.03 - 1.0) * (lock_w if has_flight else 1.0))
-                changed = True
-        if not changed:
-            break
+                # the cap: slower than this is no longer the motion (and a flip is never slow enough)
+                warp = np.minimum(warp, max(opts.max_time_stretch, stretch0))
+        if (amp, bopts.smooth) == before[:2] and np.array_equal(warp, before[2]):
+            # every knob is at its cap (or cannot help) and the clip is still too fast: refused
+            raise RetargetError(f"{name}: {_capped(opts, amp, warp, has_flight)}; "
+                                f"{_worst_joint(best[1], bounds, tol)}: refused")
     _, clip, meta = best
-    problems = validate_clip(clip)
+    problems = validate_clip(clip, robot=robot, profile=profile)
     info = dict(meta)
     info["rounds"] = history
     info["human"] = {"name": human.name, "fps": human.fps, "frames": human.num_frames,

@@ -1,6 +1,8 @@
 """Whole-body IK backends for retargeting: mink (if installed) or damped least squares on
 MuJoCo Jacobians. Both solve torso, feet and hands targets with a posture task toward the ready
-pose and the joint limits."""
+pose and the joint limits; given `step`, each hinge joint also stays within `step` rad of the
+warm start (the previous frame's solution), so that a frame cannot jump to another branch of the
+IK (a hip pitch snapping from one limit to the other) however the targets move."""
 
 from __future__ import annotations
 
@@ -8,6 +10,18 @@ import mujoco
 import numpy as np
 
 SIDES = ("left", "right")
+
+
+def step_bounds(q0, lower, upper, step: float | None):
+    """qpos bounds [nq] of the limited hinge joints: their range, narrowed to q0 +- step."""
+    if step is None:
+        return lower, upper
+    hinge = np.flatnonzero(upper < 1e9)  # limited joints (the free joint's bounds are +-mjMAXVAL)
+    lo, hi = lower.copy(), upper.copy()
+    lo[hinge] = np.maximum(lower[hinge], np.minimum(q0[hinge], upper[hinge]) - step)
+    hi[hinge] = np.minimum(upper[hinge], np.maximum(q0[hinge], lower[hinge]) + step)
+    return lo, hi
+
 
 def mink_available() -> bool:
     try:
@@ -33,11 +47,15 @@ class _MinkIK:
         self.feet = {s: mink.FrameTask(f"{s}_foot", "body", position_cost=30.0, orientation_cost=3.0) for s in SIDES}
         self.posture = mink.PostureTask(model, cost=1e-3)
         self.limits = [mink.ConfigurationLimit(model)]
+        self.range = (self.limits[0].lower.copy(), self.limits[0].upper.copy())
         self.solver = "daqp" if "daqp" in qpsolvers.available_solvers else qpsolvers.available_solvers[0]
         self.iterations = iterations
 
-    def solve(self, q0, torso_pos, torso_quat, feet, posture_q):
+    def solve(self, q0, torso_pos, torso_quat, feet, posture_q, step: float | None = None):
+        """The pose nearest the targets, warm-started at q0 (and within `step` of it)."""
         mink = self.mink
+        # the limit's bounds are what mink keeps each iterate within: narrowed around the warm start
+        self.limits[0].lower, self.limits[0].upper = step_bounds(np.asarray(q0, float), *self.range, step)
         self.conf.update(q0)
         self.torso.set_target(mink.SE3.from_rotation_and_translation(mink.SO3(np.asarray(torso_quat, float)), torso_pos))
         for s, (p, qq) in feet.items():
@@ -66,6 +84,9 @@ class _DlsIK:
         lo, hi = model.jnt_range[:, 0], model.jnt_range[:, 1]
         self.limited = [(model.jnt_qposadr[j], lo[j], hi[j]) for j in range(model.njnt)
                         if model.jnt_type[j] == mujoco.mjtJoint.mjJNT_HINGE and model.jnt_limited[j]]
+        self.range = (np.full(model.nq, -1e10), np.full(model.nq, 1e10))
+        for adr, a, b in self.limited:
+            self.range[0][adr], self.range[1][adr] = a, b
         self.jacp = np.zeros((3, model.nv))
         self.jacr = np.zeros((3, model.nv))
 
@@ -81,9 +102,11 @@ class _DlsIK:
         mujoco.mj_jacBody(self.model, d, self.jacp, self.jacr, body)
         return np.concatenate([wp * e_p, wr * e_r]), np.vstack([wp * self.jacp, wr * self.jacr])
 
-    def solve(self, q0, torso_pos, torso_quat, feet, posture_q):
+    def solve(self, q0, torso_pos, torso_quat, feet, posture_q, step: float | None = None):
+        """The pose nearest the targets, warm-started at q0 (and within `step` of it)."""
         m, d = self.model, self.data
         q = np.array(q0, dtype=float)
+        lower, upper = step_bounds(q, *self.range, step)
         w_post = 1e-3  # weights as mink applies its costs (residual times cost)
         for _ in range(self.iterations):
             d.qpos[:] = q
@@ -101,8 +124,8 @@ class _DlsIK:
             e, J = np.concatenate(es), np.vstack(Js)
             dv = np.linalg.solve(J.T @ J + 1e-12 * np.eye(m.nv), J.T @ e)
             mujoco.mj_integratePos(m, q, dv, 1.0)
-            for adr, lo, hi in self.limited:
-                q[adr] = min(max(q[adr], lo), hi)
+            for adr, _, _ in self.limited:
+                q[adr] = min(max(q[adr], lower[adr]), upper[adr])
             if np.abs(dv).max() < 1e-9:
                 break
         return q

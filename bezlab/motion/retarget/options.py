@@ -15,7 +15,7 @@ class RetargetOptions:
     auto_limits: bool = True            # rebuild slower / smaller until servo speed and acceleration fit
     speed_margin: float = 0.9           # aim at this fraction of the servo speed and acceleration bounds
     max_rounds: int = 8
-    max_time_stretch: float = 4.0       # the automatic slow-down stops here (a flip no slowing removes)
+    max_time_stretch: float = 8.0       # the automatic slow-down stops here (slower is no longer the motion)
     max_duration: float = 120.0         # s of robot time a retargeted clip may last
     max_seconds: float = 120.0          # wall-clock budget of the rounds
     min_amplitude: float = 0.05         # the automatic amplitude goes no lower
@@ -40,6 +40,8 @@ class RetargetOptions:
     debug: bool = False
     backend: str = "auto"               # "mink", "dls" or "auto" (mink when installed)
     ik_iterations: int = 30
+    max_ik_step: float | None = 0.2     # rad a joint may move between IK frames (None: unbounded); well under
+                                        # the validator's 0.5 rad flip bound, well over what a servo moves
     toe_height: float | None = None     # m the toe point sits above the floor (None: from the source)
     start: float | None = None          # s of the human clip
     end: float | None = None
