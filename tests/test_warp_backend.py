@@ -129,3 +129,33 @@ def test_blown_up_world_is_reset_alone(walk_pair):
     out = env.step(td)
     assert out["next", "unstable"][:, 0].tolist() == [False, True, False, False]
     assert np.isfinite(env.sim.qpos).all() and torch.isfinite(out["next", "observation"]).all()
+
+
+@pytest.mark.slow
+def test_host_copies_match_warp_memory(walk_pair):
+    """A GPU's path (host copies uploaded and downloaded around each step), run on the CPU
+    device beside the zero-copy path: resets, pushes, a per-world mass and steps agree exactly."""
+    from bezlab.envs.sim_warp import WarpSim
+
+    model, substeps = walk_pair[1].sim.model, walk_pair[1].sim.substeps
+    sims = [WarpSim(model, N, substeps, host_copies=copies) for copies in (False, True)]
+    ids = np.arange(N)
+    qpos = np.repeat(sims[0].ready_qpos[None], N, axis=0)
+    qvel = np.zeros((N, model.nv))
+    qvel[:, 6:] = 0.3 * np.sin(np.arange(N * (model.nv - 6))).reshape(N, -1)
+    for sim in sims:
+        sim.expand("body_mass")[1] *= 1.3
+        sim.set_const(ids)
+        sim.reset(ids, qpos, qvel)
+    for k in range(6):
+        for sim in sims:
+            sim.ctrl[:] = sim.ready_joints + 0.2 * np.sin(k + np.arange(18))
+            if k == 2:
+                sim.push(np.array([2]), np.array([[0.3, -0.2]]))
+            if k == 4:
+                sim.reset(np.array([0]), qpos[:1], np.zeros((1, model.nv)))
+            assert len(sim.step()) == 0
+        for field in ("qpos", "qvel", "site_xpos", "xquat", "actuator_force", "ctrl"):
+            np.testing.assert_array_equal(getattr(sims[1], field), getattr(sims[0], field), err_msg=field)
+    np.testing.assert_array_equal(sims[1].expanded("body_subtreemass"), sims[0].expanded("body_subtreemass"))
+    assert sims[1].expanded("body_subtreemass")[1, 0] != sims[1].expanded("body_subtreemass")[0, 0]

@@ -2,9 +2,11 @@
 
 The state arrays bezlab reads and writes (qpos, qvel, ctrl, mocap_pos, site_xpos, xpos, xquat,
 actuator_force) are (N, ...) float32 numpy arrays as in `BezSim`. On warp's CPU device they are
-views of warp's own memory (no copy); on a GPU they are pinned host copies, uploaded before each
-control step and downloaded after it, so that the numpy env above runs unchanged. The engine's
-own stepping (`physics_step`) stays on the device: a CUDA graph of the sub-steps on a GPU.
+views of warp's own memory (no copy); on a GPU they are pinned host copies, so that the numpy env
+above runs unchanged: the state the env writes is uploaded before each control step, qpos and
+qvel are downloaded after it, and the derived fields (site_xpos, xpos, xquat, actuator_force)
+only when first read in that step. The engine's own stepping (`physics_step`) stays on the
+device: a CUDA graph of the sub-steps on a GPU.
 """
 
 from __future__ import annotations
@@ -27,7 +29,8 @@ MAX_QACC = 1e10
 # geoms, 4 rows per pyramidal contact plus joint limits; a world over them is flagged unstable
 NCONMAX, NJMAX = 64, 320
 WRITTEN = ("qpos", "qvel", "ctrl", "mocap_pos")  # what the env writes between steps
-READ = ("qpos", "qvel", "site_xpos", "xpos", "xquat", "actuator_force")  # what it reads after
+STATE = ("qpos", "qvel")  # what it reads after every step
+DERIVED = ("site_xpos", "xpos", "xquat", "actuator_force")  # what some terms read, copied on demand
 # model fields that set_const recomputes from masses and inertias: per robot once those are
 INERTIA_DERIVED = ("body_subtreemass", "body_invweight0", "dof_invweight0", "actuator_acc0")
 
@@ -37,15 +40,36 @@ def default_device() -> str:
     return "cuda" if wp.is_cuda_available() else "cpu"
 
 
+class Derived:
+    """A derived field of the data as a host array, downloaded on its first read after a step."""
+
+    def __set_name__(self, owner, name: str) -> None:
+        self.name = name
+
+    def __get__(self, sim, owner=None):
+        if sim is None:
+            return self
+        if self.name not in sim._fresh:
+            sim._download((self.name,))
+            sim._fresh.add(self.name)
+        return sim._hosts[self.name]
+
+
 class WarpSim(RobotLayout):
-    """MuJoCo Warp's model and data for N worlds; the arrays bezlab uses are (N, ...) numpy."""
+    """MuJoCo Warp's model and data for N worlds; the arrays bezlab uses are (N, ...) numpy.
+
+    `host_copies` (default: on a GPU) keeps host copies of the arrays and syncs them; on warp's
+    CPU device the arrays are warp's own unless it is set (the tests check the copies so)."""
 
     backend = "warp"
+    site_xpos, xpos, xquat, actuator_force = Derived(), Derived(), Derived(), Derived()
 
-    def __init__(self, model: mujoco.MjModel, num_envs: int, substeps: int, device: str | None = None):
+    def __init__(self, model: mujoco.MjModel, num_envs: int, substeps: int, device: str | None = None,
+                 host_copies: bool | None = None):
         super().__init__(model, num_envs, substeps)
         wp.config.quiet = True  # no line per compiled module
         self.device = wp.get_device(device or default_device())
+        self.host_copies = self.device.is_cuda if host_copies is None else bool(host_copies)
         # start every world standing: MuJoCo's qpos0 has the robot inside the floor, which
         # overflows the contact buffers on the first step
         start = mujoco.MjData(model)
@@ -55,9 +79,12 @@ class WarpSim(RobotLayout):
             self.mw = mjw.put_model(model)
             self.dw = mjw.put_data(model, start, nworld=num_envs, nconmax=NCONMAX, njmax=NJMAX)
             self._reset_mask = wp.zeros(num_envs, dtype=bool)
-        self._pairs: dict[str, tuple] = {}  # field -> (device array, host array) on a GPU
-        for name in (*WRITTEN, *READ):
-            setattr(self, name, self._host(name, getattr(self.dw, name)))
+        self._pairs: dict[str, tuple] = {}  # field -> (device array, host array) with host copies
+        self._hosts = {name: self._host(name, getattr(self.dw, name)) for name in (*WRITTEN, *DERIVED)}
+        self.qpos, self.qvel, self.ctrl, self.mocap_pos = (self._hosts[k] for k in WRITTEN)
+        self._fresh = set(DERIVED)  # the derived fields whose host copy is current
+        mocap_bodies = np.flatnonzero(model.body_mocapid >= 0)
+        self._mocap_pos0 = model.body_pos[mocap_bodies[np.argsort(model.body_mocapid[mocap_bodies])]]
         # torch views of warp's memory on its device, for the checks done there
         self._torch = {k: wp.to_torch(getattr(self.dw, k)) for k in ("qpos", "qvel", "qacc")}
         self._overflow = wp.to_torch(self.dw.overflow)
@@ -69,9 +96,9 @@ class WarpSim(RobotLayout):
 
     # ------------------------------------------------------------ host <-> device
     def _host(self, name: str, array):
-        if self.device.is_cpu:
+        if not self.host_copies:
             return array.numpy()  # a view: warp's CPU arrays are plain host memory
-        host = wp.empty(array.shape, dtype=array.dtype, device="cpu", pinned=True)
+        host = wp.empty(array.shape, dtype=array.dtype, device="cpu", pinned=self.device.is_cuda)
         wp.copy(host, array)
         self._pairs[name] = (array, host)
         return host.numpy()
@@ -111,6 +138,10 @@ class WarpSim(RobotLayout):
                 mjw.step(self.mw, self.dw)
             self._eager_steps += 1
 
+    def synchronize(self) -> None:
+        """Wait for the device's queued work (timings: GPU launches return before they run)."""
+        wp.synchronize_device(self.device)
+
     def step(self) -> np.ndarray:
         """Advance every robot one control step; return the ids whose physics went bad: a
         non-finite qpos/qvel, a |qacc| over MuJoCo's limit, or a contact/constraint overflow."""
@@ -118,8 +149,14 @@ class WarpSim(RobotLayout):
         self._flush_model()
         self._upload(WRITTEN)
         self.physics_step()
-        self._download(READ)
+        self._stepped()
         return self._unstable()
+
+    def _stepped(self) -> None:
+        """After the engine ran: the state comes back now, the derived fields when read."""
+        self._download(STATE)
+        if self._pairs:
+            self._fresh.clear()
 
     def _unstable(self) -> np.ndarray:
         t = self._torch
@@ -142,20 +179,22 @@ class WarpSim(RobotLayout):
         self._mask.zero_()
         self._mask[torch.as_tensor(ids, device=self._mask.device)] = True
         with wp.ScopedDevice(self.device):
+            self._upload(WRITTEN)  # the device gets what the env wrote since the last step
             mjw.reset_data(self.mw, self.dw, reset=self._reset_mask)
+            # reset_data gave the reset worlds MuJoCo's defaults, as the C backend's reset does:
+            # the host copies follow (the env then writes its own ctrl and mocap targets)
+            self.ctrl[ids] = 0.0
+            self.mocap_pos[ids] = self._mocap_pos0
             self.qpos[ids] = qpos
             self.qvel[ids] = qvel
             self._upload(("qpos", "qvel"))
             mjw.kinematics(self.mw, self.dw)
-            self._download(("site_xpos",))
+            self._fresh.discard("site_xpos")
             lowest = self.site_xpos[ids][:, self.corner_sites, 2].min(axis=1)
             self.qpos[ids, self.root_qpos + 2] -= lowest - 1e-4
             self._upload(("qpos",))
             mjw.forward(self.mw, self.dw)
-        self._download(READ)
-        # reset_data gave the reset worlds MuJoCo's defaults (ctrl 0, mocap at its body): as the
-        # C backend's reset, which the env then overwrites
-        self._download(("ctrl", "mocap_pos"))
+        self._stepped()
 
     # ------------------------------------------------------------ per-robot model fields
     def expand(self, name: str) -> np.ndarray:
@@ -188,4 +227,4 @@ class WarpSim(RobotLayout):
         self._flush_model()
         with wp.ScopedDevice(self.device):
             mjw.set_const(self.mw, self.dw)
-        self._download(READ)
+        self._stepped()

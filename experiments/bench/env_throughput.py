@@ -1,14 +1,18 @@
 """Env steps/s of BezEnv beside MuJoCo's own stepping of the same model, in the same run.
 
     python experiments/bench/env_throughput.py [--seconds 3] [--sizes 1 64 256] [--memory 256 4096]
-                                               [--task walk_thesis] [--free-terms]
+                                               [--task walk_thesis] [--free-terms] [--backend warp]
 
-For each N: the physics-only limit is `mujoco.batch.Batch.step(nstep=substeps)` on the env's
-own compiled model (same timestep, sub-steps, threads), with the ready-pose targets held; the env
+For each N: the physics-only limit is the engine's own stepping of the env's compiled model (same
+timestep, sub-steps, threads), with the ready-pose targets held: `mujoco.batch.Batch.step(nstep=
+substeps)` for `--backend c`, `mujoco_warp.step` x substeps on the same warp Model and Data (a
+CUDA graph on a GPU) for `--backend warp`, whose default sizes are N = 1024, 4096, 8192 on a GPU
+and 8 on warp's CPU device (`--num-envs` is `--sizes`). The env
 figure is `BezEnv.step` with zero actions (TorchRL's step, observation, reward and done terms
 included). The ratio env/physics is the overhead the env adds. The floor column is the same loop
 on the smallest TorchRL env that steps the same batch (joint targets in, zeros out): what TorchRL's
-`step`/`step_mdp` and a TensorDict cost by themselves, the best ratio any EnvBase could reach here.
+`step`/`step_mdp` and a TensorDict cost by themselves, the best ratio any EnvBase could reach here
+(with warp, plus the host copies of the state that the numpy env reads: `WarpSim.step`).
 Peak memory is the resident-set high-water mark of a fresh process that builds the env and steps it.
 """
 
@@ -36,6 +40,8 @@ class FloorEnv(EnvBase):
         super().__init__(batch_size=env.batch_size)
         self._run_type_checks = False
         self.sim, self.ready, self.obs_dim, self.num_envs = env.sim, env.sim.ready_joints, env.obs_dim, env.num_envs
+        # the C batch's bare step; warp's step with the host copies the env cannot do without
+        self.advance = env.sim.physics_step if env.sim.backend == "c" else env.sim.step
         n = env.num_envs
         self.observation_spec = Composite(observation=Unbounded((n, self.obs_dim)), shape=(n,))
         self.action_spec = env.action_spec.clone()
@@ -54,7 +60,7 @@ class FloorEnv(EnvBase):
 
     def _step(self, tensordict):
         self.sim.ctrl[:] = self.ready + tensordict.get("action").numpy()
-        self.sim.batch.step(nstep=self.sim.substeps)
+        self.advance()
         return self._output(reward=True)
 
     def _set_seed(self, seed):
@@ -78,12 +84,13 @@ def precompute_terms(env) -> None:
 
 
 def physics_steps_per_s(env, seconds: float) -> float:
-    batch, substeps = env.sim.batch, env.sim.substeps
+    step, sync = env.sim.physics_step, getattr(env.sim, "synchronize", lambda: None)
     env.reset()
     n, start = 0, time.perf_counter()
     while time.perf_counter() - start < seconds:
-        batch.step(nstep=substeps)
+        step()
         n += 1
+    sync()  # a GPU runs the launches asynchronously: count them once done
     return n * env.num_envs / (time.perf_counter() - start)
 
 
@@ -101,12 +108,12 @@ def env_steps_per_s(env, seconds: float) -> float:
     return n * env.num_envs / (time.perf_counter() - start)
 
 
-def peak_memory_mb(num_envs: int) -> float:
+def peak_memory_mb(num_envs: int, overrides: list[str]) -> float:
     """Peak RSS of a child process that builds an env of `num_envs` robots and steps it 20 times."""
     code = (
         "import resource, torch, bezlab\n"
         "torch.set_num_threads(1)\n"
-        f"env = bezlab.make_env('walk', {num_envs}, seed=0)\n"
+        f"env = bezlab.make_env('walk', {num_envs}, {overrides!r}, seed=0)\n"
         "td = env.reset()\n"
         f"for _ in range(20):\n    td['action'] = torch.zeros({num_envs}, 18); td = env.step_mdp(env.step(td))\n"
         "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024)\n"
@@ -115,13 +122,22 @@ def peak_memory_mb(num_envs: int) -> float:
     return float(out.stdout.strip().splitlines()[-1])
 
 
+def warp_default_sizes() -> list[int]:
+    """The issue's GPU sizes on a GPU; one small batch on warp's (slow) CPU device."""
+    import warp as wp
+
+    return [1024, 4096, 8192] if wp.is_cuda_available() else [8]
+
+
 def main() -> None:
     import bezlab
 
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--seconds", type=float, default=6.0, help="time per N, for each side")
-    parser.add_argument("--sizes", type=int, nargs="+", default=[1, 64, 256])
-    parser.add_argument("--memory", type=int, nargs="*", default=[256, 4096])
+    parser.add_argument("--sizes", "--num-envs", type=int, nargs="+",
+                        help="robots N (default 1 64 256; warp: 1024 4096 8192 on a GPU, 8 on the CPU)")
+    parser.add_argument("--memory", type=int, nargs="*", help="N of the peak-memory runs (default 256 4096; warp: none)")
+    parser.add_argument("--backend", choices=("c", "warp"), default="c", help="sim.backend")
     parser.add_argument("--repeats", type=int, default=6,
                         help="alternating physics/env measurements of seconds/repeats each; medians kept")
     parser.add_argument("--task", default="walk", help="task config (walk: the CPU recipe's 15 terms; "
@@ -131,11 +147,16 @@ def main() -> None:
     parser.add_argument("--json", help="also write the figures to this file")
     args = parser.parse_args()
     torch.set_num_threads(1)  # MuJoCo's batch threads use the cores; torch would compete
+    overrides = [f"sim.backend={args.backend}"]
+    if args.sizes is None:
+        args.sizes = [1, 64, 256] if args.backend == "c" else warp_default_sizes()
+    if args.memory is None:
+        args.memory = [256, 4096] if args.backend == "c" else []
 
     rows = []
     print(f"{'N':>6} {'physics steps/s':>16} {'env steps/s':>12} {'ratio':>6} {'floor ratio':>12}")
     for n in args.sizes:
-        env = bezlab.make_env(args.task, n, seed=0)
+        env = bezlab.make_env(args.task, n, overrides, seed=0)
         if args.free_terms:
             precompute_terms(env)
         floor = FloorEnv(env)
@@ -155,15 +176,16 @@ def main() -> None:
     cfg = env.sim.model.opt
     print(f"task {args.task}: {len(env.obs_terms)} observation, {len(env.reward_terms)} reward, "
           f"{len(env.term_terms)} termination terms")
-    print(f"model: timestep {cfg.timestep:.5f} s, {env.sim.substeps} substeps/control step, "
-          f"{env.sim.batch.nthread} threads")
+    engine = (f"{env.sim.batch.nthread} threads" if args.backend == "c"
+              else f"mujoco_warp on {env.sim.device} (physics sub-steps/s = {env.sim.substeps} x steps/s)")
+    print(f"model: timestep {cfg.timestep:.5f} s, {env.sim.substeps} substeps/control step, {engine}")
     mem = {}
     for n in args.memory:
-        mem[n] = peak_memory_mb(n)
+        mem[n] = peak_memory_mb(n, overrides)
         print(f"peak memory at N={n}: {mem[n]:.0f} MB")
     if args.json:
         with open(args.json, "w") as f:
-            json.dump({"rows": rows, "peak_memory_mb": mem}, f, indent=2)
+            json.dump({"backend": args.backend, "rows": rows, "peak_memory_mb": mem}, f, indent=2)
 
 
 if __name__ == "__main__":

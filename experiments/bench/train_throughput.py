@@ -1,6 +1,7 @@
 """Training frames/s of bezlab-train beside the env's own frames/s under the same collector.
 
     python experiments/bench/train_throughput.py [--num-envs 128] [--frames 200000] [--json out.json]
+                                                 [--backend warp]
 
 In one process, at the same number of robots N and the walk task as configured (conf/):
   (a) env only: a TorchRL `Collector` over the walk env, batches of N x algo.horizon frames, with
@@ -72,14 +73,17 @@ def main() -> None:
                              "batches of 128 x 32)")
     parser.add_argument("--overrides", nargs="*", default=[],
                         help="extra Hydra overrides for both sides, e.g. algo=ppo_isaac")
+    parser.add_argument("--backend", choices=("c", "warp"), default="c",
+                        help="sim.backend: c (MuJoCo's C engine) or warp (MuJoCo Warp; GPU, else warp's CPU device)")
     parser.add_argument("--json", help="also write the figures to this file")
     args = parser.parse_args()
     torch.set_num_threads(1)  # as bezlab-train does: MuJoCo's batch threads use the cores
 
     cfg = compose_config("train", [f"num_envs={args.num_envs}", f"frames={args.frames}",
-                                   "eval.episodes=0", "record.steps=0", *args.overrides])
+                                   "eval.episodes=0", "record.steps=0", f"sim.backend={args.backend}",
+                                   *args.overrides])
     per_batch = cfg.num_envs * cfg.algo.horizon
-    print(f"walk env, N={cfg.num_envs}, algo={cfg.algo.name} (hidden {list(cfg.algo.hidden)}, "
+    print(f"walk env ({cfg.sim.backend} backend), N={cfg.num_envs}, algo={cfg.algo.name} (hidden {list(cfg.algo.hidden)}, "
           f"horizon {cfg.algo.horizon}, {cfg.algo.epochs} epochs, minibatch {cfg.algo.minibatch}), "
           f"{per_batch} frames/batch, {args.frames} frames, torch threads {torch.get_num_threads()}")
 
