@@ -159,3 +159,14 @@ def test_host_copies_match_warp_memory(walk_pair):
             np.testing.assert_array_equal(getattr(sims[1], field), getattr(sims[0], field), err_msg=field)
     np.testing.assert_array_equal(sims[1].expanded("body_subtreemass"), sims[0].expanded("body_subtreemass"))
     assert sims[1].expanded("body_subtreemass")[1, 0] != sims[1].expanded("body_subtreemass")[0, 0]
+
+
+@pytest.mark.slow
+def test_one_world_expands_in_place(walk_pair):
+    from bezlab.envs.sim_warp import WarpSim
+
+    sim = WarpSim(walk_pair[1].sim.model, 1, walk_pair[1].sim.substeps)
+    assert sim.expanded("body_mass") is None
+    sim.expand("body_mass")[0, 1] = 2.0
+    sim.set_const(np.arange(1))
+    assert sim.expanded("body_mass")[0, 1] == 2.0 and sim.expanded("body_subtreemass") is not None

@@ -200,14 +200,14 @@ class WarpSim(RobotLayout):
     def expand(self, name: str) -> np.ndarray:
         """Model field `name` per world [N, ...], writable (`opt.gravity` for an option). The
         first call gives the field a row per world (it had one row shared by all)."""
-        owner, field = (self.mw.opt, name[4:]) if name.startswith("opt.") else (self.mw, name)
-        array = getattr(owner, field)
-        if array.shape[0] != self.num_envs:
-            tiled = np.repeat(array.numpy(), self.num_envs, axis=0)
-            array = wp.array(tiled, dtype=array.dtype, device=self.device)
-            setattr(owner, field, array)
-            self._graph = None  # a captured graph holds the old array's address
-            self._pairs.pop(name, None)
+        if name not in self._expanded:
+            owner, field = self._owner(name)
+            array = getattr(owner, field)
+            if array.shape[0] != self.num_envs:  # one row shared by all worlds: one per world
+                tiled = np.repeat(array.numpy(), self.num_envs, axis=0)
+                array = wp.array(tiled, dtype=array.dtype, device=self.device)
+                setattr(owner, field, array)
+                self._graph = None  # a captured graph holds the old array's address
             self._expanded[name] = self._host(name, array)
         if name in self._pairs:  # on a GPU the caller writes the host copy: upload it before the physics runs
             self._model_pending.append(name)
@@ -215,9 +215,14 @@ class WarpSim(RobotLayout):
 
     def expanded(self, name: str) -> np.ndarray | None:
         """The per-world values of model field `name` as the engine holds them, or None if shared."""
-        owner, field = (self.mw.opt, name[4:]) if name.startswith("opt.") else (self.mw, name)
-        array = getattr(owner, field)
-        return array.numpy() if array.shape[0] == self.num_envs else None
+        if name not in self._expanded:
+            return None
+        owner, field = self._owner(name)
+        return getattr(owner, field).numpy()
+
+    def _owner(self, name: str) -> tuple:
+        """The warp struct holding model field `name` and the field's name in it."""
+        return (self.mw.opt, name[4:]) if name.startswith("opt.") else (self.mw, name)
 
     def set_const(self, ids: np.ndarray) -> None:
         """Recompute the constants derived from masses and inertias (of every world: warp's
