@@ -70,6 +70,8 @@ class WarpSim(RobotLayout):
         wp.config.quiet = True  # no line per compiled module
         self.device = wp.get_device(device or default_device())
         self.host_copies = self.device.is_cuda if host_copies is None else bool(host_copies)
+        if self.device.is_cuda and not self.host_copies:
+            raise ValueError("WarpSim on a GPU needs host_copies: the env reads numpy arrays")
         # start every world standing: MuJoCo's qpos0 has the robot inside the floor, which
         # overflows the contact buffers on the first step
         start = mujoco.MjData(model)
@@ -88,7 +90,7 @@ class WarpSim(RobotLayout):
         # torch views of warp's memory on its device, for the checks done there
         self._torch = {k: wp.to_torch(getattr(self.dw, k)) for k in ("qpos", "qvel", "qacc")}
         self._overflow = wp.to_torch(self.dw.overflow)
-        self._mask = wp.to_torch(self._reset_mask)
+        self._mask = self._host("reset_mask", self._reset_mask)  # written on the host: no torch/warp stream race
         self._expanded: dict[str, np.ndarray] = {}  # model field -> its per-world host array
         self._model_pending: list[str] = []  # expanded model fields written on the host since the last upload
         self._graph = None  # the captured sub-steps (CUDA only)
@@ -176,10 +178,10 @@ class WarpSim(RobotLayout):
         others' derived fields are then those of their current qpos."""
         self.steps += 1
         self._flush_model()
-        self._mask.zero_()
-        self._mask[torch.as_tensor(ids, device=self._mask.device)] = True
+        self._mask[:] = False
+        self._mask[ids] = True
         with wp.ScopedDevice(self.device):
-            self._upload(WRITTEN)  # the device gets what the env wrote since the last step
+            self._upload((*WRITTEN, "reset_mask"))  # the device gets what the env wrote since the last step
             mjw.reset_data(self.mw, self.dw, reset=self._reset_mask)
             # reset_data gave the reset worlds MuJoCo's defaults, as the C backend's reset does:
             # the host copies follow (the env then writes its own ctrl and mocap targets)
