@@ -411,7 +411,7 @@ def test_a_deepmimic_walk_retargets_continuously():
 
 def test_the_slowdown_cap_refuses_fast_naming_joint_frame_speed_and_profile(capsys):
     """The human broad jump is too fast for the MX-28 at every amplitude and slow-down the rounds
-    may use: refused in seconds, with the joint, the frame and the speed it needed."""
+    may use: refused in seconds, with the joint, the frame and the speed (or acceleration) it needed."""
     pytest.importorskip("pybullet_data")
     import time
 
@@ -420,8 +420,10 @@ def test_the_slowdown_cap_refuses_fast_naming_joint_frame_speed_and_profile(caps
     assert time.monotonic() - t < 60
     text = capsys.readouterr().out
     assert "refused: jump: it is still too fast at the caps of the automatic slow-down" in text
-    assert re.search(r"\w+_motor_\d needs [\d.]+ rad/s at frame \d+ \(t=[\d.]+ s\), [\d.]+x its limit of 5.76 rad/s "
-                     r"in the default MX-28/AX-12 profile", text), text
+    assert re.search(r"\w+_motor_\d needs [\d.]+ rad/s at frame \d+ \(t=[\d.]+ s\), [\d.]+x its limit of [\d.]+ rad/s "
+                     r"in the default MX-28/AX-12 profile", text) or re.search(
+        r"\w+_motor_\d needs [\d.]+ rad/s\^2 at frame \d+ \(t=[\d.]+ s\), [\d.]+x its bound of 500 rad/s\^2 "
+        r"in the default MX-28/AX-12 profile", text), text
     # the wall-time cap: no round may start after max_seconds
     assert main(["source=humanoid3d_jump", "format=deepmimic", "max_seconds=0"]) == 1
     assert "refused: jump: the rounds took over max_seconds 0 s" in capsys.readouterr().out

@@ -97,7 +97,8 @@ def _gate(u, lift, two_sided: bool, slip_clearance: float, ramp: float):
     """Progress 0 -> 1 across the floor, only while the sole is clear of it."""
     free = np.flatnonzero(lift >= slip_clearance)
     if len(free) >= 2:
-        u0, u1 = u[free[0]], u[free[-1]]
+        # by progress, not frame order: before a clip's first contact u runs from 1 down to 0
+        u0, u1 = u[free].min(), u[free].max()
         if not two_sided:
             u1 = 1.0
         return smoothstep((u - u0) / max(u1 - u0, 1e-6))

@@ -62,9 +62,17 @@ class _MinkIK:
             self.feet[s].set_target(mink.SE3.from_rotation_and_translation(mink.SO3(np.asarray(qq, float)), p))
         self.posture.set_target(posture_q)
         tasks = [self.torso, self.posture] + [self.feet[s] for s in SIDES]
+        alpha, last = 1.0, None
         for _ in range(self.iterations):
             v = mink.solve_ik(self.conf, tasks, 1.0, self.solver, damping=1e-6, limits=self.limits)
-            self.conf.integrate_inplace(v, 1.0)
+            if last is not None and float(v @ last) < 0.0:
+                # a step back against the last one: Gauss-Newton overshooting targets it cannot all
+                # reach, which left alone swings between two poses (and so from frame to frame)
+                alpha *= 0.5
+            else:  # steps that agree: back towards full Gauss-Newton steps (fast convergence)
+                alpha = min(1.0, 1.5 * alpha)
+            self.conf.integrate_inplace(v, alpha)
+            last = v
             if np.abs(v).max() < 1e-9:
                 break
         return self.conf.q.copy()
