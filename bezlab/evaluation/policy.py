@@ -66,7 +66,7 @@ def profile_of(cfg) -> str:
     return " ".join(parts)
 
 
-NOT_PHYSICS = {"nthread"}  # settings that change the speed of a run, not its physics
+NOT_PHYSICS = {"nthread", "backend"}  # settings that change the speed of a run (or where it runs), not its physics
 
 
 def _differences(a, b) -> int:

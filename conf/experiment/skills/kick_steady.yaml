@@ -1,39 +1,38 @@
 # @package _global_
 # Skill recipe: the shipped kick (policy:kick, made by +experiment/skills=kick) trained on to stay
-# up through the 2 s follow-through and across physics: its actor and normaliser, a fresh critic
-# fitted alone first, the kick recipe's last-stage rewards from the first frame (after-kick
-# penalties on, a fall costs -200), and randomization=robust (the thesis's randomisation widened
-# to softer/harder contacts, friction down to 0.4x, tired servos).
+# up through the 2 s follow-through: its actor and normaliser, a fresh critic fitted alone first,
+# the kick recipe's last-stage rewards from the first frame (after-kick penalties on), a fall
+# costing more (-200 -> -300) and the ball's speed paid only up to 1.8 m/s: above the 1.5 m/s
+# target a harder swing earns nothing, so it is not worth the fall it risks.
 # Target (issue 12): >= 1.5 m/s, 10/10 accurate, fell <= 1/10, and held-out physics keeping
 # >= 80 % of the speed with at most one extra fall.
 defaults:
   - override /task: kick
-  - override /randomization: robust
   - _self_
 
 experiment:
   name: skills/kick_steady
   parent: skills/kick
   init_from_parent: false
-  change: "from the shipped kick: follow-through penalties and fall -200 from the start, randomization=robust"
-  note: ""
+  change: "from the shipped kick: follow-through penalties from the start, fall -300, ball speed paid up to 1.8 m/s"
+  note: "v1 (fall -200, randomization=robust, ball speed uncapped, 2 M frames, 25.5 min beside three trainings): 1.46 m/s, 3/10 accurate, fell 10/10 (eval seed 1000)"
   claim: ""
-  changes: [init_from, randomization, frames, task.rewards]
+  changes: [init_from, frames, task.rewards]
 init_from: policy:kick
 algo:
   critic_warmup: 10
-frames: 2_000_000
+frames: 1_500_000
 task:
   episode_length_s: 3.0
   rewards:
     velocity_to_ball: {weight: 1.0, max_speed: 0.5, until_kicked: 0.05}
-    ball_velocity_forward: {weight: 3.0, min_speed: 0.0}
+    ball_velocity_forward: {weight: 3.0, min_speed: 0.0, max_speed: 1.8}
     win: {weight: 0.2, bonus: 100.0, time_scaled: false}
     velocity_after_kick: {weight: -0.5, distance: 0.1}
     height_after_kick: {weight: -5.0, target: 0.32, distance: 0.1}
     alive: {weight: 0.3}
     upright: {weight: 0.2}
-    fall: {weight: -200.0}
+    fall: {weight: -300.0}
     action_rate: {weight: -0.01}
   terminations:
     ball_in_goal: null
