@@ -209,3 +209,8 @@ def test_a_limit_to_limit_flip_is_a_continuity_problem():
     (jump,) = [p for p in validate_clip(flipped) if p.check == "continuity"]
     assert jump.joint == "left_leg_motor_2" and jump.frame == 39 and "1.00 rad" in jump.message
     assert not [p for p in validate_clip(walk) if p.check == "continuity"]
+    from bezlab.motion.validate import check_clip
+
+    with pytest.raises(ValueError, match=r"\[continuity\] left_leg_motor_2 jumps 1.00 rad between frame 39 "
+                                         r"\(t=[\d.]+ s\) and the next frame \(a flip; the bound is 0.50 rad\)"):
+        check_clip(flipped)

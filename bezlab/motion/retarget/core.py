@@ -261,6 +261,9 @@ def retarget(human: S.HumanMotion, options: RetargetOptions | None = None, name:
             # every knob is at its cap (or cannot help) and the clip is still too fast: refused
             raise RetargetError(f"{name}: {_capped(opts, amp, warp, has_flight)}; "
                                 f"{_worst_joint(best[1], bounds, tol)}: refused")
+    else:  # every round was too fast: the best of them is still
+        raise RetargetError(f"{name}: still too fast after {opts.max_rounds} rounds (max_rounds) of the automatic "
+                            f"slow-down; {_worst_joint(best[1], bounds, tol)}: refused")
     _, clip, meta = best
     problems = validate_clip(clip, robot=robot, profile=profile)
     info = dict(meta)
