@@ -1,9 +1,10 @@
 """BezEnv: N Bez robots in one batch-locked TorchRL environment.
 
 One `step` writes joint targets for all robots, advances MuJoCo `sim.substeps` physics steps
-(`sim.backend`: `c`, MuJoCo's C engine on a thread pool, or `warp`, MuJoCo Warp), and returns the observation, the weighted sum of the
-reward terms, every term's weighted value under `("reward_terms", name)`, and done flags
-(`reward_terms` and `termination_terms` are left out for a task that has none of them).
+(`sim.backend`: `c`, MuJoCo's C engine on a thread pool, or `warp`, MuJoCo Warp), and returns
+the observation, the weighted sum of the reward terms, every term's weighted value under
+`("reward_terms", name)`, and done flags (`reward_terms` and `termination_terms` are left out
+for a task that has none of them).
 An action is [N, 18] floating point (cast to float32, clipped to [-1, 1]); a robot whose action
 row is not finite is handled as one whose physics blew up: reset, flagged `unstable`.
 """
@@ -56,9 +57,9 @@ class BezEnv(EnvBase):
     """Batch-locked env of `num_envs` robots; `cfg` holds `task`, `sim` and `robot` (conf/).
 
     Its tensors are on the CPU (the terms read numpy views of the physics): `device` must be
-    "cpu", also with `sim.backend=warp`, whose physics then runs on a GPU when there is one. `seed=None`
-    seeds 0, so that an env built without a seed is reproducible; `env.set_seed(None)` later
-    draws a fresh nondeterministic seed instead.
+    "cpu", also with `sim.backend=warp`, whose physics runs on a GPU when there is one.
+    `seed=None` seeds 0, so that an env built without a seed is reproducible; `env.set_seed(None)`
+    later draws a fresh nondeterministic seed instead.
     """
 
     batch_locked = True
