@@ -26,3 +26,35 @@ def test_a_recorded_walk_plays_back_through_the_physics_as_recorded(tmp_path):
     arrays["start_qvel"][6:] += 0.5
     np.savez(tmp_path / "perturbed.npz", **{**dict(np.load(path)), **arrays})
     assert playback(tmp_path / "perturbed.npz")["joint_error_max"] > 1e-3
+
+
+def recorded_builtin_clips():
+    from bezlab.motion.clip import available_clips, data_dir
+
+    return [c for c in available_clips() if "servo_target" in np.load(data_dir() / f"{c}.npz")]
+
+
+def test_the_built_in_recorded_clips_fly_land_and_stay_up_when_played_back():
+    names = recorded_builtin_clips()
+    assert "hop" in names  # the AMP jump's reference motion is one of them
+    for name in names:
+        clip = load_clip(name)
+        proof = playback(name)
+        assert proof["flights"] >= 6 and not proof["fell"], (name, proof)
+        assert proof["joint_error_max"] < 1e-6, (name, proof)
+        assert clip.meta["playback"]["flights"] == proof["flights"]  # what its meta claims holds
+
+
+def test_a_recorded_clip_is_judged_as_physics_and_a_kinematic_one_as_kinematics():
+    from bezlab.motion.validate import Tolerances, recorded_tolerances, validate_clip
+
+    clip = load_clip("jump")  # made by hand, not recorded: the kinematic checks apply
+    assert "recorded_in" not in clip.meta and validate_clip(clip) == []
+    from bezlab.motion.clip import MotionClip
+
+    sunk = MotionClip(fps=clip.fps, root_pos=clip.root_pos - [0, 0, 0.008], root_quat=clip.root_quat,
+                      joint_pos=clip.joint_pos, name="sunk")  # every sole corner 8 mm into the floor
+    assert any(p.check == "floor_penetration" for p in validate_clip(sunk))
+    sunk.meta["recorded_in"] = "robot=bez sim=default"  # the contact solver made that depth
+    assert validate_clip(sunk) == [] and not recorded_tolerances().check_contacts
+    assert validate_clip(sunk, tol=Tolerances())  # asked for kinematic tolerances, it still fails

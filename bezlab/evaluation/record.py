@@ -35,8 +35,8 @@ def flight_phases(in_air: np.ndarray) -> int:
 @torch.no_grad()
 def record_attempts(env, policy, steps: int) -> dict[str, np.ndarray]:
     """Every robot's deterministic attempt of `steps` control steps: qpos [T+1, N, nq], qvel0
-    [N, nv], servo targets [T, N, 18], in_air [T, N], fell [N] (below the fall height or ended
-    early), unstable [N]."""
+    [N, nv], servo targets [T, N, 18], in_air [T, N], fell [N] (below the fall height, or the
+    episode ended before `steps`), unstable [N]."""
     sim, n = env.sim, env.num_envs
     td = env.reset()
     qpos, targets, in_air = [sim.qpos.copy()], [], []
@@ -44,7 +44,7 @@ def record_attempts(env, policy, steps: int) -> dict[str, np.ndarray]:
     alive = np.ones(n, dtype=bool)
     unstable = np.zeros(n, dtype=bool)
     with set_exploration_type(ExplorationType.DETERMINISTIC):
-        for _ in range(steps):
+        for t in range(steps):
             td["action"] = policy(td)["action"]
             out = env.step(td)
             nxt = out["next"]
@@ -54,7 +54,9 @@ def record_attempts(env, policy, steps: int) -> dict[str, np.ndarray]:
             in_air.append((env.state.foot_contact < 0).all(-1).numpy())
             unstable |= alive & nxt["unstable"].squeeze(-1).numpy()
             low = env.state.torso_pos[:, 2].numpy() < env.fall_height
-            alive &= ~(nxt["done"].squeeze(-1).numpy() | low)
+            # a robot whose episode ended (a fall term, or its time limit before `steps`) stops counting
+            ended = nxt["terminated"].squeeze(-1).numpy() | (nxt["truncated"].squeeze(-1).numpy() & (t < steps - 1))
+            alive &= ~(ended | low)
             td = env.step_mdp(out)
     return {"qpos": np.stack(qpos), "qvel0": qvel0, "targets": np.stack(targets), "in_air": np.stack(in_air),
             "fell": ~alive, "unstable": unstable}
@@ -140,6 +142,7 @@ def record(checkpoint: str, out: str | Path, robots: int = 16, seconds: float = 
         raise ValueError(f"every one of the {robots} attempts fell or went unstable: nothing to record")
     robot = int(np.flatnonzero(ok)[np.argmax(flights[ok])])
     meta = {"made_by": "recorded from a policy in the physics (bezlab.evaluation.record)",
+            "recorded_in": profile,  # the validator judges it with recorded_tolerances()
             "source": str(checkpoint), "task": str(cfg.task.name), "profile": profile,
             "overrides": profile.split(), "seed": seed, "robot": robot, "attempts": robots,
             "attempts_standing": int(ok.sum()), "flights": int(flights[robot])}

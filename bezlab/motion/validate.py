@@ -72,6 +72,18 @@ class Tolerances:
     key_pos_tol: float = 1e-3           # m between stored key points and forward kinematics
     max_frame_jump: float = 0.5         # rad a joint may move between two frames (more: a flip, e.g. an IK
                                         # solution snapping from one limit to the other)
+    acc_margin: float = 1.0             # allowed acceleration = margin * the bound (max_joint_acc or the profile's)
+    check_contacts: bool = True         # floor penetration and foot slip
+
+
+def recorded_tolerances() -> Tolerances:
+    """Tolerances for a clip recorded in the physics (its meta names `recorded_in`): the simulator
+    made its contacts, so penetration and slip are the contact solver's (soft contacts let a loaded
+    sole corner sink ~12 mm on landing, which the kinematic checks then also read as sliding), and
+    impacts back-drive joints past their no-load speed (up to 1.5x) and their own acceleration
+    bound (up to 4x); MuJoCo's joint limits are soft, so a loaded joint passes one by up to 0.02
+    rad. Non-finite values, continuity, key points and flight ballistics are judged as usual."""
+    return Tolerances(joint_limit_tol=0.02, speed_margin=1.5, acc_margin=4.0, check_contacts=False)
 
 
 def servo_speed_limits(margin: float = 1.0, robot=None) -> np.ndarray:
@@ -126,7 +138,7 @@ def validate_clip(clip: MotionClip, tol: Tolerances | None = None, robot=None, p
     config, e.g. the training run's `cfg.robot`), the servo-speed and acceleration bounds are
     that profile's, so a clip can pass for `robot=thesis_pd` and fail for the default servos;
     `profile` names it in the messages."""
-    tol = tol or Tolerances()
+    tol = tol or (recorded_tolerances() if clip.meta.get("recorded_in") else Tolerances())
     if overrides:
         tol = Tolerances(**{**tol.__dict__, **overrides})
     problems: list[Problem] = []
@@ -181,7 +193,7 @@ def validate_clip(clip: MotionClip, tol: Tolerances | None = None, robot=None, p
     if len(q) >= 3:
         acc = np.abs(np.diff(q, n=2, axis=0)) * fps * fps
         acc = np.pad(acc, ((1, 1), (0, 0)))
-        bound = np.full(len(J), tol.max_joint_acc) if robot is None else acceleration_bounds(robot)
+        bound = tol.acc_margin * (np.full(len(J), tol.max_joint_acc) if robot is None else acceleration_bounds(robot))
         problems += _per_column(
             "smoothness", clip, acc - bound, acc, J,
             lambda n, f, v: f"{n} accelerates at {v:.0f} rad/s^2 at {_where(clip, f)}; "
@@ -193,7 +205,7 @@ def validate_clip(clip: MotionClip, tol: Tolerances | None = None, robot=None, p
     corners = kin.corners(qpos)  # [T, 8, 3]
     z = corners[..., 2]
     names = C.FOOT_CORNER_SITES
-    problems += _per_column(
+    problems += [] if not tol.check_contacts else _per_column(
         "floor_penetration", clip, -tol.penetration_tol - z, z, names,
         lambda n, f, v: f"sole corner {n} is {-v * 1000:.1f} mm below the floor at {_where(clip, f)} "
                         f"(tolerance {tol.penetration_tol * 1000:.1f} mm)")
@@ -202,7 +214,7 @@ def validate_clip(clip: MotionClip, tol: Tolerances | None = None, robot=None, p
     both = touching[:-1] & touching[1:]
     hspeed = np.linalg.norm(np.diff(corners[..., :2], axis=0), axis=-1) * fps  # [T-1, 8]
     slip = np.where(both, hspeed, 0.0)
-    problems += _per_column(
+    problems += [] if not tol.check_contacts else _per_column(
         "foot_slip", clip, slip - tol.slip_speed, slip, names,
         lambda n, f, v: f"sole corner {n} touches the floor and slides at {v:.3f} m/s between "
                         f"{_where(clip, f)} and the next frame (tolerance {tol.slip_speed:.3f} m/s)")
