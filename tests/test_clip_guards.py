@@ -35,9 +35,9 @@ def test_load_clip_with_check_refuses_a_nan_naming_field_frame_and_joint(nan_cli
 def test_amp_training_refuses_a_nan_clip_before_simulating(nan_clip, tmp_path, monkeypatch):
     """bezlab-train algo=amp with the NaN clip: ValueError naming field, frame and joint, raised
     while the trainer is set up (no batch collected, no checkpoint written, so no "final" policy)."""
+    import bezlab.train as trainer
     from bezlab.envs.factory import compose_config
     from bezlab.train import train
-    import bezlab.train as trainer
 
     def no_collecting(*args, **kwargs):
         raise AssertionError("a batch was collected with a NaN reference clip")

@@ -467,3 +467,17 @@ def test_a_clip_no_slowing_can_fix_is_refused_quickly_naming_joint_frame_and_spe
     assert re.search(r"refused: spinkick: .*\w+_motor_\d needs [\d.]+ rad/s(\^2)? at frame \d+", text) or re.search(
         r"validator: \d+ problem\(s\):\n  - \[servo_speed\] \w+_motor_\d moves at [\d.]+ rad/s at frame \d+", text), text
     assert "a flip" not in text and "[continuity]" not in text  # the IK no longer snaps across a range
+
+
+def test_the_sweep_records_outcome_reason_and_seconds(tmp_path):
+    """`python -m bezlab.motion.retarget.sweep` runs each clip in its own bezlab-retarget process;
+    here on the walk (written) and the broad jump (refused, with the reason)."""
+    pytest.importorskip("pybullet_data")
+    from bezlab.motion.retarget.sweep import markdown, retarget_one
+
+    walk, jump = (retarget_one(S.find_deepmimic_clip(c), tmp_path / f"{c}.npz", 120, []) for c in ("walk", "jump"))
+    assert walk["outcome"] == "written" and (tmp_path / "walk.npz").exists() and walk["seconds"] < 120
+    assert jump["outcome"] == "refused" and "needs" in jump["reason"] and "at frame" in jump["reason"]
+    assert jump["airborne_s"] > 0  # the best attempt's facts come with the refusal
+    table = markdown([walk, jump])
+    assert "| humanoid3d_walk | written |" in table and "| humanoid3d_jump | refused |" in table

@@ -247,6 +247,9 @@ def build_clip(ha: HumanAnalysis, geo: BezGeometry, ik, opts: RetargetOptions, a
     # ---- inverse kinematics, then exact contacts and ballistic flights (one leg IK for both)
     root_pos, root_quat, joints = _solve_ik(ik, ready, torso_pos, torso_quat, feet_pos, feet_quat, joints_direct,
                                             opts.max_ik_step)
+    # the legs low-passed like the targets: where the targets cannot all be reached the IK may still
+    # alternate between two poses from frame to frame, which no servo follows (contacts are re-locked next)
+    joints[:, LEGS] = gaussian_filter(joints[:, LEGS], p.sig)
     leg = LegIK(bez_model())
     _lock_contacts(leg, contact, feet_pos, feet_quat, root_pos, root_quat, joints)
     flights = _ballistic_flights(leg, opts, fps, contact, feet_pos, feet_quat, root_pos, root_quat, joints)

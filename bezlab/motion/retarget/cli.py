@@ -80,6 +80,8 @@ def run(options: dict, robot=None) -> int:
     try:
         res = retarget(human, opts, name=args["name"], verbose=True, robot=robot, profile=args["robot"])
     except RetargetError as err:  # refused, with the joint, frame and speed it needed
+        if err.clip is not None:  # what the best attempt would have been (airborne time, foot clearance)
+            print(json.dumps({"best_attempt": clip_summary(err.clip)}, default=float))
         print(f"refused: {err}")
         return 1
     summary = clip_summary(res.clip)

@@ -92,7 +92,12 @@ class Retargeted:
 
 # ----------------------------------------------------------------------------- rounds
 class RetargetError(ValueError):
-    """A human clip that cannot become a clip Bez can perform (bezlab-retarget refuses it)."""
+    """A human clip that cannot become a clip Bez can perform (bezlab-retarget refuses it); `clip`
+    is the best attempt, for reports of what it would have been."""
+
+    def __init__(self, message: str, clip: MotionClip | None = None):
+        super().__init__(message)
+        self.clip = clip
 
 
 def _over_budget(opts: RetargetOptions, warp: np.ndarray, clip: MotionClip, started: float) -> str | None:
@@ -158,11 +163,17 @@ def _frame_ratios(clip: MotionClip, bounds: Bounds) -> tuple[np.ndarray, np.ndar
 
 
 def _capped(opts: RetargetOptions, amp: float, warp: np.ndarray, has_flight: bool) -> str:
-    """Which caps the automatic rounds reached, in words."""
-    parts = [f"slowed {warp.max():.2f}x (max_time_stretch {opts.max_time_stretch:g})"]
+    """Which caps the automatic rounds reached (or why no knob helps any more), in words."""
+    cap = max(opts.max_time_stretch, 1.0 if opts.time_stretch is None else opts.time_stretch)
+    if warp.max() >= cap - 1e-9:
+        parts = [f"slowed to the max_time_stretch cap of {cap:g}x"]
+    else:
+        parts = [f"slowed {warp.max():.2f}x where it may be slowed"]
     if has_flight:
-        parts.append(f"amplitude {amp:.3f} (min_amplitude {opts.min_amplitude:g}; flights keep the Froude rate)")
-    return "it is still too fast at the caps of the automatic slow-down: " + ", ".join(parts)
+        parts.append(f"flights and {opts.flight_window:g} s around them kept at the Froude rate (a slowed flight "
+                     f"is not ballistic) with amplitude {amp:.3f} (min_amplitude {opts.min_amplitude:g}) and the "
+                     f"low-pass at {opts.max_smooth:g} s (max_smooth)")
+    return "it is still too fast at the caps of the automatic slow-down: " + "; ".join(parts)
 
 
 def flight_frames(ha: HumanAnalysis) -> np.ndarray:
@@ -231,7 +242,7 @@ def retarget(human: S.HumanMotion, options: RetargetOptions | None = None, name:
             break
         over = _over_budget(opts, warp, clip, started)
         if over:
-            raise RetargetError(f"{name}: {over}; {_worst_joint(best[1], bounds, tol)}: refused")
+            raise RetargetError(f"{name}: {over}; {_worst_joint(best[1], bounds, tol)}: refused", best[1])
         before = (amp, bopts.smooth, warp.copy())
         if has_flight and opts.amplitude is None and locked.any() and amp > opts.min_amplitude:
             rvl = float(rv[locked].max())
@@ -260,10 +271,10 @@ def retarget(human: S.HumanMotion, options: RetargetOptions | None = None, name:
         if (amp, bopts.smooth) == before[:2] and np.array_equal(warp, before[2]):
             # every knob is at its cap (or cannot help) and the clip is still too fast: refused
             raise RetargetError(f"{name}: {_capped(opts, amp, warp, has_flight)}; "
-                                f"{_worst_joint(best[1], bounds, tol)}: refused")
+                                f"{_worst_joint(best[1], bounds, tol)}: refused", best[1])
     else:  # every round was too fast: the best of them is still
         raise RetargetError(f"{name}: still too fast after {opts.max_rounds} rounds (max_rounds) of the automatic "
-                            f"slow-down; {_worst_joint(best[1], bounds, tol)}: refused")
+                            f"slow-down; {_worst_joint(best[1], bounds, tol)}: refused", best[1])
     _, clip, meta = best
     problems = validate_clip(clip, robot=robot, profile=profile)
     info = dict(meta)

@@ -26,14 +26,14 @@ def retarget_one(source: Path, out: Path, timeout: float, extra: list[str]) -> d
            f"source={source}", "format=deepmimic", f"out={out}", *extra]
     t = time.monotonic()
     try:
-        run = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+        run = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, check=False)
     except subprocess.TimeoutExpired:
         return {"clip": source.stem, "outcome": "timed out", "reason": f"over {timeout:g} s",
                 "seconds": round(time.monotonic() - t, 1)}
     text = run.stdout + run.stderr
     seconds = round(time.monotonic() - t, 1)
-    refused = re.search(r"^refused: (.*)$", text, re.M)
-    problems = re.findall(r"^  - (.*)$", text, re.M)
+    refused = re.search(r"^refused: (.*)$", text, re.MULTILINE)
+    problems = re.findall(r"^  - (.*)$", text, re.MULTILINE)
     if out.exists():
         outcome, reason = "written", "validator: no problems"
     elif refused:
