@@ -295,4 +295,7 @@ def clip_summary(clip: MotionClip, flight_clearance: float = 0.001) -> dict:
             "root_height_range_m": [r(clip.root_pos[:, 2].min()), r(clip.root_pos[:, 2].max())],
             "max_foot_clearance_m": r(foot_low.max()),
             "max_speed_fraction": r(speed.max(), 3), "max_speed_joint": C.JOINT_NAMES[int(speed.max(axis=0).argmax())],
-            "max_joint_acc": r(acc.max(), 1)}
+            "max_joint_acc": r(acc.max(), 1),
+            # the largest move of a joint between two frames (a flip shows here: continuity)
+            "max_joint_step_rad": r(np.abs(np.diff(clip.joint_pos, axis=0)).max(), 3),
+            "max_joint_step_joint": C.JOINT_NAMES[int(np.abs(np.diff(clip.joint_pos, axis=0)).max(axis=0).argmax())]}

@@ -5,7 +5,8 @@
 Each clip runs in its own `bezlab-retarget` process (so that a runaway one is killed at `timeout`
 seconds and cannot take the others down); the table (markdown) gives written / refused / has
 problems / timed out, the reason (the refusal or the validator's first problems), the seconds it
-took, and for clips written the flight time and the highest foot clearance. docs/retarget.md holds
+took, and for the clip written (or the best attempt refused) the flight time, the highest foot
+clearance and the largest move of a joint between two frames (a flip would show there). docs/retarget.md holds
 the table of the last sweep."""
 
 from __future__ import annotations
@@ -48,17 +49,20 @@ def retarget_one(source: Path, out: Path, timeout: float, extra: list[str]) -> d
     clear = re.search(r'"max_foot_clearance_m": ([\d.]+)', text)
     if air and clear:
         row["airborne_s"], row["foot_clearance_mm"] = float(air.group(1)), round(1000 * float(clear.group(1)), 1)
+    step = re.search(r'"max_joint_step_rad": ([\d.]+), "max_joint_step_joint": "(\w+)"', text)
+    if step:
+        row["max_step"] = f"{float(step.group(1)):.2f} ({step.group(2)})"
     return row
 
 
 def markdown(rows: list[dict]) -> str:
     """The sweep as a markdown table."""
-    lines = ["| clip | outcome | seconds | airborne s | max foot clearance mm | reason |",
-             "|---|---|---:|---:|---:|---|"]
+    lines = ["| clip | outcome | seconds | airborne s | max foot clearance mm | largest joint step rad | reason |",
+             "|---|---|---:|---:|---:|---|---|"]
     for r in rows:
         reason = r["reason"].replace("|", "/")
         lines.append(f"| {r['clip']} | {r['outcome']} | {r['seconds']} | {r.get('airborne_s', '')} | "
-                     f"{r.get('foot_clearance_mm', '')} | {reason} |")
+                     f"{r.get('foot_clearance_mm', '')} | {r.get('max_step', '')} | {reason} |")
     return "\n".join(lines)
 
 
