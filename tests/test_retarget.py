@@ -450,7 +450,6 @@ def test_a_clip_fine_for_thesis_pd_is_refused_for_the_default_servos(tmp_path, c
         main(["source=humanoid3d_jump", "robot=mx64"])
 
 
-@pytest.mark.slow
 def test_a_clip_no_slowing_can_fix_is_refused_quickly_naming_joint_frame_and_speed(tmp_path, capsys):
     """spinkick's IK snapped a hip pitch across its range in one frame: before the cap, the
     automatic slow-down stretched time without end (72,687x, 1.3 GB, a 15-minute timeout). Now it

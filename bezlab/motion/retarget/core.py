@@ -29,8 +29,11 @@ The path from a human clip to a robot clip that `bezlab.motion.validate` accepts
 5. Inverse kinematics per frame, warm-started from the previous one: mink (`mink.solve_ik` with
    FrameTasks for the torso and both feet, a PostureTask toward the ready pose and the joint-limit
    ConfigurationLimit, solver daqp) when it is installed (`pip install -e '.[retarget]'`),
-   otherwise damped least squares on MuJoCo Jacobians (`mujoco.mj_jacBody`). Feet in contact are
-   then polished onto their locks exactly by `bezlab.motion.ik.LegIK`.
+   otherwise damped least squares on MuJoCo Jacobians (`mujoco.mj_jacBody`), each joint kept within
+   `max_ik_step` of the previous frame (no jump to another branch of the IK: a flip), the legs then
+   low-passed like the targets. Feet in contact are polished onto their locks exactly by
+   `bezlab.motion.ik.LegIK`, whose solutions are unwrapped to the turn nearest the previous frame
+   and kept only where they stay continuous.
 6. Flight: while neither foot touches, the whole-body centre of mass is put on the least-squares
    parabola (acceleration exactly -g) through the retargeted one, the correction blending in and
    out over `flight_blend` s of the neighbouring contact phases (`LegIK.solve_com`, feet kept on
@@ -41,7 +44,9 @@ The path from a human clip to a robot clip that `bezlab.motion.validate` accepts
    down to `min_amplitude`; joint speeds go about as sqrt(amplitude) at the Froude rate) and with a
    stronger low-pass near the flights, where time must keep the Froude rate (a slowed flight is
    no longer ballistic), while the parts more than `flight_window` s of human time away from a
-   flight are slowed locally as needed.
+   flight are slowed locally as needed. The rounds are capped (`max_time_stretch`, `max_rounds`,
+   `max_duration`, `max_seconds`); a clip still too fast at the caps is refused (`RetargetError`)
+   naming the joint, the frame and the speed or acceleration it needed, and the robot profile.
 8. A `MotionClip` (fps `fps`) checked by `validate_clip`; every problem is printed, and `out=` is
    written only if there are none (or with `force=true`).
 """
