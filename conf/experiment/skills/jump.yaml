@@ -19,7 +19,7 @@ experiment:
   note: ""
   claim: ""
   changes: []
-frames: 3_000_000
+frames: 2_000_000
 algo:
   amp:
     clips: [hop]

@@ -1,0 +1,34 @@
+# @package _global_
+# Skill recipe: the AMP jump in the thesis's physics (robot=thesis_pd sim=thesis). The reference
+# is the built-in clip `hop_thesis_pd`, a motion Bez performs there: recorded from the task-reward
+# hop (+experiment/skills=hop_thesis_pd) in that physics and kept because its servo targets, played back open loop, fly, land and stay up
+# (bezlab.evaluation.record; the clip's meta says how it was made). The reward is AMP's style
+# reward against it plus a small task term, stated: 0.25 x (airborne 1.0 + alive 0.5 + a fall
+# -20), i.e. a quarter of the style reward's scale.
+# Target (issue 13): >= 6 jumps in a row (flight phases, both feet off the floor), fell <= 1/10.
+defaults:
+  - override /task: jump
+  - override /algo: amp
+  - override /robot: thesis_pd
+  - override /sim: thesis
+  - _self_
+
+experiment:
+  name: skills/jump_thesis_pd
+  parent: skills/hop_thesis_pd
+  init_from_parent: false
+  change: "AMP on the recorded thesis-physics hop clip, style 1.0 + task 0.25 (airborne, alive, fall)"
+  note: ""
+  claim: ""
+  changes: []
+frames: 2_000_000
+algo:
+  amp:
+    clips: [hop_thesis_pd]
+    task_weight: 0.25
+    style_weight: 1.0
+task:
+  rewards:
+    airborne: {weight: 1.0}
+    alive: {weight: 0.5}
+    fall: {weight: -20.0, height: '${task.fall_height}'}
