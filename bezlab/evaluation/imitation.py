@@ -60,3 +60,15 @@ def imitation_scores(policy_pairs: torch.Tensor, clips: Sequence) -> dict[str, f
 
     return {**pose_error(policy_pairs, clips), **joint_distribution_distance(policy_pairs, clips),
             "coverage_rad": clip_coverage_error(policy_pairs, clips)}
+
+
+@torch.no_grad()
+def motion_transitions(env, actor, steps: int) -> torch.Tensor:
+    """(amp_obs, next amp_obs) pairs [num_envs * steps, 2 * D] of `actor`'s deterministic motion
+    (its mean action: the motion it has learnt, without exploration noise); `env` serves ("amp_obs")."""
+    from torchrl.envs.utils import ExplorationType, set_exploration_type
+
+    from bezlab.objectives.amp import transition_pairs
+
+    with set_exploration_type(ExplorationType.DETERMINISTIC):
+        return transition_pairs(env.rollout(steps, actor, break_when_any_done=False))
