@@ -3,8 +3,8 @@
 # a motion Bez really performs: recorded from the task-reward hop (+experiment/skills=hop) in this
 # physics and kept because its servo targets, played back open loop, fly, land and stay up
 # (bezlab.evaluation.record; the clip's meta says how it was made). The reward is AMP's style
-# reward against it plus a small task term, stated: 0.25 x (airborne 1.0 + alive 0.5 + a fall
-# -20), i.e. a quarter of the style reward's scale.
+# reward against it plus a small task term, stated: 0.25 x (airborne 1.0 + alive 1.0 per step,
+# a fall -200), i.e. per step at most half the style reward's scale (style is in [0, 1]).
 # Target (issue 13): >= 6 jumps in a row (flight phases, both feet off the floor), fell <= 1/10.
 defaults:
   - override /task: jump
@@ -15,8 +15,8 @@ experiment:
   name: skills/jump
   parent: skills/hop
   init_from_parent: false
-  change: "AMP on the recorded hop clip, style 1.0 + task 0.25 (airborne, alive, fall)"
-  note: ""
+  change: "AMP on the recorded hop clip, style 1.0 + task 0.25 (airborne 1, alive 1, fall -200)"
+  note: "v1 (task alive 0.5, fall -20, 2 M frames, 11.3 min beside one training): 25.9 flights an attempt, rise 2 mm, fell 7/10 (eval seed 1000)"
   claim: ""
   changes: []
 frames: 2_000_000
@@ -28,5 +28,5 @@ algo:
 task:
   rewards:
     airborne: {weight: 1.0}
-    alive: {weight: 0.5}
-    fall: {weight: -20.0, height: '${task.fall_height}'}
+    alive: {weight: 1.0}
+    fall: {weight: -200.0, height: '${task.fall_height}'}
