@@ -1,5 +1,6 @@
 """Every experiment config composes and builds an env, and differs from its parent by exactly
-the change it states (the thesis's "experiment K = experiment J + a change")."""
+the change it states (the thesis's "experiment K = experiment J + a change"): every key that
+differs is named in `experiment.changes`, itself or by its group (`robot` for a swapped profile)."""
 
 import pytest
 from omegaconf import OmegaConf
@@ -46,4 +47,9 @@ def test_experiment_composes_builds_an_env_and_states_its_change(name):
     _, parent = composed(parent_id)
     missing = object()
     differing = {k for k in values.keys() | parent.keys() if values.get(k, missing) != parent.get(k, missing)}
-    assert differing == set(meta.changes), f"{name} vs {meta.parent}: {sorted(differing)}"
+    # a stated change is a key, or a whole group when a profile is swapped (robot, sim, algo)
+    covers = lambda change, key: key == change or key.startswith(change + ".")  # noqa: E731
+    unstated = sorted(k for k in differing if not any(covers(c, k) for c in meta.changes))
+    unchanged = sorted(c for c in meta.changes if not any(covers(c, k) for k in differing))
+    assert not unstated and not unchanged, (f"{name} vs {meta.parent}: changed but not stated {unstated}; "
+                                            f"stated but not changed {unchanged}")

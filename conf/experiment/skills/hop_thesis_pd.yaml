@@ -15,7 +15,7 @@ experiment:
   change: "the hop recipe in robot=thesis_pd sim=thesis"
   note: ""
   claim: ""
-  changes: [robot, sim]
+  changes: [frames, robot, sim]
 frames: 2_000_000
 task:
   rewards:

@@ -18,7 +18,7 @@ experiment:
   change: "AMP on the recorded hop clip, style 1.0 + task 0.25 (airborne 1, alive 1, fall -200)"
   note: "v1 (task alive 0.5, fall -20, 2 M frames, 11.3 min beside one training): 25.9 flights an attempt, rise 2 mm, fell 7/10 (eval seed 1000)"
   claim: ""
-  changes: []
+  changes: [algo, frames, task.rewards]
 frames: 2_000_000
 algo:
   amp:

@@ -20,7 +20,7 @@ experiment:
   change: "AMP on the recorded thesis-physics hop clip, style 1.0 + task 0.25 (airborne 1, alive 1, fall -200)"
   note: ""
   claim: ""
-  changes: []
+  changes: [algo, task.rewards]
 frames: 2_000_000
 algo:
   amp:

@@ -18,7 +18,7 @@ experiment:
   change: "from the shipped kick, in robot=thesis_pd sim=thesis: follow-through penalties and fall -200 from the start"
   note: ""
   claim: ""
-  changes: [init_from, robot, sim, frames, task.rewards]
+  changes: [algo.critic_warmup, curriculum.stages, frames, init_from, robot, sim, task.rewards]
 init_from: policy:kick
 algo:
   critic_warmup: 10

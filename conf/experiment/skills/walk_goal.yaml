@@ -12,7 +12,7 @@ experiment:
   change: "from the shipped walk: goal bonus 20, alive 0.5 -> 0.1, half random goals"
   note: ""
   claim: ""
-  changes: [init_from, frames, task.params.goal_mode, task.rewards]
+  changes: [algo.critic_warmup, curriculum.stages, init_from, frames, task.params.goal_mode, task.rewards]
 init_from: policy:walk
 algo:
   critic_warmup: 10
