@@ -247,6 +247,13 @@ def eval_main(argv: list[str] | None = None) -> None:
               f"{scores['trained_joint_rms_rad']:.3f} rad, untrained {scores['untrained_joint_rms_rad']:.3f} rad")
         results = {**results, "style_trained": scores["trained"], "style_untrained": scores["untrained"],
                    **{f"pose_{k}": v for k, v in scores.items() if k.endswith(("_rad", "_m"))}}
+        from bezlab.evaluation.imitation import imitation_of_checkpoint
+
+        seen = imitation_of_checkpoint(opts["checkpoint"], clips, seed=opts["seed"])
+        print(f"imitation of the deterministic motion: joint-angle W1 {seen['joint_w1_rad']:.3f} rad, clip "
+              f"coverage {seen['coverage_rad']:.3f} rad, foot-height W1 {seen['feet_height_w1_m'] * 1000:.1f} mm "
+              "(0 = the clip's poses in the clip's proportions)")
+        results |= {f"imitation_{k}": v for k, v in seen.items()}
     if opts["physics"] is None:
         print(markdown_table(task, results))
         print(OmegaConf.to_yaml(OmegaConf.create({"json": results})))

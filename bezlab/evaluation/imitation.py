@@ -72,3 +72,12 @@ def motion_transitions(env, actor, steps: int) -> torch.Tensor:
 
     with set_exploration_type(ExplorationType.DETERMINISTIC):
         return transition_pairs(env.rollout(steps, actor, break_when_any_done=False))
+
+
+def imitation_of_checkpoint(checkpoint: str, clips: Sequence, robots: int = 16, steps: int = 120,
+                            seed: int = 0) -> dict[str, float]:
+    """`imitation_scores` of a run's deterministic motion (`robots` x `steps` control steps)."""
+    from bezlab.evaluation.policy import load_policy
+
+    env, actor, _ = load_policy(checkpoint, robots, ["+task.amp_observation=true"], seed)
+    return imitation_scores(motion_transitions(env, actor, steps), clips)

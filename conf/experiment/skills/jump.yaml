@@ -16,7 +16,7 @@ experiment:
   parent: skills/hop
   init_from_parent: false
   change: "AMP on the recorded hop clip, style 1.0 + task 0.25 (airborne 1, alive 1, fall -200)"
-  note: "v1 (task alive 0.5, fall -20, 2 M frames, 11.3 min beside one training): 25.9 flights an attempt, rise 2 mm, fell 7/10 (eval seed 1000)"
+  note: "v2 (this file, 2 M frames, 13.2 min beside two trainings; shipped as policy:jump): eval seed 1000 32.8 flights an attempt, fell 0/10, rise 2 mm, vz 0.44 m/s, pitch 12.2 deg; seed 7 32.9, fell 0/10; fresh judge 0.52 vs 0.05 untrained, joint-angle W1 to the clip 0.064 rad. v1 (task alive 0.5, fall -20, 2 M frames, 11.3 min beside one training): 25.9 flights an attempt, rise 2 mm, fell 7/10 (eval seed 1000)"
   claim: ""
   changes: [algo, frames, task.rewards]
 frames: 2_000_000
