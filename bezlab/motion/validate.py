@@ -73,16 +73,18 @@ class Tolerances:
     max_frame_jump: float = 0.5         # rad a joint may move between two frames (more: a flip, e.g. an IK
                                         # solution snapping from one limit to the other)
     acc_margin: float = 1.0             # allowed acceleration = margin * the bound (max_joint_acc or the profile's)
-    check_contacts: bool = True         # floor penetration and foot slip
+    check_contacts: bool = True         # floor penetration, foot slip, unilateral contact, ballistic flight
 
 
 def recorded_tolerances() -> Tolerances:
     """Tolerances for a clip recorded in the physics (its meta names `recorded_in`): the simulator
     made its contacts, so penetration and slip are the contact solver's (soft contacts let a loaded
-    sole corner sink ~12 mm on landing, which the kinematic checks then also read as sliding), and
+    sole corner sink ~12 mm on landing, which the kinematic checks then also read as sliding) and
+    so are its flights (a touch shorter than a frame, between two 60 Hz frames, is invisible to the
+    frames' ballistic check, not to the physics), and
     impacts back-drive joints past their no-load speed (up to 1.5x) and their own acceleration
     bound (up to 4x); MuJoCo's joint limits are soft, so a loaded joint passes one by up to 0.02
-    rad. Non-finite values, continuity, key points and flight ballistics are judged as usual."""
+    rad. Non-finite values, joint limits, continuity, speeds and key points are judged as usual."""
     return Tolerances(joint_limit_tol=0.02, speed_margin=1.5, acc_margin=4.0, check_contacts=False)
 
 
@@ -220,7 +222,7 @@ def validate_clip(clip: MotionClip, tol: Tolerances | None = None, robot=None, p
                         f"{_where(clip, f)} and the next frame (tolerance {tol.slip_speed:.3f} m/s)")
 
     airborne = (z > tol.flight_clearance).all(axis=1)
-    if len(q) >= 3:
+    if len(q) >= 3 and tol.check_contacts:
         com = kin.com(qpos)
         com_acc = np.zeros_like(com)
         com_acc[1:-1] = (com[2:] - 2 * com[1:-1] + com[:-2]) * fps * fps
