@@ -10,7 +10,7 @@ experiment:
   parent: skills/walk
   init_from_parent: false
   change: "from the shipped walk: goal bonus 20, alive 0.5 -> 0.1, half random goals"
-  note: ""
+  note: "1.5 M frames, 5.7 min: eval seed 1000 0.625 m/s straight, fell 0/10; random goals 0.287 m/s, fell 5/10; the shipped walk on that seed: 0.614 / 0.311, fell 0/10 and 1/10: not kept (the random-goal falls)"
   claim: ""
   changes: [algo.critic_warmup, curriculum.stages, init_from, frames, task.params.goal_mode, task.rewards]
 init_from: policy:walk
