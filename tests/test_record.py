@@ -34,15 +34,22 @@ def recorded_builtin_clips():
     return [c for c in available_clips() if "servo_target" in np.load(data_dir() / f"{c}.npz")]
 
 
-def test_the_built_in_recorded_clips_fly_land_and_stay_up_when_played_back():
+def test_the_built_in_recorded_clips_hold_up_when_played_back():
     names = recorded_builtin_clips()
-    assert "hop" in names  # the AMP jump's reference motion is one of them
+    assert {"hop", "hop_thesis_pd", "kick"} <= set(names)  # the AMP jumps' references and a kick
+    from bezlab.envs.factory import compose_config
+
     for name in names:
         clip = load_clip(name)
+        robot = compose_config("env", clip.meta["overrides"]).robot
+        load_clip(name, check=True, robot=robot, profile=clip.meta["profile"])  # valid in its own physics
         proof = playback(name)
-        assert proof["flights"] >= 6 and not proof["fell"], (name, proof)
-        assert proof["joint_error_max"] < 1e-6, (name, proof)
+        assert not proof["fell"] and proof["joint_error_max"] < 1e-6, (name, proof)
         assert clip.meta["playback"]["flights"] == proof["flights"]  # what its meta claims holds
+        if clip.meta["task"] == "jump":
+            assert proof["flights"] >= 6 and proof["rise_m"] > 0.003, (name, proof)  # it flies, lands, stays up
+        if clip.meta["task"] == "kick":
+            assert proof["ball_travel_m"] > 0.5, (name, proof)  # the ball went
 
 
 def test_a_recorded_clip_is_judged_as_physics_and_a_kinematic_one_as_kinematics():
@@ -58,3 +65,10 @@ def test_a_recorded_clip_is_judged_as_physics_and_a_kinematic_one_as_kinematics(
     sunk.meta["recorded_in"] = "robot=bez sim=default"  # the contact solver made that depth
     assert validate_clip(sunk) == [] and not recorded_tolerances().check_contacts
     assert validate_clip(sunk, tol=Tolerances())  # asked for kinematic tolerances, it still fails
+
+
+def test_the_thesis_physics_hop_is_refused_for_the_default_servos():
+    import pytest
+
+    with pytest.raises(ValueError, match="servo_speed"):  # its joints move up to 2.7x an MX-28's speed
+        load_clip("hop_thesis_pd", check=True)

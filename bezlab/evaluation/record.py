@@ -100,8 +100,8 @@ def playback_arrays(name_or_path: str | Path) -> dict[str, np.ndarray]:
 
 def playback(name_or_path: str | Path) -> dict[str, float]:
     """Send a recorded clip's servo targets, open loop, to a fresh simulation of the physics it
-    was recorded in, from its start state: flights, rise, whether it fell, and how far the
-    joints strayed from the clip (rad, mean and max over the clip)."""
+    was recorded in, from its start state: flights, rise, whether it fell, how far the joints
+    strayed from the clip (rad, mean and max over the clip) and, with a ball, how far it went."""
     from bezlab.envs.factory import make_env
 
     clip = load_clip(name_or_path)
@@ -118,7 +118,11 @@ def playback(name_or_path: str | Path) -> dict[str, float]:
         joint_err.append(np.abs(sim.qpos[0, sim.joint_qpos] - clip.joint_pos[t + 1]))
     z = np.array(z)
     err = np.array(joint_err)
-    return {"flights": flight_phases(np.array(in_air)), "rise_m": float(z.max() - arrays["start_qpos"][sim.root_qpos + 2]),
+    ball = {}
+    if sim.has_ball:  # a kick's proof is also where the ball went
+        b = sim.ball_qpos
+        ball = {"ball_travel_m": float(np.linalg.norm(sim.qpos[0, b:b + 2] - arrays["start_qpos"][b:b + 2]))}
+    return {**ball, "flights": flight_phases(np.array(in_air)), "rise_m": float(z.max() - arrays["start_qpos"][sim.root_qpos + 2]),
             "fell": bool((z < env.fall_height).any()), "joint_error_mean": float(err.mean()),
             "joint_error_max": float(err.max()), "seconds": len(z) * sim.control_dt}
 
