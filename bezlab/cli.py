@@ -1,4 +1,4 @@
-"""bezlab-eval, bezlab-play and bezlab-export: key=value command lines over a training checkpoint.
+"""bezlab-eval, bezlab-play, bezlab-export and bezlab-record: key=value command lines over a training checkpoint.
 
     bezlab-eval checkpoint=outputs/.../checkpoint.pt episodes=10
     bezlab-eval checkpoint=... physics=low_friction      # + held-out physics and the gap
@@ -7,6 +7,7 @@
     bezlab-eval checkpoint=... style=true clips=[walk]   # the same for a run without AMP
     bezlab-play checkpoint=... steps=600 out=walk.rrd  # then: rerun walk.rrd
     bezlab-export checkpoint=... out=walk.onnx   # the policy as ONNX for the robot (bezlab.deploy.export)
+    bezlab-record checkpoint=... out=hop.npz     # its best attempt as a reference clip, proved by playback
 Any other `a.b=c` argument overrides the run's config (e.g. task.params.goal_mode=random), and
 `robot=<profile>` / `sim=<profile>` / `randomization=<name>` swap a whole config group (e.g.
 `bezlab-eval checkpoint=... robot=thesis_pd sim=thesis`). `-h` or `--help` lists the keys.
@@ -320,6 +321,25 @@ def retarget_main(argv: list[str] | None = None) -> int:
     opts, _ = parse_keys(sys.argv[1:] if argv is None else argv, retarget_cli.KEYS, "bezlab-retarget",
                          doc=retarget_cli.__doc__, helps=retarget_cli.HELP, kinds=retarget_cli.KINDS)
     return retarget_cli.run(opts, robot=robot_profile(opts["robot"], "bezlab-retarget"))
+
+
+RECORD_KEYS = {"checkpoint": None, "policy": None, "out": None, "robots": 16, "seconds": 5.0, "seed": 0,
+               "name": None, "min_flights": 1}
+
+
+@clear_errors("bezlab-record")
+def record_main(argv: list[str] | None = None) -> None:
+    """bezlab-record: a policy's best standing attempt as a reference clip, kept only if its servo
+    targets played back open loop hold up (bezlab.evaluation.record), e.g.
+    `bezlab-record checkpoint=outputs/hop out=hop.npz robots=16 seconds=5`."""
+    from bezlab.evaluation.record import record
+
+    opts, overrides = parse(sys.argv[1:] if argv is None else argv, RECORD_KEYS, "bezlab-record")
+    if opts["out"] is None:
+        raise SystemExit("bezlab-record: give out=<clip.npz>")
+    path, proof = record(opts["checkpoint"], opts["out"], int(opts["robots"]), float(opts["seconds"]),
+                         int(opts["seed"]), overrides, opts["name"], int(opts["min_flights"]))
+    print(f"wrote {path}: {json.dumps(proof)}")
 
 
 def robot_profile(name: str | None, command: str):

@@ -72,3 +72,13 @@ def test_the_thesis_physics_hop_is_refused_for_the_default_servos():
 
     with pytest.raises(ValueError, match="servo_speed"):  # its joints move up to 2.7x an MX-28's speed
         load_clip("hop_thesis_pd", check=True)
+
+
+def test_bezlab_record_refuses_an_attempt_without_the_flights_asked_for(tmp_path):
+    import pytest
+
+    from bezlab.cli import record_main
+
+    with pytest.raises(SystemExit, match="does not hold up when played back"):  # a walk never flies
+        record_main(["policy=walk", f"out={tmp_path / 'w.npz'}", "robots=2", "seconds=0.5", "min_flights=1"])
+    assert not (tmp_path / "w.npz").exists()

@@ -1,7 +1,7 @@
 """Reference clips Bez can really perform: recorded from a policy in the physics, kept only if
 played back through the physics they fly, land and stay up.
 
-    python -m bezlab.evaluation.record checkpoint=<run or shipped policy path> out=hop.npz
+    bezlab-record checkpoint=<run dir or checkpoint> out=hop.npz robots=16 seconds=5
 
 runs the policy deterministically on `robots` attempts, keeps the attempt with the most flight
 phases among those that never fell, and writes it as a `MotionClip` (root pose and joint angles
@@ -13,8 +13,6 @@ the proof that the motion is within Bez's servos, not only a kinematic path.
 
 from __future__ import annotations
 
-import json
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -160,27 +158,3 @@ def record(checkpoint: str, out: str | Path, robots: int = 16, seconds: float = 
     save_with_playback(clip, path)
     return path, proof
 
-
-def main(argv: list[str] | None = None) -> None:
-    """python -m bezlab.evaluation.record checkpoint=... out=... [robots=16 seconds=5 seed=0 name=...]"""
-    opts = {"checkpoint": None, "out": None, "robots": "16", "seconds": "5.0", "seed": "0", "name": None,
-            "min_flights": "1"}
-    overrides = []
-    for arg in sys.argv[1:] if argv is None else argv:
-        key, sep, value = arg.partition("=")
-        if not sep:
-            raise SystemExit(f"record: arguments are key=value, got {arg!r}; keys: {sorted(opts)} "
-                             "and robot=/sim= profiles")
-        if key in opts:
-            opts[key] = value
-        else:
-            overrides.append(arg)
-    if not opts["checkpoint"] or not opts["out"]:
-        raise SystemExit("record: give checkpoint=<run dir, checkpoint.pt or shipped policy .pt> and out=<clip.npz>")
-    path, proof = record(opts["checkpoint"], opts["out"], int(opts["robots"]), float(opts["seconds"]),
-                         int(opts["seed"]), overrides, opts["name"], int(opts["min_flights"]))
-    print(f"wrote {path}: {json.dumps(proof)}")
-
-
-if __name__ == "__main__":
-    main()
