@@ -321,7 +321,8 @@ def run(cfg: DictConfig, run_dir: Path, overrides: list[str], sweep_dir: Path | 
     from bezlab.evaluation.metrics import markdown_table
 
     if not cfg.resume:  # a sweep launched again into its own dir
-        sweep.wait_until_free(run_dir)  # e.g. a parallel job trains it as its parent
+        if sweep_dir is not None:  # in a sweep, a parallel job may be training it as its parent;
+            sweep.wait_until_free(run_dir)  # alone, a busy dir is an error at once (RunLock below)
         saved = sweep.saved_run(run_dir, overrides)
         if sweep.is_finished(saved, int(cfg.frames)):
             print(f"already finished: {run_dir} ({saved['frames']} frames); skipped")

@@ -168,6 +168,16 @@ def test_a_resume_while_the_run_is_held_is_refused_and_stale_temporaries_go(tmp_
 
 
 @pytest.mark.slow
+def test_a_second_run_into_a_busy_run_dir_is_refused_at_once(tmp_path):
+    """Two runs started in the same second share Hydra's timestamped folder: the second must say so,
+    not wait silently for the first (waiting is for a sweep's jobs, which may train each other's parents)."""
+    run = tmp_path / "run"
+    with RunLock(run):
+        proc = bezlab_train([*CHEAP, "frames=128", f"hydra.run.dir={run}"], tmp_path, timeout=60)
+    assert proc.returncode != 0 and f"in use by another bezlab-train (pid {os.getpid()})" in proc.stderr
+
+
+@pytest.mark.slow
 def test_train_log_says_what_the_run_did(tmp_path):
     run = tmp_path / "run"
     proc = bezlab_train([*CHEAP, "frames=128", f"hydra.run.dir={run}"], tmp_path)

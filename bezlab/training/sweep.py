@@ -96,6 +96,11 @@ def is_finished(saved: dict | None, frames: int) -> bool:
 def wait_until_free(run_dir: Path) -> None:
     """Block while another job of the sweep holds run_dir (e.g. trains it as a parent)."""
     if (run_dir / ".lock").exists():
+        try:
+            with RunLock(run_dir):  # free: nothing to wait for
+                return
+        except RuntimeError as busy:
+            print(f"waiting: {busy}")
         with RunLock(run_dir, wait=True):
             pass
 
