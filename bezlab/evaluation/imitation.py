@@ -14,19 +14,19 @@ other side too:
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 
 import torch
 
 from bezlab.evaluation.style import FEET, JOINTS
+from bezlab.motion.sampler import TransitionSampler
 
 QUANTILES = torch.linspace(0.0, 1.0, 101, dtype=torch.float64)
 
 
-def _reference(clips: Sequence) -> torch.Tensor:
-    from bezlab.motion.clip import load_clip
-
-    return torch.cat([(c if not isinstance(c, str) else load_clip(c)).amp_observations() for c in clips]).double()
+def _reference(clips: Sequence, robot: Mapping | None = None) -> torch.Tensor:
+    """The clips' AMP observations [frames, D], each clip validated for `robot` (as the judge does)."""
+    return torch.cat([c.amp_observations() for c in TransitionSampler(list(clips), robot=robot).clips]).double()
 
 
 def wasserstein_1d(a: torch.Tensor, b: torch.Tensor) -> torch.Tensor:
@@ -37,29 +37,31 @@ def wasserstein_1d(a: torch.Tensor, b: torch.Tensor) -> torch.Tensor:
     return (qa - qb).abs().mean(0)
 
 
-def joint_distribution_distance(policy_pairs: torch.Tensor, clips: Sequence) -> dict[str, float]:
+def joint_distribution_distance(policy_pairs: torch.Tensor, clips: Sequence,
+                                robot: Mapping | None = None) -> dict[str, float]:
     """Mean per-joint W1 (rad) and per-foot height W1 (m) between the policy's states and the clips'."""
-    ref = _reference(clips)
+    ref = _reference(clips, robot)
     states = policy_pairs[:, :policy_pairs.shape[-1] // 2].double()
     feet_z = slice(FEET.start + 2, FEET.stop, 3)  # the z of each foot relative to the root
     return {"joint_w1_rad": float(wasserstein_1d(states[:, JOINTS], ref[:, JOINTS]).mean()),
             "feet_height_w1_m": float(wasserstein_1d(states[:, feet_z], ref[:, feet_z]).mean())}
 
 
-def clip_coverage_error(policy_pairs: torch.Tensor, clips: Sequence) -> float:
+def clip_coverage_error(policy_pairs: torch.Tensor, clips: Sequence, robot: Mapping | None = None) -> float:
     """Mean over clip frames of the nearest policy state's RMS joint-angle difference (rad)."""
-    ref = _reference(clips)
+    ref = _reference(clips, robot)
     states = policy_pairs[:, :policy_pairs.shape[-1] // 2].double()
     d = torch.cdist(ref[:, JOINTS], states[:, JOINTS])  # [frames, n]
     return float(d.min(dim=1).values.mean() / (JOINTS.stop - JOINTS.start) ** 0.5)
 
 
-def imitation_scores(policy_pairs: torch.Tensor, clips: Sequence) -> dict[str, float]:
-    """All the interpretable distances of a policy's transitions to the clips, lower is closer."""
+def imitation_scores(policy_pairs: torch.Tensor, clips: Sequence, robot: Mapping | None = None) -> dict[str, float]:
+    """All the interpretable distances of a policy's transitions to the clips (validated for
+    `robot`, the run's robot config; None: the default servos), lower is closer."""
     from bezlab.evaluation.style import pose_error
 
-    return {**pose_error(policy_pairs, clips), **joint_distribution_distance(policy_pairs, clips),
-            "coverage_rad": clip_coverage_error(policy_pairs, clips)}
+    return {**pose_error(policy_pairs, clips, robot), **joint_distribution_distance(policy_pairs, clips, robot),
+            "coverage_rad": clip_coverage_error(policy_pairs, clips, robot)}
 
 
 @torch.no_grad()
@@ -79,5 +81,5 @@ def imitation_of_checkpoint(checkpoint: str, clips: Sequence, robots: int = 16, 
     """`imitation_scores` of a run's deterministic motion (`robots` x `steps` control steps)."""
     from bezlab.evaluation.policy import load_policy
 
-    env, actor, _ = load_policy(checkpoint, robots, ["+task.amp_observation=true"], seed)
-    return imitation_scores(motion_transitions(env, actor, steps), clips)
+    env, actor, cfg = load_policy(checkpoint, robots, ["+task.amp_observation=true"], seed)
+    return imitation_scores(motion_transitions(env, actor, steps), clips, robot=cfg.robot)

@@ -18,7 +18,7 @@ experiment:
   parent: skills/hop_thesis_pd
   init_from_parent: false
   change: "AMP on the recorded thesis-physics hop clip, style 1.0 + task 0.25 (airborne 1, alive 1, fall -200)"
-  note: ""
+  note: "2 M frames, 25.2 min beside two trainings and the CI; shipped as policy:jump_thesis_pd: eval seed 1000 34.9 flights an attempt, fell 0/10, rise 10 mm, vz 0.65 m/s, pitch 2.4 deg; seed 7 35.1, fell 0/10, rise 12 mm; fresh judge 0.64 vs 0.05 untrained, joint-angle W1 to the clip 0.028 rad"
   claim: ""
   changes: [algo, task.rewards]
 frames: 2_000_000
