@@ -21,7 +21,8 @@ COLUMNS = {  # task -> (metric keys to show, in order)
              "action_delta", "saturated_pct", "unstable_of_{n}"],
     "kick": ["kick_velocity_m_s", "accuracy_of_{n}", "pitch_deg", "fell_of_{n}", "action_delta", "saturated_pct",
              "unstable_of_{n}"],
-    "jump": ["distance_z_m", "velocity_z_m_s", "jumps_in_a_row", "pitch_deg", "fell_of_{n}", "unstable_of_{n}"],
+    "jump": ["jumps_in_a_row", "distance_z_m", "velocity_z_m_s", "distance_x_m", "velocity_x_m_s", "pitch_deg",
+             "fell_of_{n}", "action_delta", "saturated_pct", "unstable_of_{n}"],
 }
 
 
