@@ -19,7 +19,7 @@ import numpy as np
 import torch
 from torchrl.envs.utils import ExplorationType, set_exploration_type
 
-from bezlab.motion.clip import MotionClip, load_clip
+from bezlab.motion.clip import MotionClip, clip_file, load_clip
 
 PLAYBACK_KEYS = ("servo_target", "start_qpos", "start_qvel")
 
@@ -60,35 +60,20 @@ def record_attempts(env, policy, steps: int) -> dict[str, np.ndarray]:
             "fell": ~alive, "unstable": unstable}
 
 
-def clip_of(attempts: dict, robot: int, sim, fps: float, name: str, meta: dict) -> MotionClip:
-    """Robot `robot`'s attempt as a MotionClip carrying its playback arrays in `meta`."""
+def clip_of(attempts: dict, robot: int, sim, fps: float, name: str, meta: dict
+            ) -> tuple[MotionClip, dict[str, np.ndarray]]:
+    """Robot `robot`'s attempt as a MotionClip, and its playback arrays (PLAYBACK_KEYS)."""
     q = attempts["qpos"][:, robot]
     r = sim.root_qpos
     clip = MotionClip(fps=fps, root_pos=q[:, r:r + 3], root_quat=q[:, r + 3:r + 7],
                       joint_pos=q[:, sim.joint_qpos], name=name, meta=dict(meta))
-    clip.playback = {"servo_target": attempts["targets"][:, robot], "start_qpos": q[0],
-                     "start_qvel": attempts["qvel0"][robot]}
-    return clip
-
-
-def save_with_playback(clip: MotionClip, path: str | Path) -> Path:
-    """`clip.save(path)` plus its playback arrays in the same .npz (MotionClip.load ignores them)."""
-    path = clip.save(path)
-    with np.load(path, allow_pickle=False) as z:
-        fields = dict(z)
-    fields.update({k: np.asarray(v) for k, v in clip.playback.items()})
-    tmp = path.with_name(path.name + ".tmp.npz")
-    np.savez(tmp, **fields)
-    tmp.replace(path)  # never a half-written clip
-    return path
+    return clip, {"servo_target": attempts["targets"][:, robot], "start_qpos": q[0],
+                  "start_qvel": attempts["qvel0"][robot]}
 
 
 def playback_arrays(name_or_path: str | Path) -> dict[str, np.ndarray]:
     """The servo targets and start state stored with a recorded clip (built-in name or path)."""
-    from bezlab.motion.clip import data_dir
-
-    p = Path(name_or_path)
-    p = p if p.suffix == ".npz" else data_dir() / f"{name_or_path}.npz"
+    p = clip_file(name_or_path)
     with np.load(p, allow_pickle=False) as z:
         missing = [k for k in PLAYBACK_KEYS if k not in z]
         if missing:
@@ -97,13 +82,16 @@ def playback_arrays(name_or_path: str | Path) -> dict[str, np.ndarray]:
 
 
 def playback(name_or_path: str | Path) -> dict[str, float]:
+    """`replay` of a recorded clip file (built-in name or path) with its stored playback arrays."""
+    return replay(load_clip(name_or_path), playback_arrays(name_or_path))
+
+
+def replay(clip: MotionClip, arrays: dict[str, np.ndarray]) -> dict[str, float]:
     """Send a recorded clip's servo targets, open loop, to a fresh simulation of the physics it
     was recorded in, from its start state: flights, rise, whether it fell, how far the joints
     strayed from the clip (rad, mean and max over the clip) and, with a ball, how far it went."""
     from bezlab.envs.factory import make_env
 
-    clip = load_clip(name_or_path)
-    arrays = playback_arrays(name_or_path)
     env = make_env(clip.meta["task"], 1, overrides=list(clip.meta.get("overrides", [])), seed=0)
     sim = env.sim
     sim.reset(np.array([0]), arrays["start_qpos"][None], arrays["start_qvel"][None])
@@ -148,13 +136,10 @@ def record(checkpoint: str, out: str | Path, robots: int = 16, seconds: float = 
             "source": str(checkpoint), "task": str(cfg.task.name), "profile": profile,
             "overrides": profile.split(), "seed": seed, "robot": robot, "attempts": robots,
             "attempts_standing": int(ok.sum()), "flights": int(flights[robot])}
-    clip = clip_of(att, robot, env.sim, 1.0 / env.sim.control_dt, name or Path(out).stem, meta)
-    path = save_with_playback(clip, Path(out).with_suffix(".npz"))
-    proof = playback(path)
+    clip, arrays = clip_of(att, robot, env.sim, 1.0 / env.sim.control_dt, name or Path(out).stem, meta)
+    proof = replay(clip, arrays)  # proved before anything is written
     if proof["fell"] or proof["flights"] < min_flights:
-        path.unlink()
         raise ValueError(f"the recorded attempt does not hold up when played back: {proof}")
     clip.meta["playback"] = proof
-    save_with_playback(clip, path)
-    return path, proof
+    return clip.save(out, extra=arrays), proof
 

@@ -18,7 +18,7 @@ import zipfile
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
-from typing import Sequence
+from typing import Mapping, Sequence
 
 import numpy as np
 import torch
@@ -258,18 +258,23 @@ class MotionClip:
                           meta=dict(self.meta))
 
     # ------------------------------------------------------------------ files
-    def save(self, path: str | Path) -> Path:
+    def save(self, path: str | Path, extra: Mapping[str, np.ndarray] | None = None) -> Path:
+        """Write the clip as .npz, whole or not at all; `extra` arrays (e.g. a recorded clip's
+        servo targets) are stored beside its fields, which `load` ignores."""
         path = Path(path)
         if path.suffix != ".npz":
             path = path.with_suffix(".npz")
         path.parent.mkdir(parents=True, exist_ok=True)
-        np.savez_compressed(
-            path, format_version=np.int64(FORMAT_VERSION), fps=np.float64(self.fps),
-            name=np.str_(self.name), feet=np.str_(self.feet), meta=np.str_(json.dumps(self.meta)),
-            joint_names=np.array(self.joint_names), key_names=np.array(KEY_NAMES),
-            root_pos=self.root_pos, root_quat=self.root_quat, joint_pos=self.joint_pos,
-            joint_vel=self.joint_vel, root_lin_vel=self.root_lin_vel, root_ang_vel=self.root_ang_vel,
-            key_pos=self.key_pos)
+        tmp = path.with_name(path.name + ".tmp")
+        with open(tmp, "wb") as f:
+            np.savez_compressed(
+                f, format_version=np.int64(FORMAT_VERSION), fps=np.float64(self.fps),
+                name=np.str_(self.name), feet=np.str_(self.feet), meta=np.str_(json.dumps(self.meta)),
+                joint_names=np.array(self.joint_names), key_names=np.array(KEY_NAMES),
+                root_pos=self.root_pos, root_quat=self.root_quat, joint_pos=self.joint_pos,
+                joint_vel=self.joint_vel, root_lin_vel=self.root_lin_vel, root_ang_vel=self.root_ang_vel,
+                key_pos=self.key_pos, **{k: np.asarray(v) for k, v in (extra or {}).items()})
+        tmp.replace(path)
         return path
 
     @classmethod
@@ -311,22 +316,26 @@ def available_clips() -> list[str]:
     return sorted(p.stem for p in data_dir().glob("*.npz"))
 
 
+def clip_file(name_or_path: str | Path) -> Path:
+    """The file of a built-in clip by name ("jump") or of a clip path; a clear error if there is none."""
+    p = Path(name_or_path)
+    if p.suffix == ".npz" or p.exists() or p.parent != Path("."):
+        if not p.exists():
+            raise FileNotFoundError(f"no motion clip file {str(p)!r}")
+        return p
+    f = data_dir() / f"{name_or_path}.npz"
+    if not f.exists():
+        raise ValueError(f"unknown motion clip {str(name_or_path)!r}; built-in clips: {available_clips()} "
+                         "(or give a path to a .npz file)")
+    return f
+
+
 def load_clip(name_or_path: str | Path, check: bool = False, robot=None, profile: str | None = None) -> MotionClip:
     """A built-in clip by name ("jump", "walk") or a clip file by path; with `check=True` it must
     also pass `bezlab.motion.validate.check_clip` for the `robot` profile (a robot config, named
     `profile` in messages; None: the default servos), a ValueError naming every problem otherwise
     (a NaN: its field, frame and joint)."""
-    p = Path(name_or_path)
-    if p.suffix == ".npz" or p.exists() or p.parent != Path("."):
-        if not p.exists():
-            raise FileNotFoundError(f"no motion clip file {str(p)!r}")
-        clip = MotionClip.load(p)
-    else:
-        f = data_dir() / f"{name_or_path}.npz"
-        if not f.exists():
-            raise ValueError(f"unknown motion clip {str(name_or_path)!r}; built-in clips: {available_clips()} "
-                             "(or give a path to a .npz file)")
-        clip = MotionClip.load(f)
+    clip = MotionClip.load(clip_file(name_or_path))
     if check:
         from bezlab.motion.validate import check_clip
         check_clip(clip, robot=robot, profile=profile)
