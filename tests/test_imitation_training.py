@@ -5,7 +5,8 @@ interpretable measures of bezlab.evaluation.imitation (rad of joint angle, m of 
 import pytest
 
 from bezlab.envs.factory import compose_config
-from bezlab.evaluation.imitation import imitation_scores, motion_transitions
+from bezlab.evaluation.imitation import imitation_scores
+from bezlab.evaluation.style import policy_transitions
 from bezlab.evaluation.policy import load_policy
 from bezlab.train import train
 
@@ -18,7 +19,7 @@ BASE = ["task=jump", "num_envs=32", "algo.horizon=16", "algo.minibatch=512", "al
 def scores_after_training(run_dir, overrides):
     train(compose_config("train", BASE + overrides), run_dir)
     env, actor, _ = load_policy(str(run_dir), 16, ["+task.amp_observation=true"], seed=5)  # not the training seed
-    return imitation_scores(motion_transitions(env, actor, 100), ["hop"])
+    return imitation_scores(policy_transitions(env, actor, 100, deterministic=True), ["hop"])
 
 
 def test_amp_on_a_feasible_clip_gets_closer_to_it_than_ppo_on_the_task_reward(tmp_path):

@@ -18,15 +18,11 @@ from collections.abc import Mapping, Sequence
 
 import torch
 
-from bezlab.evaluation.style import FEET, JOINTS
-from bezlab.motion.sampler import TransitionSampler
+from bezlab.evaluation.style import (FEET, JOINTS, first_states, nearest_pose_error, policy_transitions,
+                                     reference_observations)
 
 QUANTILES = torch.linspace(0.0, 1.0, 101, dtype=torch.float64)
-
-
-def _reference(clips: Sequence, robot: Mapping | None = None) -> torch.Tensor:
-    """The clips' AMP observations [frames, D], each clip validated for `robot` (as the judge does)."""
-    return torch.cat([c.amp_observations() for c in TransitionSampler(list(clips), robot=robot).clips]).double()
+FEET_Z = slice(FEET.start + 2, FEET.stop, 3)  # the z of each foot relative to the root
 
 
 def wasserstein_1d(a: torch.Tensor, b: torch.Tensor) -> torch.Tensor:
@@ -37,43 +33,32 @@ def wasserstein_1d(a: torch.Tensor, b: torch.Tensor) -> torch.Tensor:
     return (qa - qb).abs().mean(0)
 
 
-def joint_distribution_distance(policy_pairs: torch.Tensor, clips: Sequence,
-                                robot: Mapping | None = None) -> dict[str, float]:
-    """Mean per-joint W1 (rad) and per-foot height W1 (m) between the policy's states and the clips'."""
-    ref = _reference(clips, robot)
-    states = policy_pairs[:, :policy_pairs.shape[-1] // 2].double()
-    feet_z = slice(FEET.start + 2, FEET.stop, 3)  # the z of each foot relative to the root
+def _distribution_distance(states: torch.Tensor, ref: torch.Tensor) -> dict[str, float]:
     return {"joint_w1_rad": float(wasserstein_1d(states[:, JOINTS], ref[:, JOINTS]).mean()),
-            "feet_height_w1_m": float(wasserstein_1d(states[:, feet_z], ref[:, feet_z]).mean())}
+            "feet_height_w1_m": float(wasserstein_1d(states[:, FEET_Z], ref[:, FEET_Z]).mean())}
 
 
-def clip_coverage_error(policy_pairs: torch.Tensor, clips: Sequence, robot: Mapping | None = None) -> float:
-    """Mean over clip frames of the nearest policy state's RMS joint-angle difference (rad)."""
-    ref = _reference(clips, robot)
-    states = policy_pairs[:, :policy_pairs.shape[-1] // 2].double()
+def _coverage(states: torch.Tensor, ref: torch.Tensor) -> float:
     d = torch.cdist(ref[:, JOINTS], states[:, JOINTS])  # [frames, n]
     return float(d.min(dim=1).values.mean() / (JOINTS.stop - JOINTS.start) ** 0.5)
 
 
+def joint_distribution_distance(policy_pairs: torch.Tensor, clips: Sequence,
+                                robot: Mapping | None = None) -> dict[str, float]:
+    """Mean per-joint W1 (rad) and per-foot height W1 (m) between the policy's states and the clips'."""
+    return _distribution_distance(first_states(policy_pairs), reference_observations(clips, robot))
+
+
+def clip_coverage_error(policy_pairs: torch.Tensor, clips: Sequence, robot: Mapping | None = None) -> float:
+    """Mean over clip frames of the nearest policy state's RMS joint-angle difference (rad)."""
+    return _coverage(first_states(policy_pairs), reference_observations(clips, robot))
+
+
 def imitation_scores(policy_pairs: torch.Tensor, clips: Sequence, robot: Mapping | None = None) -> dict[str, float]:
-    """All the interpretable distances of a policy's transitions to the clips (validated for
+    """All the interpretable distances of a policy's transitions to the clips (validated once, for
     `robot`, the run's robot config; None: the default servos), lower is closer."""
-    from bezlab.evaluation.style import pose_error
-
-    return {**pose_error(policy_pairs, clips, robot), **joint_distribution_distance(policy_pairs, clips, robot),
-            "coverage_rad": clip_coverage_error(policy_pairs, clips, robot)}
-
-
-@torch.no_grad()
-def motion_transitions(env, actor, steps: int) -> torch.Tensor:
-    """(amp_obs, next amp_obs) pairs [num_envs * steps, 2 * D] of `actor`'s deterministic motion
-    (its mean action: the motion it has learnt, without exploration noise); `env` serves ("amp_obs")."""
-    from torchrl.envs.utils import ExplorationType, set_exploration_type
-
-    from bezlab.objectives.amp import transition_pairs
-
-    with set_exploration_type(ExplorationType.DETERMINISTIC):
-        return transition_pairs(env.rollout(steps, actor, break_when_any_done=False))
+    states, ref = first_states(policy_pairs), reference_observations(clips, robot)
+    return {**nearest_pose_error(states, ref), **_distribution_distance(states, ref), "coverage_rad": _coverage(states, ref)}
 
 
 def imitation_of_checkpoint(checkpoint: str, clips: Sequence, robots: int = 16, steps: int = 120,
@@ -82,4 +67,4 @@ def imitation_of_checkpoint(checkpoint: str, clips: Sequence, robots: int = 16, 
     from bezlab.evaluation.policy import load_policy
 
     env, actor, cfg = load_policy(checkpoint, robots, ["+task.amp_observation=true"], seed)
-    return imitation_scores(motion_transitions(env, actor, steps), clips, robot=cfg.robot)
+    return imitation_scores(policy_transitions(env, actor, steps, deterministic=True), clips, robot=cfg.robot)

@@ -25,10 +25,11 @@ from bezlab.objectives.amp import AMPDiscriminatorLoss, discriminator_step, make
 
 
 @torch.no_grad()
-def policy_transitions(env, actor, steps: int) -> torch.Tensor:
+def policy_transitions(env, actor, steps: int, deterministic: bool = False) -> torch.Tensor:
     """(amp_obs, next amp_obs) pairs [num_envs * steps, 2 * D] of `actor` acting in `env` (which
-    must serve ("amp_obs")), sampled as in training (the policy's exploration noise included)."""
-    with set_exploration_type(ExplorationType.RANDOM):
+    must serve ("amp_obs")), sampled as in training (the policy's exploration noise included), or
+    `deterministic`: its mean action, the motion it has learnt."""
+    with set_exploration_type(ExplorationType.DETERMINISTIC if deterministic else ExplorationType.RANDOM):
         return transition_pairs(env.rollout(steps, actor, break_when_any_done=False))
 
 
@@ -66,12 +67,25 @@ def pose_error(policy_pairs: torch.Tensor, clips: Sequence, robot: Mapping | Non
     nearest clip frame's RMS joint-angle difference (rad) and foot-position difference (m),
     averaged over the states. 0 for a policy that only ever takes poses of the clip. The clips
     are validated for `robot` first, as `judge_style` does."""
-    ref = torch.cat([c.amp_observations() for c in TransitionSampler(list(clips), robot=robot).clips])
-    states = policy_pairs[:, :policy_pairs.shape[-1] // 2]  # the first state of each (s, s') pair
-    d_joint = torch.cdist(states[:, JOINTS].double(), ref[:, JOINTS].double())  # [n, frames]
+    return nearest_pose_error(first_states(policy_pairs), reference_observations(clips, robot))
+
+
+def first_states(policy_pairs: torch.Tensor) -> torch.Tensor:
+    """The first state of each (s, s') pair [n, D], in float64."""
+    return policy_pairs[:, :policy_pairs.shape[-1] // 2].double()
+
+
+def reference_observations(clips: Sequence, robot: Mapping | None = None) -> torch.Tensor:
+    """The clips' AMP observations [frames, D] in float64, each clip validated for `robot` first."""
+    return torch.cat([c.amp_observations() for c in TransitionSampler(list(clips), robot=robot).clips]).double()
+
+
+def nearest_pose_error(states: torch.Tensor, ref: torch.Tensor) -> dict[str, float]:
+    """`pose_error` of policy states [n, D] against reference observations [frames, D]."""
+    d_joint = torch.cdist(states[:, JOINTS], ref[:, JOINTS])  # [n, frames]
     nearest = d_joint.argmin(dim=1)
     joint_rms = d_joint.gather(1, nearest[:, None])[:, 0] / (JOINTS.stop - JOINTS.start) ** 0.5
-    feet = (states[:, FEET].double() - ref[nearest][:, FEET].double()).reshape(-1, 2, 3).norm(dim=-1).mean(-1)
+    feet = (states[:, FEET] - ref[nearest][:, FEET]).reshape(-1, 2, 3).norm(dim=-1).mean(-1)
     return {"joint_rms_rad": float(joint_rms.mean()), "feet_m": float(feet.mean())}
 
 
