@@ -133,6 +133,62 @@ def _per_column(check, clip, excess: np.ndarray, values: np.ndarray, names, desc
     return out
 
 
+def _contact_problems(clip: MotionClip, tol: Tolerances, kin, qpos: np.ndarray) -> list[Problem]:
+    """Floor penetration, foot slip, a floor that pulls, and flights that are not ballistic."""
+    problems: list[Problem] = []
+    corners = kin.corners(qpos)  # [T, 8, 3]
+    z = corners[..., 2]
+    names = C.FOOT_CORNER_SITES
+    problems += _per_column(
+        "floor_penetration", clip, -tol.penetration_tol - z, z, names,
+        lambda n, f, v: f"sole corner {n} is {-v * 1000:.1f} mm below the floor at {_where(clip, f)} "
+                        f"(tolerance {tol.penetration_tol * 1000:.1f} mm)")
+
+    touching = z < tol.contact_height
+    both = touching[:-1] & touching[1:]
+    hspeed = np.linalg.norm(np.diff(corners[..., :2], axis=0), axis=-1) * clip.fps  # [T-1, 8]
+    slip = np.where(both, hspeed, 0.0)
+    problems += _per_column(
+        "foot_slip", clip, slip - tol.slip_speed, slip, names,
+        lambda n, f, v: f"sole corner {n} touches the floor and slides at {v:.3f} m/s between "
+                        f"{_where(clip, f)} and the next frame (tolerance {tol.slip_speed:.3f} m/s)")
+
+    airborne = (z > tol.flight_clearance).all(axis=1)
+    if len(qpos) >= 3:
+        com = kin.com(qpos)
+        com_acc = np.zeros_like(com)
+        com_acc[1:-1] = (com[2:] - 2 * com[1:-1] + com[:-2]) * clip.fps * clip.fps
+        contact = ~airborne
+        contact[[0, -1]] = False
+        pulled = np.flatnonzero(contact & (com_acc[:, 2] < -GRAVITY - tol.flight_acc_tol))
+        if len(pulled):
+            w = int(pulled[np.argmin(com_acc[pulled, 2])])
+            problems.append(Problem(
+                "unilateral_contact",
+                f"a foot touches the floor at {_where(clip, w)} but the centre of mass accelerates "
+                f"downwards at {-com_acc[w, 2]:.2f} m/s^2, faster than gravity: the floor would have to "
+                f"pull ({len(pulled)} frames)", w, None, float(com_acc[w, 2])))
+        inner = airborne[1:-1] & airborne[:-2] & airborne[2:]
+        frames = np.flatnonzero(inner) + 1
+        if len(frames):
+            acc = com_acc[frames]
+            expected = np.array([0.0, 0.0, -GRAVITY])
+            axes = [2] + ([0, 1] if tol.check_horizontal_flight else [])
+            for a in axes:
+                err = np.abs(acc[:, a] - expected[a])
+                if (err > tol.flight_acc_tol).any():
+                    bad = np.flatnonzero(err > tol.flight_acc_tol)
+                    w = int(bad[np.argmax(err[bad])])
+                    axis = "xyz"[a]
+                    problems.append(Problem(
+                        "ballistic_flight",
+                        f"no foot touches the floor at {_where(clip, int(frames[w]))} but the centre of "
+                        f"mass accelerates at {acc[w, a]:.2f} m/s^2 along {axis} (ballistic: "
+                        f"{expected[a]:.2f} +- {tol.flight_acc_tol:.2f}); {len(bad)} airborne frames "
+                        "are off", int(frames[w]), None, float(acc[w, a])))
+    return problems
+
+
 def validate_clip(clip: MotionClip, tol: Tolerances | None = None, robot=None, profile: str | None = None,
                   **overrides) -> list[Problem]:
     """Every failed plausibility check of `clip`; an empty list means it passed.
@@ -204,56 +260,8 @@ def validate_clip(clip: MotionClip, tol: Tolerances | None = None, robot=None, p
     # ---------------------------------------------------------------- contacts and flight
     kin = clip.kinematics()
     qpos = clip.qpos()
-    corners = kin.corners(qpos)  # [T, 8, 3]
-    z = corners[..., 2]
-    names = C.FOOT_CORNER_SITES
-    problems += [] if not tol.check_contacts else _per_column(
-        "floor_penetration", clip, -tol.penetration_tol - z, z, names,
-        lambda n, f, v: f"sole corner {n} is {-v * 1000:.1f} mm below the floor at {_where(clip, f)} "
-                        f"(tolerance {tol.penetration_tol * 1000:.1f} mm)")
-
-    touching = z < tol.contact_height
-    both = touching[:-1] & touching[1:]
-    hspeed = np.linalg.norm(np.diff(corners[..., :2], axis=0), axis=-1) * fps  # [T-1, 8]
-    slip = np.where(both, hspeed, 0.0)
-    problems += [] if not tol.check_contacts else _per_column(
-        "foot_slip", clip, slip - tol.slip_speed, slip, names,
-        lambda n, f, v: f"sole corner {n} touches the floor and slides at {v:.3f} m/s between "
-                        f"{_where(clip, f)} and the next frame (tolerance {tol.slip_speed:.3f} m/s)")
-
-    airborne = (z > tol.flight_clearance).all(axis=1)
-    if len(q) >= 3 and tol.check_contacts:
-        com = kin.com(qpos)
-        com_acc = np.zeros_like(com)
-        com_acc[1:-1] = (com[2:] - 2 * com[1:-1] + com[:-2]) * fps * fps
-        contact = ~airborne
-        contact[[0, -1]] = False
-        pulled = np.flatnonzero(contact & (com_acc[:, 2] < -GRAVITY - tol.flight_acc_tol))
-        if len(pulled):
-            w = int(pulled[np.argmin(com_acc[pulled, 2])])
-            problems.append(Problem(
-                "unilateral_contact",
-                f"a foot touches the floor at {_where(clip, w)} but the centre of mass accelerates "
-                f"downwards at {-com_acc[w, 2]:.2f} m/s^2, faster than gravity: the floor would have to "
-                f"pull ({len(pulled)} frames)", w, None, float(com_acc[w, 2])))
-        inner = airborne[1:-1] & airborne[:-2] & airborne[2:]
-        frames = np.flatnonzero(inner) + 1
-        if len(frames):
-            acc = com_acc[frames]
-            expected = np.array([0.0, 0.0, -GRAVITY])
-            axes = [2] + ([0, 1] if tol.check_horizontal_flight else [])
-            for a in axes:
-                err = np.abs(acc[:, a] - expected[a])
-                if (err > tol.flight_acc_tol).any():
-                    bad = np.flatnonzero(err > tol.flight_acc_tol)
-                    w = int(bad[np.argmax(err[bad])])
-                    axis = "xyz"[a]
-                    problems.append(Problem(
-                        "ballistic_flight",
-                        f"no foot touches the floor at {_where(clip, int(frames[w]))} but the centre of "
-                        f"mass accelerates at {acc[w, a]:.2f} m/s^2 along {axis} (ballistic: "
-                        f"{expected[a]:.2f} +- {tol.flight_acc_tol:.2f}); {len(bad)} airborne frames "
-                        "are off", int(frames[w]), None, float(acc[w, a])))
+    if tol.check_contacts:
+        problems += _contact_problems(clip, tol, kin, qpos)
 
     # ---------------------------------------------------------------- stored key points
     fk = kin.key_points(qpos)
