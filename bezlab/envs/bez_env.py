@@ -22,7 +22,8 @@ from torchrl.envs import EnvBase
 
 from bezlab.envs.events import Events, ResetStart
 from bezlab.envs.randomization import DomainRandomizer, imu_bias_columns
-from bezlab.envs.sim import BACKENDS, BezSim, build_model
+from bezlab.envs.backends import make_sim
+from bezlab.envs.sim import build_model
 from bezlab.envs.state import BezState, read_state
 from bezlab.envs.tasks import TASKS
 from bezlab.envs.terms import OBSERVATIONS, REWARDS, TERMINATIONS
@@ -32,19 +33,6 @@ from bezlab.robot import constants as C
 
 # A robot whose speed exceeds this is numerically exploding: reset it rather than go on.
 MAX_SPEED = 1e3
-
-
-def make_sim(model, sim: Mapping, num_envs: int):
-    """The simulator `sim.backend` names over `model`: BezSim (c) or WarpSim (warp)."""
-    backend = sim.get("backend", "c")
-    if backend not in BACKENDS:
-        raise ValueError(f"sim.backend must be one of {list(BACKENDS)}, got {backend!r}")
-    substeps = config_number(sim["substeps"], "sim.substeps", int)
-    if backend == "c":
-        return BezSim(model, num_envs, substeps, config_number(sim.get("nthread", 0), "sim.nthread", int))
-    from bezlab.envs.sim_warp import WarpSim  # optional: mujoco_warp is the `gpu` extra
-
-    return WarpSim(model, num_envs, substeps)
 
 
 def _params(cfg: Mapping | None, field: str) -> dict:
