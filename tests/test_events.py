@@ -54,3 +54,23 @@ def test_a_push_arrives_on_its_interval():
 def test_bad_event_config_names_its_field(event, message):
     with pytest.raises(ValueError, match=message):
         bezlab.make_env("walk", 2, overrides=[f"+task.events.push={event}"])
+
+
+def test_next_goal_redraws_only_the_goals_reached():
+    env = bezlab.make_env("walk", 4, seed=1, overrides=[
+        "task.params.goal_mode=random", "task.terminations.goal_reached=null",
+        "+task.events.next_goal={mode: step, distance: 0.1}"])
+    td = env.reset().set("action", torch.zeros(4, 18))
+    torso = env.state.torso_pos[:, :2].clone()
+    env.task.goal_xy[0] = torso[0]                   # robot 0 stands on its goal
+    before = env.task.goal_xy.clone()
+    out = env.step(td)
+    after = env.task.goal_xy
+    assert torch.equal(after[1:], before[1:])        # the others keep theirs
+    assert (after[0] - torso[0]).norm() >= 0.3 - 1e-6  # a new one, min_distance away
+    assert not out["next", "done"].any()             # and reaching a goal ended nothing
+
+
+def test_next_goal_refuses_a_task_without_goals_to_draw():
+    with pytest.raises(ValueError, match="next_goal needs a task that draws goals"):
+        bezlab.make_env("kick", 2, overrides=["+task.events.next_goal={mode: step}"])

@@ -83,6 +83,7 @@ class BezEnv(EnvBase):
         self.gen = torch.Generator().manual_seed(0 if seed is None else seed)
         self.randomizer = DomainRandomizer(cfg.get("randomization"), self.sim, self.gen)
         self.events = Events(task_cfg.get("events"), num_envs, self.sim.control_dt)
+        self.events.check(self)
         cutoff = task_cfg.get("action_filter_hz")
         if cutoff is not None and config_number(cutoff, "task.action_filter_hz") <= 0:
             raise ValueError(f"task.action_filter_hz must be positive or null, got {cutoff}")

@@ -4,11 +4,12 @@
       events:
         reference_state: {mode: reset, clips: [jump], share: 0.5}   # AMP's reference-state init
         push: {mode: interval, interval_s: [2.0, 4.0], speed: 0.3}  # a shove every 2-4 s
+    next_goal: {mode: step, distance: 0.1}                      # checked every control step
 
 A reset event is `(env, ids, start, gen, *, <params>)`: it may edit `start` (the `ResetStart` of
 the robots `ids`: their qpos and qvel, numpy [n, nq] / [n, nv], before the physics takes them;
 the feet are then put on the floor). An interval event is `(env, ids, gen, *, <params>)` on the
-robots whose timer ran out this control step; each robot draws its next interval uniformly from
+robots whose timer ran out this control step (mode step: every robot, every control step); each robot draws its next interval uniformly from
 `interval_s`. Like terms, an event may be a class (built with its params) when it keeps state.
 """
 
@@ -24,7 +25,7 @@ from bezlab.robot.rotations import quat_to_mat
 
 EVENTS = Registry("event", keyword_only=True)  # params after `*`
 event = EVENTS.register
-MODES = ("reset", "interval")
+MODES = ("reset", "interval", "step")
 
 
 @dataclass
@@ -48,7 +49,9 @@ class Events:
             mode = p.pop("mode", None)
             if mode not in MODES:
                 raise ValueError(f"task.events.{name}.mode must be one of {list(MODES)}, got {mode!r}")
-            if mode == "interval":
+            if mode == "step":  # every control step: an interval event whose timer is always due
+                self.on_interval.append([EVENTS.bind(name, p, "task.events"), 1.0, 1.0, torch.zeros(num_envs)])
+            elif mode == "interval":
                 span = p.pop("interval_s", None)
                 if span is None or len(span) != 2 or not 0 < float(span[0]) <= float(span[1]):
                     raise ValueError(f"task.events.{name}.interval_s must be [low, high] seconds with "
@@ -58,6 +61,12 @@ class Events:
                                          torch.zeros(num_envs)])  # steps left until each robot's next
             else:
                 self.on_reset.append(EVENTS.bind(name, p, "task.events"))
+
+    def check(self, env) -> None:
+        """Let each event that has a `check(env)` refuse the env it was configured on, before any step."""
+        for term in self.on_reset + [entry[0] for entry in self.on_interval]:
+            if hasattr(term.fn, "check"):
+                term.fn.check(env)
 
     def reset(self, env, ids: torch.Tensor, start: ResetStart, gen: torch.Generator) -> None:
         for term in self.on_reset:
@@ -79,6 +88,27 @@ def push(env, ids: torch.Tensor, gen: torch.Generator, *, speed: float = 0.3) ->
     """Add a horizontal velocity of `speed` m/s in a random direction to the torso (a shove)."""
     angle = 2 * np.pi * torch.rand(len(ids), generator=gen).double().numpy()
     env.sim.push(ids.numpy(), speed * np.stack([np.cos(angle), np.sin(angle)], -1))
+
+
+@event
+class next_goal:
+    """Robots within `distance` m of their goal get a new random one around where they stand (mode
+    step, with the goal_reached termination off: goals become commands, so walking fast pays all
+    episode instead of the episode ending at the first goal)."""
+
+    def __init__(self, distance: float = 0.1):
+        self.distance = distance
+
+    def check(self, env) -> None:
+        if not hasattr(env.task, "next_goals"):
+            raise ValueError(f"task.events.next_goal needs a task that draws goals (walk), "
+                             f"not {type(env.task).__name__}")
+
+    def __call__(self, env, ids: torch.Tensor, gen: torch.Generator) -> None:
+        torso = env.state.torso_pos[ids, :2]  # where the last control step left them
+        near = (env.task.goal_xy[ids] - torso).norm(dim=-1) < self.distance
+        if near.any():
+            env.task.next_goals(ids[near], torso[near], gen)
 
 
 @event
