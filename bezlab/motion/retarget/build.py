@@ -128,22 +128,34 @@ def continuous_solution(solved: np.ndarray, previous: np.ndarray, following: np.
     return q if inside and all(np.abs(q - r).max() <= step for r in near) else None
 
 
-def _lock_contacts(leg: LegIK, contact, feet_pos, feet_quat, root_pos, root_quat, joints) -> None:
-    """Exact locks for feet in contact (the project's leg IK), with the solved torso pose; joints
-    are updated in place. A frame the leg IK cannot solve, or whose solution jumps away from the
-    previous frame's (another branch of the leg's IK, a limit-to-limit flip), keeps the
-    whole-body solution, which is warm-started frame to frame."""
+def _smooth_root(root_pos, root_quat, sig: float):
+    """The whole-body IK's torso pose low-passed like the legs (quaternions kept in one
+    hemisphere, then renormalised): the legs are solved exactly against it next, and a torso
+    that wobbles from frame to frame would pass its wobble to every leg joint."""
+    q = root_quat * np.where(np.sum(root_quat * root_quat[:1], axis=1) < 0, -1.0, 1.0)[:, None]
+    q = gaussian_filter(q, sig)
+    return gaussian_filter(root_pos, sig), q / np.linalg.norm(q, axis=1, keepdims=True)
+
+
+def _track_feet(leg: LegIK, feet_pos, feet_quat, root_pos, root_quat, joints, sides=None) -> None:
+    """Each foot exactly on its target (the project's leg IK) with the solved torso pose, in
+    contact (its lock) and in swing (after the low-pass a swinging sole strayed up to 25 mm from
+    its target, below the floor just after a run's take-off); joints updated in place. `sides`
+    [n] of side tuples: the feet to place per frame (None: both). A frame the leg IK cannot
+    solve, or whose solution jumps away from the previous frame's (another branch of the leg's
+    IK, a limit-to-limit flip), keeps the low-passed whole-body solution."""
     for i in range(len(joints)):
-        locked = {sd: (feet_pos[sd][i], feet_quat[sd][i]) for sd in SIDES if contact[sd][i]}
-        if locked:
-            try:
-                solved = leg.solve(root_pos[i], root_quat[i], joints[i], locked, tol=1e-10)
-            except IKError:
-                continue
-            nxt = i + 1 < len(joints) and not any(contact[sd][i + 1] for sd in SIDES)
-            ok = continuous_solution(solved, joints[i - 1] if i > 0 else joints[i], joints[i + 1] if nxt else None)
-            if ok is not None:
-                joints[i] = ok
+        placed = SIDES if sides is None else sides[i]
+        if not placed:
+            continue
+        try:
+            solved = leg.solve(root_pos[i], root_quat[i], joints[i],
+                               {sd: (feet_pos[sd][i], feet_quat[sd][i]) for sd in placed}, tol=1e-10)
+        except IKError:
+            continue
+        ok = continuous_solution(solved, joints[i - 1] if i > 0 else joints[i])
+        if ok is not None:
+            joints[i] = ok
 
 
 # ----------------------------------------------------------------------------- flights
@@ -176,6 +188,23 @@ def _flight_com_targets(com, idx, fps: float, n: int, blend: float):
     return par, targets
 
 
+def _com_frame(leg: LegIK, com_target, root_quat, start, root_init, near, feet_t: dict, touching: list):
+    """Torso position and joints putting the COM on its flight target, or (None, None): with
+    every foot on its target, else with only the feet on the floor held (a swinging leg keeps its
+    angles and rides with the torso, as a ballistic body does: the exact swing targets of a run at
+    full scale ask a leg for more than its reach). Kept only if continuous with `near` (the
+    previous frame, and the next one where that is kept)."""
+    for feet in (feet_t, {sd: feet_t[sd] for sd in touching}):
+        try:
+            rp, solved = leg.solve_com(com_target, root_quat, start, root_init, feet, axes=(0, 1, 2), tol=1e-10)
+        except IKError:
+            continue
+        ok = continuous_solution(solved, *near)
+        if ok is not None:
+            return rp, ok
+    return None, None
+
+
 def _ballistic_flights(leg: LegIK, opts: RetargetOptions, fps: float, contact, feet_pos, feet_quat,
                        root_pos, root_quat, joints) -> list:
     """While neither foot touches, put the centre of mass on a ballistic parabola (root_pos and
@@ -185,28 +214,26 @@ def _ballistic_flights(leg: LegIK, opts: RetargetOptions, fps: float, contact, f
     flights = []
     clipk = BezKinematics(bez_model())
     for a, b in runs(flight):
-        if not opts.ballistic or a == 0 or b == n - 1 or b - a < 2:
+        if not opts.ballistic or b - a < 2 or (a == 0 and b == n - 1):
             continue
         qp = clipk.qpos(root_pos, root_quat, joints)
         com = clipk.com(qp)
-        idx = np.arange(a - 1, b + 2)  # the last contact frame to the first one
+        # the last contact frame to the first one; a flight at an end of the clip (a run's last
+        # take-off) is ballistic too, from its take-off to the last frame (the validator judges it)
+        idx = np.arange(max(a - 1, 0), min(b + 1, n - 1) + 1)
         par, targets = _flight_com_targets(com, idx, fps, n, opts.flight_blend)
         before = (root_pos.copy(), joints.copy())
         ballistic = True
         for i in sorted(targets):
-            feet_t = {sd: (feet_pos[sd][i], feet_quat[sd][i]) for sd in SIDES}
             # warm-started from the previous frame as finally set: the leg IK stays on its branch
             start = joints[i].copy()
             if i - 1 in targets:
                 start[LEGS] = joints[i - 1, LEGS]
-            try:
-                rp, solved = leg.solve_com(targets[i], root_quat[i], start, root_pos[i], feet_t,
-                                           axes=(0, 1, 2), tol=1e-10)
-            except IKError:
-                solved = None
             kept = i + 1 < n and i + 1 not in targets  # the next frame stays as it is
-            ok = None if solved is None else continuous_solution(
-                solved, joints[i - 1] if i > 0 else joints[i], joints[i + 1] if kept else None)
+            near = (joints[i - 1] if i > 0 else joints[i], joints[i + 1] if kept else None)
+            rp, ok = _com_frame(leg, targets[i], root_quat[i], start, root_pos[i], near,
+                                {sd: (feet_pos[sd][i], feet_quat[sd][i]) for sd in SIDES},
+                                [sd for sd in SIDES if contact[sd][i]])
             if ok is None:
                 # a COM target the legs reach only on another branch (or not at all): the whole flight
                 # keeps the IK's motion, continuous but not ballistic (the validator says so)
@@ -214,9 +241,9 @@ def _ballistic_flights(leg: LegIK, opts: RetargetOptions, fps: float, contact, f
                 ballistic = False
                 break
             root_pos[i], joints[i] = rp, ok
-        T_f = (b + 1 - (a - 1)) / fps
+        T_f = (idx[-1] - idx[0]) / fps
         vz = float((par[1, 2] - par[0, 2]) * fps + 0.5 * GRAVITY / fps)
-        flights.append({"start_s": round((a - 1) / fps, 4), "end_s": round((b + 1) / fps, 4), "ballistic": ballistic,
+        flights.append({"start_s": round(idx[0] / fps, 4), "end_s": round(idx[-1] / fps, 4), "ballistic": ballistic,
                         "duration_s": round(T_f, 4), "takeoff_vz": round(vz, 4),
                         "apex_above_takeoff_m": round(float(par[:, 2].max() - par[0, 2]), 5),
                         "distance_m": round(float(np.linalg.norm(par[-1, :2] - par[0, :2])), 5)})
@@ -250,8 +277,9 @@ def build_clip(ha: HumanAnalysis, geo: BezGeometry, ik, opts: RetargetOptions, a
     # the legs low-passed like the targets: where the targets cannot all be reached the IK may still
     # alternate between two poses from frame to frame, which no servo follows (contacts are re-locked next)
     joints[:, LEGS] = gaussian_filter(joints[:, LEGS], p.sig)
+    root_pos, root_quat = _smooth_root(root_pos, root_quat, p.sig)
     leg = LegIK(bez_model())
-    _lock_contacts(leg, contact, feet_pos, feet_quat, root_pos, root_quat, joints)
+    _track_feet(leg, feet_pos, feet_quat, root_pos, root_quat, joints)
     flights = _ballistic_flights(leg, opts, fps, contact, feet_pos, feet_quat, root_pos, root_quat, joints)
 
     # ---- limits

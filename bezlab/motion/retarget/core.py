@@ -231,8 +231,11 @@ def retarget(human: S.HumanMotion, options: RetargetOptions | None = None, name:
         clip, meta = build_clip(ha, geo, ik, bopts, amp, warp, name, 1.0 if opts.horizontal is None else opts.horizontal)
         rv, ra = _frame_ratios(clip, bounds)
         score = max(float(rv.max()), float(ra.max()))
-        if best is None or score < best[0] - 1e-9:
-            best = (score, clip, meta)
+        # a clip within the bounds is judged by the validator too: the best one is one it accepts
+        problems = validate_clip(clip, robot=robot, profile=profile) if score <= 1.0 else None
+        rank = (0 if problems == [] else 1, score)
+        if best is None or rank < best[0]:
+            best = (rank, clip, meta)
         x = robot_timeline(ha, math.sqrt(amp * geo.leg_length / ha.leg_length), warp, opts.fps)
         locked = lock_w[np.clip(np.round(x).astype(int), 0, T - 1)] < 1e-6 if has_flight else np.zeros(len(x), bool)
         history.append({"amplitude": round(amp, 5), "smooth_s": round(bopts.smooth, 4),
@@ -243,8 +246,15 @@ def retarget(human: S.HumanMotion, options: RetargetOptions | None = None, name:
             print(f"  round {rnd}: amplitude {amp:.4f}, time stretch up to {warp.max():.3f}, {clip.duration:.3f} s: "
                   f"max speed {rv.max():.2f} of the servo limit, max acceleration {ra.max():.2f} of the bound",
                   file=sys.stderr)
-        if not opts.auto_limits or score <= 1.0:
+        if not opts.auto_limits or problems == []:
             break
+        if problems:
+            if not (has_flight and opts.amplitude is None and amp > opts.min_amplitude):
+                break  # within the bounds, and no knob for what the validator says: it says so below
+            # within the bounds but not valid (a flight the legs cannot make ballistic, a sole they
+            # cannot keep on the floor): the legs reach further on a smaller scale
+            amp = max(opts.min_amplitude, amp * 0.8)
+            continue
         over = _over_budget(opts, warp, clip, started)
         if over:
             raise RetargetError(f"{name}: {over}; {_worst_joint(best[1], bounds, tol)}: refused", best[1])
@@ -256,9 +266,17 @@ def retarget(human: S.HumanMotion, options: RetargetOptions | None = None, name:
                 # hardly change with it: those the low-pass has to handle)
                 amp = max(opts.min_amplitude, amp * float(np.clip((m / rvl) ** 2, 0.5, 0.95)))
             ral = float(ra[locked].max())
-            if ral > 1.0 and bopts.smooth < opts.max_smooth:
-                # accelerations near a flight: low-pass harder (slowing down is not allowed there)
-                bopts = replace(bopts, smooth=min(opts.max_smooth, bopts.smooth * max(1.15, math.sqrt(ral / m))))
+            if ral > 1.0 and rvl <= 1.0:
+                # accelerations near a flight (slowing down is not allowed there): smaller. At the
+                # Froude rate they would not change with amplitude if the joints moved in proportion,
+                # but the legs' IK does not: a run's take-off at 0.5 needs 0.5x the hip acceleration
+                amp = max(opts.min_amplitude, amp * float(np.clip(m / ral, 0.6, 0.9)))
+        ral = float(ra[locked].max()) if locked.any() else 0.0
+        if (has_flight and ral > 1.0 and bopts.smooth < opts.max_smooth
+                and (opts.amplitude is not None or before[0] <= opts.min_amplitude)):
+            # at the smallest amplitude: low-pass harder (it was the first knob, and raising it made
+            # a run's take-off harder: the legs are solved onto their targets after the low-pass)
+            bopts = replace(bopts, smooth=min(opts.max_smooth, bopts.smooth * max(1.15, math.sqrt(ral / m))))
         if opts.time_stretch is None:
             need = np.maximum(1.0, np.maximum(rv / m, np.sqrt(ra / m)))
             if has_flight:
@@ -277,9 +295,12 @@ def retarget(human: S.HumanMotion, options: RetargetOptions | None = None, name:
             # every knob is at its cap (or cannot help) and the clip is still too fast: refused
             raise RetargetError(f"{name}: {_capped(opts, amp, warp, has_flight)}; "
                                 f"{_worst_joint(best[1], bounds, tol)}: refused", best[1])
-    else:  # every round was too fast: the best of them is still
-        raise RetargetError(f"{name}: still too fast after {opts.max_rounds} rounds (max_rounds) of the automatic "
-                            f"slow-down; {_worst_joint(best[1], bounds, tol)}: refused", best[1])
+    else:  # the rounds ran out: if the best is within the bounds the validator says what is wrong below
+        if best[0][1] <= 1.0:
+            pass
+        else:  # every round was too fast: the best of them is still
+            raise RetargetError(f"{name}: still too fast after {opts.max_rounds} rounds (max_rounds) of the automatic "
+                                f"slow-down; {_worst_joint(best[1], bounds, tol)}: refused", best[1])
     _, clip, meta = best
     problems = validate_clip(clip, robot=robot, profile=profile)
     info = dict(meta)
