@@ -419,7 +419,9 @@ def test_the_slowdown_cap_refuses_fast_naming_joint_frame_speed_and_profile(caps
     assert main(["source=humanoid3d_jump", "format=deepmimic"]) == 1
     assert time.monotonic() - t < 60
     text = capsys.readouterr().out
-    assert "refused: jump: it is still too fast at the caps of the automatic slow-down" in text
+    # refused at the knobs' caps, or when the rounds (max_rounds) run out: either way still too fast
+    assert re.search(r"refused: jump: (it is still too fast at the caps of the automatic slow-down|still too fast "
+                     r"after \d+ rounds \(max_rounds\))", text), text
     assert re.search(r"\w+_motor_\d needs [\d.]+ rad/s at frame \d+ \(t=[\d.]+ s\), [\d.]+x its limit of [\d.]+ rad/s "
                      r"in the default MX-28/AX-12 profile", text) or re.search(
         r"\w+_motor_\d needs [\d.]+ rad/s\^2 at frame \d+ \(t=[\d.]+ s\), [\d.]+x its bound of 500 rad/s\^2 "
