@@ -12,7 +12,7 @@ experiment:
   parent: skills/walk
   init_from_parent: false
   change: "from the shipped walk: goals as commands (a reached goal draws the next, the episode goes on), goal bonus 5, fall -60"
-  note: ""
+  note: "3 M frames, 18.3 min beside one training and a helper: eval seed 1000 0.491 m/s straight, 0.399 random, fell 3/10 and 6/10; seed 7 0.446 / 0.361, fell 7/10 and 5/10 (the shipped walk on seed 7: 0.615 / 0.246, fell 0 and 1): faster toward random goals, but falls; not kept, trained on by skills/walk_commands_steady"
   claim: ""
   changes: [algo.critic_warmup, curriculum.stages, frames, init_from, task.params.goal_mode, task.params.fixed_share, task.rewards, task.terminations.goal_reached, task.events]
 init_from: policy:walk
