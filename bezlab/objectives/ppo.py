@@ -62,7 +62,10 @@ class PPO:
         # updates that train the critic alone (a fresh critic under a pretrained actor would
         # otherwise push the actor with advantages that mean nothing yet)
         self.critic_warmup, self.updates = int(algo.get("critic_warmup", 0) or 0), 0
+        # without an entropy bonus the loss skips the TanhNormal's sampled entropy estimate (a
+        # zero-weighted term still cost a sample, a log-prob and their backward every minibatch)
         self.loss = ClipPPOLoss(actor, critic, clip_epsilon=algo["clip_epsilon"],
+                                entropy_bonus=bool(algo["entropy_coef"]),
                                 entropy_coeff=algo["entropy_coef"], critic_coeff=algo["critic_coef"],
                                 loss_critic_type=algo["loss_critic_type"],
                                 normalize_advantage=algo["normalize_advantage"])

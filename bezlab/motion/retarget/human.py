@@ -12,7 +12,7 @@ import numpy as np
 
 from bezlab.motion.kinematics import BezKinematics, bez_model
 from bezlab.motion.retarget import sources as S
-from bezlab.motion.retarget.geometry import clean_runs, mat_to_rotvec, rot_z
+from bezlab.motion.retarget.geometry import clean_runs, mat_to_rotvec, rot_z, runs
 from bezlab.motion.retarget.ik import SIDES
 from bezlab.motion.retarget.options import RetargetOptions
 from bezlab.robot import constants as C
@@ -83,6 +83,16 @@ def _unwrap(a):
     return np.unwrap(np.asarray(a, dtype=float))
 
 
+def _merge_pivots(contact: dict, foot_height: dict, lift: float) -> None:
+    """Fill (in place) a foot's gap in contact that would make a flight (the other foot is off
+    too) while that foot never rises `lift` m: it pivots or slides on the floor, it does not fly
+    (a kick's stance foot turning on its ball at speed; as a flight it cost the kick its stance)."""
+    for s, o in (SIDES, SIDES[::-1]):
+        for a, b in runs(~contact[s]):
+            if (~contact[o][a:b + 1]).any() and foot_height[s][a:b + 1].max() < lift:
+                contact[s][a:b + 1] = True
+
+
 def analyse_human(h: S.HumanMotion, opts: RetargetOptions) -> HumanAnalysis:
     P = {k: v.copy() for k, v in h.points.items()}
     fps = h.fps
@@ -146,6 +156,7 @@ def analyse_human(h: S.HumanMotion, opts: RetargetOptions) -> HumanAnalysis:
             hts.append(P[toe_key[s]][:, 2] - rest[toe_key[s]])
         foot_height[s] = np.maximum(np.min(hts, axis=0), 0.0)
         contact[s], toe_down[s], heel_down[s] = c, td & c, hd & c
+    _merge_pivots(contact, foot_height, opts.pivot_lift * leg)
 
     # arms: shoulder pitch in the trunk's sagittal plane (+ forward), elbow flexion
     arms = {}

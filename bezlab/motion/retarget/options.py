@@ -23,6 +23,8 @@ class RetargetOptions:
     max_smooth: float = 0.035           # s: the most the automatic rounds raise it to (near flights)
     contact_height: float = 0.03        # leg lengths above a point's resting height
     contact_speed: float = 0.5          # leg lengths per second
+    pivot_lift: float = 0.04            # leg lengths: a would-be flight in which a foot never rises this high
+                                        # is a pivot on that foot (it stays in contact)
     min_phase: float = 0.05             # s (human time): shorter contact or swing runs are merged
     pitch_deadband: float = 0.05        # rad of human foot pitch ignored in contact (flat foot)
     swing_clearance: float = 0.008      # m: a swinging sole rises at least this high
