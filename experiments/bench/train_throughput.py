@@ -62,7 +62,8 @@ def train_frames_per_s(cfg, frames: int) -> dict:
         wall = time.perf_counter() - start
     loop_s = metrics["minutes"] * 60  # the training loop alone, after env and model setup
     return {"frames": int(metrics["frames"]), "frames_per_s": metrics["frames"] / loop_s,
-            "loop_s": loop_s, "wall_s": wall, "last_update_s": metrics["update_s"]}
+            "loop_s": loop_s, "wall_s": wall, "last_update_s": metrics["update_s"],
+            "return": float(metrics["return"])}  # the last episode return: the same seed learns alike
 
 
 def main() -> None:
@@ -97,7 +98,8 @@ def main() -> None:
         runs[threads] = trained = train_frames_per_s(cfg, args.frames)
         label = "all cores" if threads == 0 else "1 thread "
         print(f"(b) training, update on {label}: {trained['frames_per_s']:7.0f} frames/s "
-              f"({trained['frames']} frames in {trained['loop_s']:.1f} s; last update {trained['last_update_s']:.2f} s)")
+              f"({trained['frames']} frames in {trained['loop_s']:.1f} s; last update {trained['last_update_s']:.2f} s; "
+              f"episode return then {trained['return']:.1f})")
     trained = runs[0]
     ratio = trained["frames_per_s"] / actor_fps
     print(f"ratio training / env with actor: {ratio:.2f} (update on 1 thread: "

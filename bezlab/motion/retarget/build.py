@@ -48,21 +48,42 @@ def _torso_targets(ha: HumanAnalysis, geo: BezGeometry, opts: RetargetOptions, p
     return hip_r, heading, yaw, R_torso
 
 
-def _lower_for_reach(geo: BezGeometry, hip_r, R_torso, feet_pos: dict, sig: float) -> np.ndarray:
-    """Torso position [n, 3] from the hip centre, lowered where a leg could not reach its foot."""
+def _hip_joints(geo: BezGeometry, torso_pos, R_torso, sign: float) -> np.ndarray:
+    """One hip joint's position [n, 3] (sign +1 left, -1 right) for torso poses."""
+    return torso_pos + np.einsum("tij,j->ti", R_torso, geo.hip_offset + np.array([0, sign * geo.hip_half_width, 0]))
+
+
+def _lower_for_reach(geo: BezGeometry, hip_r, R_torso, feet_pos: dict, contact: dict, sig: float) -> np.ndarray:
+    """Torso position [n, 3] from the hip centre, lowered where a leg could not reach its foot on
+    the floor. Only feet in contact count: lowering for a kick's foot out in front (lowered to its
+    height) sank the torso 0.13 m and took the stance foot out of its leg's reach."""
     torso_pos = hip_r - np.einsum("tij,j->ti", R_torso, geo.hip_offset)
     drop = np.zeros(len(torso_pos))
     reach = 0.97 * geo.max_reach
     for sd, sign in (("left", 1.0), ("right", -1.0)):
-        hip_j = torso_pos + np.einsum("tij,j->ti", R_torso, geo.hip_offset + np.array([0, sign * geo.hip_half_width, 0]))
-        dvec = feet_pos[sd] - hip_j
+        dvec = feet_pos[sd] - _hip_joints(geo, torso_pos, R_torso, sign)
         horiz = np.sum(dvec[:, :2] ** 2, 1)
         need = np.sqrt(np.maximum(reach ** 2 - horiz, 0.0))
-        drop = np.maximum(drop, np.maximum(-dvec[:, 2] - need, 0.0))
+        drop = np.maximum(drop, np.where(contact[sd], np.maximum(-dvec[:, 2] - need, 0.0), 0.0))
     if drop.any():
         drop = gaussian_filter(dilate(drop, max(1, int(round(2 * sig)))), sig)
         torso_pos[:, 2] -= drop  # the legs are too short: bend the knees (lower the torso)
     return torso_pos
+
+
+def _swing_in_reach(geo: BezGeometry, torso_pos, R_torso, feet_pos: dict, contact: dict, sig: float) -> None:
+    """Pull (in place) a swinging foot's target towards its hip joint where it is out of the
+    leg's reach (a kick at full scale reaches further than Bez's leg), the pull low-passed so the
+    foot's path stays smooth; the torso is not moved for it."""
+    reach = 0.93 * geo.max_reach  # under the stance's 0.97: the low-pass spreads the pull thinner
+    for sd, sign in (("left", 1.0), ("right", -1.0)):
+        hip_j = _hip_joints(geo, torso_pos, R_torso, sign)
+        dvec = feet_pos[sd] - hip_j
+        d = np.linalg.norm(dvec, axis=1)
+        pull = np.where(contact[sd], 0.0, np.maximum(d - reach, 0.0))
+        if pull.any():
+            pull = gaussian_filter(dilate(pull, max(1, int(round(2 * sig)))), sig) * ~contact[sd]
+            feet_pos[sd] -= (pull / np.maximum(d, 1e-9))[:, None] * dvec
 
 
 # ----------------------------------------------------------------------------- joints
@@ -265,7 +286,8 @@ def build_clip(ha: HumanAnalysis, geo: BezGeometry, ik, opts: RetargetOptions, a
     hip_r, heading, yaw, R_torso = _torso_targets(ha, geo, opts, p)
     contact = {sd: interp_frames(ha.contact[sd].astype(float), x) > 0.5 for sd in SIDES}
     feet_pos, feet_R, phases = feet_targets(ha, geo, opts, p, contact, heading, yaw)
-    torso_pos = _lower_for_reach(geo, hip_r, R_torso, feet_pos, p.sig)
+    torso_pos = _lower_for_reach(geo, hip_r, R_torso, feet_pos, contact, p.sig)
+    _swing_in_reach(geo, torso_pos, R_torso, feet_pos, contact, p.sig)
     torso_quat = mat_to_quat(R_torso)
     feet_quat = {sd: mat_to_quat(feet_R[sd]) for sd in SIDES}
     ready = np.array(C.ready_pose_vector())
