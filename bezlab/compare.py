@@ -21,10 +21,19 @@ import statistics
 
 DIRECTIONS = {"higher": 1, "lower": -1, "highest": 1, "lowest": -1}
 RULE = __doc__.split("The rule, written above every comparison table:\n", 1)[1].strip()
-KEY_METRICS = {  # the metrics a comparison shows, where the eval has them
-    "kick": ["kick_velocity_m_s", "accuracy_of_10", "fell_of_10", "pitch_deg"],
-    "walk": ["velocity_straight_m_s", "velocity_random_m_s", "fell_of_10", "pitch_deg"],
+KEY_METRICS = {  # the metrics a comparison shows, where the eval has them ("_of_" counts: any N attempts)
+    "kick": ["kick_velocity_m_s", "accuracy_of_", "fell_of_", "pitch_deg"],
+    "walk": ["velocity_straight_m_s", "velocity_random_m_s", "fell_of_", "pitch_deg"],
 }
+
+
+def key_metrics(task: str | None, names: set[str]) -> list[str]:
+    """The task's key metrics among `names`; a count `x_of_` matches `x_of_<N>` for any N."""
+    found = []
+    for key in KEY_METRICS.get(task or "", []):
+        found += sorted(n for n in names if n.startswith(key) and n[len(key):].isdigit()) if key.endswith("_of_") \
+            else [key] * (key in names)
+    return found
 
 
 def parse_claim(text: str | None) -> list[tuple[str, str]]:
@@ -131,7 +140,7 @@ class Comparison:
         """Markdown: one row per experiment, seeds averaged, deltas vs its reference
         (`reference_of`), '~' marking a delta within the seed spread, and the claim's verdict."""
         exps, pooled = self.exps, self.pooled
-        metrics = [m for m in KEY_METRICS.get(task or "", []) if any(m in e["mean"] for e in exps.values())]
+        metrics = key_metrics(task, {k for e in exps.values() for k in e["mean"]})
         if not metrics:
             metrics = sorted({k for e in exps.values() for k in e["mean"]})[:4]
         vs = "the same experiment there" if self.ref is not None else "parent"

@@ -65,3 +65,12 @@ def test_the_table_marks_deltas_within_the_spread():
 def test_a_bad_claim_names_the_allowed_words():
     with pytest.raises(ValueError, match="higher\\|lower\\|highest\\|lowest"):
         parse_claim("kick_velocity_m_s faster")
+
+
+def test_key_metrics_match_counts_of_any_number_of_attempts():
+    from bezlab.compare import key_metrics
+
+    names = {"kick_velocity_m_s", "accuracy_of_20", "fell_of_20", "pitch_deg", "ball_travel_m", "fell_of_x"}
+    assert key_metrics("kick", names) == ["kick_velocity_m_s", "accuracy_of_20", "fell_of_20", "pitch_deg"]
+    assert key_metrics("walk", {"fell_of_10", "velocity_random_m_s"}) == ["velocity_random_m_s", "fell_of_10"]
+    assert key_metrics("jump", names) == []
