@@ -32,8 +32,11 @@ def dilate(x: np.ndarray, width: int) -> np.ndarray:
 
 
 # ----------------------------------------------------------------------------- torso
-def _torso_targets(ha: HumanAnalysis, geo: BezGeometry, opts: RetargetOptions, p: RetargetPass):
-    """Hip centre [n, 3], slow heading, trunk yaw [n] and trunk rotation [n, 3, 3]."""
+def _torso_targets(ha: HumanAnalysis, geo: BezGeometry, opts: RetargetOptions, p: RetargetPass, lean=None,
+                   dyaw=None):
+    """Hip centre [n, 3], slow heading, trunk yaw [n] and trunk rotation [n, 3, 3]; `lean` [T]
+    (human frames, None: 1) scales the trunk's tilt further where a stance leg cannot follow it,
+    `dyaw` [n] (None: 0) turns the trunk into its stance hips' yaw range (`_yaw_in_hip_range`)."""
     hip_h = (p.pts(ha, "left_hip") + p.pts(ha, "right_hip")) / 2
     hip_r = np.zeros((p.n, 3))
     hip_r[:, :2] = p.Sh * hip_h[:, :2]
@@ -42,7 +45,10 @@ def _torso_targets(ha: HumanAnalysis, geo: BezGeometry, opts: RetargetOptions, p
     heading_h = gaussian_filter(ha.trunk_yaw, opts.heading_smooth * ha.fps)
     heading = interp_frames(heading_h, p.x)
     yaw = gaussian_filter(heading + p.beta * (interp_frames(ha.trunk_yaw, p.x) - heading), p.sig)
-    tilt = gaussian_filter(p.beta * interp_frames(ha.trunk_tilt, p.x), p.sig)
+    lean = np.ones(len(ha.trunk_yaw)) if lean is None else lean
+    tilt = gaussian_filter((p.beta * interp_frames(lean, p.x))[:, None] * interp_frames(ha.trunk_tilt, p.x), p.sig)
+    if dyaw is not None:
+        yaw = yaw + dyaw
     R_torso = rot_z(yaw) @ rotvec_to_mat(tilt)
     hip_r = gaussian_filter(hip_r, p.sig)
     return hip_r, heading, yaw, R_torso
@@ -86,6 +92,46 @@ def _swing_in_reach(geo: BezGeometry, torso_pos, R_torso, feet_pos: dict, contac
             feet_pos[sd] -= (pull / np.maximum(d, 1e-9))[:, None] * dvec
 
 
+# foot yaw minus torso yaw per radian of <side>_leg_motor_0 (the model's axes, ready pose)
+HIP_YAW_SIGN = {"left": -1.0, "right": 1.0}
+HIP_YAW_MARGIN = 0.25  # rad inside the hip-yaw range: the trunk's tilt and the low-pass take some
+
+
+def _foot_yaw(R: np.ndarray, near: np.ndarray) -> np.ndarray:
+    """Heading [n] of foot rotations [n, 3, 3] (rot_z(yaw) @ rot_y(pitch)), the turn nearest `near`."""
+    return near + np.angle(np.exp(1j * (np.arctan2(R[:, 1, 0], R[:, 0, 0]) - near)))
+
+
+def _hip_yaw_range(sd: str) -> tuple[float, float]:
+    """Foot yaw minus torso yaw that <side>'s hip yaw joint reaches, less the margin."""
+    lo, hi = sorted(HIP_YAW_SIGN[sd] * np.array(C.JOINT_LIMITS[f"{sd}_leg_motor_0"]))
+    return lo + HIP_YAW_MARGIN, hi - HIP_YAW_MARGIN
+
+
+def _yaw_in_hip_range(yaw, feet_R: dict, contact: dict, sig: float) -> np.ndarray:
+    """The turn [n] that keeps the trunk's yaw within the hip-yaw range of every foot in contact
+    (a roundhouse kick turns the human's pelvis 96 deg over its stance foot; Bez's hip turns 75)."""
+    lo, hi = np.full(len(yaw), -np.inf), np.full(len(yaw), np.inf)
+    for sd in SIDES:
+        fy = _foot_yaw(feet_R[sd], yaw)
+        a, b = _hip_yaw_range(sd)
+        lo = np.where(contact[sd], np.maximum(lo, fy - b), lo)
+        hi = np.where(contact[sd], np.minimum(hi, fy - a), hi)
+    apart = lo > hi  # feet turned too far apart for both hips: halfway between their ranges
+    mid = np.where(apart, 0.5 * (np.where(apart, lo, 0.0) + np.where(apart, hi, 0.0)), yaw)
+    return gaussian_filter(np.clip(mid, np.minimum(lo, hi), np.maximum(lo, hi)) - yaw, sig)
+
+
+def _swing_yaw_in_hip_range(yaw, feet_R: dict, contact: dict, sig: float) -> None:
+    """Turn (in place) each swinging foot's target into its hip's yaw range about the trunk (a
+    kicking foot pointing up has no good heading: the human's swung it 300 deg)."""
+    for sd in SIDES:
+        rel = _foot_yaw(feet_R[sd], yaw) - yaw
+        a, b = _hip_yaw_range(sd)
+        turn = gaussian_filter(np.where(contact[sd], 0.0, np.clip(rel, a, b) - rel), sig) * ~contact[sd]
+        feet_R[sd] = rot_z(turn) @ feet_R[sd]
+
+
 # ----------------------------------------------------------------------------- joints
 def _direct_joints(ha: HumanAnalysis, p: RetargetPass, ready: np.ndarray) -> dict:
     """Arm and head joints [n], straight from the human's angles (no IK), within their limits."""
@@ -101,9 +147,16 @@ def _direct_joints(ha: HumanAnalysis, p: RetargetPass, ready: np.ndarray) -> dic
     return joints_direct
 
 
-def _solve_ik(ik, ready, torso_pos, torso_quat, feet_pos, feet_quat, joints_direct, step: float | None = None):
+SWING_WEIGHT = 0.1  # a swinging foot's weight in the whole-body IK, against 1 for a foot in contact
+
+
+def _solve_ik(ik, ready, torso_pos, torso_quat, feet_pos, feet_quat, joints_direct, step: float | None = None,
+              contact=None):
     """Whole-body IK frame by frame, each warm-started from the previous one and (with `step`)
-    kept within `step` rad of it: root positions [n, 3], root quaternions [n, 4] and joints [n, J]."""
+    kept within `step` rad of it: root positions [n, 3], root quaternions [n, 4] and joints [n, J].
+    With `contact`, a swinging foot weighs SWING_WEIGHT: at full weight a side kick's foot rolled
+    the torso 65 deg whatever its target, and took the stance foot out of its leg's reach (the
+    swinging foot is put on its target exactly afterwards, where it can be)."""
     m = ik.model
     kin = BezKinematics(m)
     qposadr = kin.joint_qpos
@@ -116,7 +169,8 @@ def _solve_ik(ik, ready, torso_pos, torso_quat, feet_pos, feet_quat, joints_dire
     n = len(torso_pos)
     Q = np.zeros((n, m.nq))
     for i in range(n):
-        feet_t = {sd: (feet_pos[sd][i], feet_quat[sd][i]) for sd in SIDES}
+        feet_t = {sd: (feet_pos[sd][i], feet_quat[sd][i],
+                       1.0 if contact is None or contact[sd][i] else SWING_WEIGHT) for sd in SIDES}
         for jn, v in joints_direct.items():
             q[qposadr[C.JOINT_NAMES.index(jn)]] = v[i]
             posture[qposadr[C.JOINT_NAMES.index(jn)]] = v[i]
@@ -158,25 +212,52 @@ def _smooth_root(root_pos, root_quat, sig: float):
     return gaussian_filter(root_pos, sig), q / np.linalg.norm(q, axis=1, keepdims=True)
 
 
-def _track_feet(leg: LegIK, feet_pos, feet_quat, root_pos, root_quat, joints, sides=None) -> None:
-    """Each foot exactly on its target (the project's leg IK) with the solved torso pose, in
-    contact (its lock) and in swing (after the low-pass a swinging sole strayed up to 25 mm from
-    its target, below the floor just after a run's take-off); joints updated in place. `sides`
-    [n] of side tuples: the feet to place per frame (None: both). A frame the leg IK cannot
-    solve, or whose solution jumps away from the previous frame's (another branch of the leg's
-    IK, a limit-to-limit flip), keeps the low-passed whole-body solution."""
+EXACT_SWING_HEIGHT = (0.015, 0.045)  # m of a swinging foot above its lock height: exact below, IK's above
+
+
+def _exactness(feet_pos, contact, sig: float) -> dict:
+    """Per side [n]: how far the leg is put exactly on its foot's target (1) rather than left at
+    the low-passed whole-body solution (0): 1 in contact and near the floor (a swinging sole
+    strayed 25 mm below the floor after a run's take-off), fading out as the foot rises (a
+    kicking foot is out of exact reach, and toggling between the two kicked the centre of mass
+    at 2.5 g)."""
+    out = {}
+    lo, hi = EXACT_SWING_HEIGHT
+    for sd in SIDES:
+        z = feet_pos[sd][:, 2]
+        base = float(np.min(z[contact[sd]])) if contact[sd].any() else float(z.min())
+        w = np.clip((hi - (z - base)) / (hi - lo), 0.0, 1.0)
+        out[sd] = np.where(contact[sd], 1.0, np.clip(gaussian_filter(w, sig), 0.0, 1.0))
+    return out
+
+
+def _track_feet(leg: LegIK, feet_pos, feet_quat, root_pos, root_quat, joints, contact, exact) -> np.ndarray:
+    """Each leg on its foot's target (the project's leg IK, the legs independent given the torso
+    pose) as far as `exact` [n] per side says, blended with the low-passed whole-body solution;
+    joints updated in place. A frame the leg IK cannot solve, or whose solution jumps away from
+    the previous frame's (another branch of the leg's IK, a limit-to-limit flip), keeps the
+    whole-body solution; returns the frames where a foot in contact was so missed [n] bool."""
+    missed = np.zeros(len(joints), bool)
     for i in range(len(joints)):
-        placed = SIDES if sides is None else sides[i]
-        if not placed:
-            continue
-        try:
-            solved = leg.solve(root_pos[i], root_quat[i], joints[i],
-                               {sd: (feet_pos[sd][i], feet_quat[sd][i]) for sd in placed}, tol=1e-10)
-        except IKError:
-            continue
-        ok = continuous_solution(solved, joints[i - 1] if i > 0 else joints[i])
-        if ok is not None:
-            joints[i] = ok
+        for sd in SIDES:
+            w = float(exact[sd][i])
+            if w <= 1e-6:
+                continue
+            cols = leg.leg_cols[sd]
+            try:
+                solved = leg.solve(root_pos[i], root_quat[i], joints[i], {sd: (feet_pos[sd][i], feet_quat[sd][i])},
+                                   tol=1e-10)
+            except IKError:
+                missed[i] |= bool(contact[sd][i])
+                continue
+            q = joints[i].copy()
+            q[cols] = solved[cols]
+            ok = continuous_solution(q, joints[i - 1] if i > 0 else joints[i])
+            if ok is None:
+                missed[i] |= bool(contact[sd][i])
+                continue
+            joints[i, cols] = w * ok[cols] + (1 - w) * joints[i, cols]
+    return missed
 
 
 # ----------------------------------------------------------------------------- flights
@@ -272,6 +353,25 @@ def _ballistic_flights(leg: LegIK, opts: RetargetOptions, fps: float, contact, f
 
 
 # ----------------------------------------------------------------------------- one pass
+def _body(ha, geo, ik, leg, opts, p: RetargetPass, lean, dyaw, contact, feet_pos, feet_quat, ready, joints_direct):
+    """Torso targets (tilt scaled by `lean`, turned by `dyaw`), the whole-body IK and the legs put exactly on their
+    feet: torso_pos, torso_quat, root_pos, root_quat, joints and the frames a foot in contact was
+    missed (`_track_feet`). `feet_pos` may be pulled into a swinging leg's reach (in place)."""
+    hip_r, _, _, R_torso = _torso_targets(ha, geo, opts, p, lean, dyaw)
+    torso_pos = _lower_for_reach(geo, hip_r, R_torso, feet_pos, contact, p.sig)
+    _swing_in_reach(geo, torso_pos, R_torso, feet_pos, contact, p.sig)
+    torso_quat = mat_to_quat(R_torso)
+    root_pos, root_quat, joints = _solve_ik(ik, ready, torso_pos, torso_quat, feet_pos, feet_quat, joints_direct,
+                                            opts.max_ik_step, contact)
+    # the legs low-passed like the targets: where the targets cannot all be reached the IK may still
+    # alternate between two poses from frame to frame, which no servo follows (contacts are re-locked next)
+    joints[:, LEGS] = gaussian_filter(joints[:, LEGS], p.sig)
+    root_pos, root_quat = _smooth_root(root_pos, root_quat, p.sig)
+    missed = _track_feet(leg, feet_pos, feet_quat, root_pos, root_quat, joints, contact,
+                         _exactness(feet_pos, contact, p.sig))
+    return torso_pos, torso_quat, root_pos, root_quat, joints, missed
+
+
 def build_clip(ha: HumanAnalysis, geo: BezGeometry, ik, opts: RetargetOptions, amplitude: float,
            warp: np.ndarray, name: str, horizontal: float = 1.0) -> tuple[MotionClip, dict]:
     s = geo.leg_length / ha.leg_length
@@ -282,26 +382,30 @@ def build_clip(ha: HumanAnalysis, geo: BezGeometry, ik, opts: RetargetOptions, a
     x = robot_timeline(ha, froude, warp, fps)
     p = RetargetPass(s=s, Sc=Sc, Sh=horizontal * Sc, froude=froude, beta=amplitude, x=x, n=len(x), sig=opts.smooth * fps)
 
-    # ---- robot targets: torso, feet (locked in contact), arms and head
+    # ---- robot targets: feet (locked in contact), arms and head; the torso's, the IK and the
+    # exact feet in `_body`, leaning less where a stance foot is out of its leg's reach
     hip_r, heading, yaw, R_torso = _torso_targets(ha, geo, opts, p)
     contact = {sd: interp_frames(ha.contact[sd].astype(float), x) > 0.5 for sd in SIDES}
     feet_pos, feet_R, phases = feet_targets(ha, geo, opts, p, contact, heading, yaw)
-    torso_pos = _lower_for_reach(geo, hip_r, R_torso, feet_pos, contact, p.sig)
-    _swing_in_reach(geo, torso_pos, R_torso, feet_pos, contact, p.sig)
-    torso_quat = mat_to_quat(R_torso)
+    dyaw = _yaw_in_hip_range(yaw, feet_R, contact, p.sig)
+    _swing_yaw_in_hip_range(yaw + dyaw, feet_R, contact, p.sig)
     feet_quat = {sd: mat_to_quat(feet_R[sd]) for sd in SIDES}
     ready = np.array(C.ready_pose_vector())
     joints_direct = _direct_joints(ha, p, ready)
-
-    # ---- inverse kinematics, then exact contacts and ballistic flights (one leg IK for both)
-    root_pos, root_quat, joints = _solve_ik(ik, ready, torso_pos, torso_quat, feet_pos, feet_quat, joints_direct,
-                                            opts.max_ik_step)
-    # the legs low-passed like the targets: where the targets cannot all be reached the IK may still
-    # alternate between two poses from frame to frame, which no servo follows (contacts are re-locked next)
-    joints[:, LEGS] = gaussian_filter(joints[:, LEGS], p.sig)
-    root_pos, root_quat = _smooth_root(root_pos, root_quat, p.sig)
     leg = LegIK(bez_model())
-    _track_feet(leg, feet_pos, feet_quat, root_pos, root_quat, joints)
+    lean = np.ones(len(ha.trunk_yaw))
+    for attempt in range(opts.lean_passes + 1):
+        body = _body(ha, geo, ik, leg, opts, p, lean, dyaw, contact, feet_pos, feet_quat, ready, joints_direct)
+        missed = body[-1]
+        if not missed.any() or attempt == opts.lean_passes:
+            break
+        # a stance leg that cannot reach (a side kick's trunk leans 94 deg, past the stance hip's
+        # roll range): lean less there, by human frame so that every round agrees
+        hit = np.zeros(len(lean))
+        hit[np.clip(np.round(x[missed]).astype(int), 0, len(lean) - 1)] = 1.0
+        hit = gaussian_filter(dilate(hit, max(1, int(round(0.05 * ha.fps)))), 0.03 * ha.fps)
+        lean *= 1.0 - 0.3 * np.clip(hit / max(hit.max(), 1e-9), 0.0, 1.0)
+    torso_pos, torso_quat, root_pos, root_quat, joints, missed = body
     flights = _ballistic_flights(leg, opts, fps, contact, feet_pos, feet_quat, root_pos, root_quat, joints)
 
     # ---- limits

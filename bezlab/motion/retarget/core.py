@@ -249,6 +249,12 @@ def retarget(human: S.HumanMotion, options: RetargetOptions | None = None, name:
         if not opts.auto_limits or problems == []:
             break
         if problems:
+            cap = max(opts.max_time_stretch, stretch0)
+            if not has_flight and opts.time_stretch is None and warp.max() < cap - 1e-9:
+                # within the bounds, not valid, and no flight: slower (a kick's centre of mass fell
+                # at 2.5 g, a lifting sole slid 0.062 m/s; slowed by k those go as 1/k^2 and 1/k)
+                warp = np.minimum(warp * 1.25, cap)
+                continue
             if not (has_flight and opts.amplitude is None and amp > opts.min_amplitude):
                 break  # within the bounds, and no knob for what the validator says: it says so below
             # within the bounds but not valid (a flight the legs cannot make ballistic, a sole they

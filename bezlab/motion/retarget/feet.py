@@ -13,6 +13,11 @@ from bezlab.motion.retarget.options import RetargetOptions
 
 
 # ----------------------------------------------------------------------------- helpers
+def _wrap(a):
+    """Angles into [-pi, pi)."""
+    return (np.asarray(a) + np.pi) % (2 * np.pi) - np.pi
+
+
 def _deadband(x, w):
     return np.sign(x) * np.maximum(np.abs(x) - w, 0.0)
 
@@ -37,7 +42,10 @@ def _mapped_feet(ha: HumanAnalysis, geo: BezGeometry, opts: RetargetOptions, p: 
     fyaws, mappeds = {}, {}
     for sd in SIDES:
         sign = 1.0 if sd == "left" else -1.0
-        fyaws[sd] = gaussian_filter(heading + p.beta * (interp_frames(ha.foot_yaw[sd], p.x) - heading), p.sig)
+        # the deviation from the heading wrapped: a kicking foot pointing up has no good yaw, and
+        # unwrapped through that it ended a kick 360 deg off (the landing foot turned a full circle)
+        dev = np.unwrap(_wrap(interp_frames(ha.foot_yaw[sd], p.x) - heading))
+        fyaws[sd] = gaussian_filter(heading + p.beta * _wrap(dev), p.sig)
         ank = p.pts(ha, f"{sd}_ankle")
         corr = np.stack([np.full(p.n, geo.foot_rest[sd][0]),
                          np.full(p.n, geo.foot_rest[sd][1] - sign * p.Sh * ha.hip_half_width), np.zeros(p.n)], 1)

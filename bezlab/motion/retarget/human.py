@@ -6,7 +6,7 @@ frames (`robot_timeline`, `interp_frames`, `RetargetPass`)."""
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -93,7 +93,46 @@ def _merge_pivots(contact: dict, foot_height: dict, lift: float) -> None:
                 contact[s][a:b + 1] = True
 
 
+def _wrap(a):
+    """Angles into [-pi, pi)."""
+    return (np.asarray(a) + np.pi) % (2 * np.pi) - np.pi
+
+
+def _despin_points(ha: HumanAnalysis) -> dict:
+    """The human's key points with the turn of each foot in contact undone: a foot on the floor
+    that pivots (a kick turning the body 145 deg on its stance foot) cannot be a flat lock, and
+    a lock at one heading leaves the torso turned past Bez's hip-yaw range. Per frame the pose is
+    turned back about the stance foot by the yaw that foot turned since the last frame (both feet
+    in contact: their mean, about their midpoint), composed over the frames so that the correction
+    is a continuous rigid motion; flights keep their turn (a ballistic body may spin)."""
+    T = len(ha.trunk_yaw)
+    R, t = np.eye(2), np.zeros(2)
+    out = {k: v.copy() for k, v in ha.points.items()}
+    for i in range(T):
+        on = [s for s in SIDES if ha.contact[s][i] and i > 0 and ha.contact[s][i - 1]]
+        if on:
+            dpsi = float(np.mean([_wrap(ha.foot_yaw[s][i] - ha.foot_yaw[s][i - 1]) for s in on]))
+            c = np.mean([(ha.points[f"{s}_ankle"][i, :2] + ha.points[f"{s}_toe"][i, :2]) / 2
+                         if f"{s}_toe" in ha.points else ha.points[f"{s}_ankle"][i, :2] for s in on], axis=0)
+            Rp = rot_z(-dpsi)[0][:2, :2]
+            R, t = R @ Rp, -R @ Rp @ c + R @ c + t  # G <- G o (turn by -dpsi about c)
+        for k, v in ha.points.items():
+            out[k][i, :2] = R @ v[i, :2] + t
+    return out
+
+
 def analyse_human(h: S.HumanMotion, opts: RetargetOptions) -> HumanAnalysis:
+    """Key points, contacts and angles of a human clip (turned to start at the origin facing +x),
+    with the pivots of its feet in contact undone (`despin`)."""
+    ha = _analyse(h, opts)
+    if not opts.despin:
+        return ha
+    # the first frame is not moved, so the second analysis's normalisation leaves it in place
+    return _analyse(replace(h, points=_despin_points(ha)), opts)
+
+
+def _analyse(h: S.HumanMotion, opts: RetargetOptions) -> HumanAnalysis:
+    """One analysis of the human clip (`analyse_human` without the despin)."""
     P = {k: v.copy() for k, v in h.points.items()}
     fps = h.fps
     hip_c = (P["left_hip"] + P["right_hip"]) / 2

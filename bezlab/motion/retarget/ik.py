@@ -12,6 +12,9 @@ import numpy as np
 SIDES = ("left", "right")
 
 
+FOOT_COST = (30.0, 3.0)  # position, orientation cost of a foot's task (the torso's: 1.0, 0.3)
+
+
 def step_bounds(q0, lower, upper, step: float | None):
     """qpos bounds [nq] of the limited hinge joints: their range, narrowed to q0 +- step."""
     if step is None:
@@ -44,7 +47,8 @@ class _MinkIK:
         self.model = model
         self.conf = mink.Configuration(model)
         self.torso = mink.FrameTask("torso", "body", position_cost=1.0, orientation_cost=0.3)
-        self.feet = {s: mink.FrameTask(f"{s}_foot", "body", position_cost=30.0, orientation_cost=3.0) for s in SIDES}
+        self.feet = {s: mink.FrameTask(f"{s}_foot", "body", position_cost=FOOT_COST[0], orientation_cost=FOOT_COST[1])
+                     for s in SIDES}
         self.posture = mink.PostureTask(model, cost=1e-3)
         self.limits = [mink.ConfigurationLimit(model)]
         self.range = (self.limits[0].lower.copy(), self.limits[0].upper.copy())
@@ -58,7 +62,10 @@ class _MinkIK:
         self.limits[0].lower, self.limits[0].upper = step_bounds(np.asarray(q0, float), *self.range, step)
         self.conf.update(q0)
         self.torso.set_target(mink.SE3.from_rotation_and_translation(mink.SO3(np.asarray(torso_quat, float)), torso_pos))
-        for s, (p, qq) in feet.items():
+        for s, (p, qq, *w) in feet.items():
+            # an optional weight per foot (a swinging one is wanted less than the stance)
+            self.feet[s].set_position_cost(FOOT_COST[0] * (w[0] if w else 1.0))
+            self.feet[s].set_orientation_cost(FOOT_COST[1] * (w[0] if w else 1.0))
             self.feet[s].set_target(mink.SE3.from_rotation_and_translation(mink.SO3(np.asarray(qq, float)), p))
         self.posture.set_target(posture_q)
         tasks = [self.torso, self.posture] + [self.feet[s] for s in SIDES]
@@ -123,8 +130,8 @@ class _DlsIK:
             es, Js = [], []
             e, J = self._err_jac(self.torso, torso_pos, torso_quat, 1.0, 0.3)
             es.append(e), Js.append(J)
-            for s, (p, qq) in feet.items():
-                e, J = self._err_jac(self.feet[s], p, qq, 30.0, 3.0)
+            for s, (p, qq, *w) in feet.items():
+                e, J = self._err_jac(self.feet[s], p, qq, *(c * (w[0] if w else 1.0) for c in FOOT_COST))
                 es.append(e), Js.append(J)
             dq_post = np.zeros(m.nv)
             mujoco.mj_differentiatePos(m, dq_post, 1.0, q, posture_q)

@@ -25,6 +25,7 @@ class RetargetOptions:
     contact_speed: float = 0.5          # leg lengths per second
     pivot_lift: float = 0.04            # leg lengths: a would-be flight in which a foot never rises this high
                                         # is a pivot on that foot (it stays in contact)
+    despin: bool = True                 # undo the turn of a foot in contact (a flat lock cannot pivot)
     min_phase: float = 0.05             # s (human time): shorter contact or swing runs are merged
     pitch_deadband: float = 0.05        # rad of human foot pitch ignored in contact (flat foot)
     swing_clearance: float = 0.008      # m: a swinging sole rises at least this high
@@ -38,6 +39,7 @@ class RetargetOptions:
     flight_window: float = 0.15         # s (human time) around a flight kept at the Froude rate
     flight_blend: float = 0.06          # s of contact on each side of a flight to blend the COM in
     min_foot_distance: float = 0.075    # m between foot centres across the heading (feet 0.07 wide)
+    lean_passes: int = 3                # rebuilds of the body leaning less where a stance foot is missed
     ballistic: bool = True              # put the COM on a parabola in flights
     debug: bool = False
     backend: str = "auto"               # "mink", "dls" or "auto" (mink when installed)
