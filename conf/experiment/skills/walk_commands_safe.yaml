@@ -1,0 +1,33 @@
+# @package _global_
+# Skill recipe: goals as commands (as skills/walk_commands) from the shipped walk, with the
+# penalties that skills/walk_commands_steady added afterwards there from the first frame: a fall
+# costs -200, the action-rate penalty is doubled, the velocity reward stops at 0.6 m/s, and half
+# the episodes start with the straight goal. walk_commands (fall -60, cap 0.7, 20 % straight)
+# reached 0.36-0.40 m/s toward random goals but fell 3-7 times in 10; stacking the penalties on
+# its result kept the falls and lost the straight walk.
+# Target (issue 12): >= 0.4 m/s toward random goals, >= 0.6 m/s straight, fell <= 1/10.
+experiment:
+  name: skills/walk_commands_safe
+  parent: skills/walk_commands
+  init_from_parent: false
+  change: "walk_commands with fall -200, action rate -0.02, velocity cap 0.6 m/s, straight share 0.5 from the start"
+  note: ""
+  claim: ""
+  changes: [task.params.fixed_share, task.rewards]
+init_from: policy:walk
+algo:
+  critic_warmup: 10
+frames: 3_000_000
+task:
+  params:
+    goal_mode: mixed
+    fixed_share: 0.5
+  rewards:
+    velocity_forward: {max_speed: 0.6}
+    goal_reached: {weight: 5.0}
+    fall: {weight: -200.0}
+    action_rate: {weight: -0.02}
+  terminations:
+    goal_reached: null
+  events:
+    next_goal: {mode: step, distance: 0.1}
