@@ -170,3 +170,15 @@ def test_one_world_expands_in_place(walk_pair):
     sim.expand("body_mass")[0, 1] = 2.0
     sim.set_const(np.arange(1))
     assert sim.expanded("body_mass")[0, 1] == 2.0 and sim.expanded("body_subtreemass") is not None
+
+
+@pytest.mark.slow
+def test_a_warp_rollout_records_like_the_c_engine(walk_pair, tmp_path):
+    from bezlab.viz.recorder import read_entities, record_rollout
+
+    c_env, w_env = walk_pair
+    runs = [record_rollout(env, None, tmp_path / f"{name}.rrd", steps=10) for name, env in (("c", c_env), ("w", w_env))]
+    assert read_entities(runs[1]["path"]) == read_entities(runs[0]["path"])  # the same entities, COM included
+    assert "world/bez/com" in read_entities(runs[1]["path"]) and runs[1]["fell"] is False
+    # the centre of mass the recorder reads is the engine's, within the backends' agreement
+    assert abs(w_env.sim.subtree_com[0, w_env.sim.torso_body] - c_env.sim.subtree_com[0, c_env.sim.torso_body]).max() < 1e-3

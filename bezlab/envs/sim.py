@@ -122,7 +122,7 @@ class BezSim(RobotLayout):
         # Derived fields are those of the last substep's forward pass (as after mj_step): one
         # substep behind qpos/qvel, which is what bezlab reads for the robot's own state.
         self.site_xpos, self.xpos, self.xquat = b.bind("site_xpos"), b.bind("xpos"), b.bind("xquat")
-        self.actuator_force = b.bind("actuator_force")
+        self.actuator_force, self.subtree_com = b.bind("actuator_force"), b.bind("subtree_com")
         self._bad_state_warnings = b.warning[:, BAD_STATE_WARNINGS, 0]  # a view: counts per robot
         super().__init__(model, num_envs, substeps)
 

@@ -1,7 +1,7 @@
 """N Bez robots stepped by MuJoCo Warp (`sim.backend=warp`), behind BezSim's interface.
 
 The state arrays bezlab reads and writes (qpos, qvel, ctrl, mocap_pos, site_xpos, xpos, xquat,
-actuator_force) are (N, ...) float32 numpy arrays as in `BezSim`. On warp's CPU device they are
+actuator_force, subtree_com) are (N, ...) float32 numpy arrays as in `BezSim`. On warp's CPU device they are
 views of warp's own memory (no copy); on a GPU they are pinned host copies, so that the numpy env
 above runs unchanged: the state the env writes is uploaded before each control step, qpos and
 qvel are downloaded after it, and the derived fields (site_xpos, xpos, xquat, actuator_force)
@@ -30,7 +30,7 @@ MAX_QACC = 1e10
 NCONMAX, NJMAX = 64, 320
 WRITTEN = ("qpos", "qvel", "ctrl", "mocap_pos")  # what the env writes between steps
 STATE = ("qpos", "qvel")  # what it reads after every step
-DERIVED = ("site_xpos", "xpos", "xquat", "actuator_force")  # what some terms read, copied on demand
+DERIVED = ("site_xpos", "xpos", "xquat", "actuator_force", "subtree_com")  # what terms and the recorder read, copied on demand
 # model fields that set_const recomputes from masses and inertias: per robot once those are
 INERTIA_DERIVED = ("body_subtreemass", "body_invweight0", "dof_invweight0", "actuator_acc0")
 
@@ -62,7 +62,7 @@ class WarpSim(RobotLayout):
     CPU device the arrays are warp's own unless it is set (the tests check the copies so)."""
 
     backend = "warp"
-    site_xpos, xpos, xquat, actuator_force = Derived(), Derived(), Derived(), Derived()
+    site_xpos, xpos, xquat, actuator_force, subtree_com = Derived(), Derived(), Derived(), Derived(), Derived()
 
     def __init__(self, model: mujoco.MjModel, num_envs: int, substeps: int, device: str | None = None,
                  host_copies: bool | None = None):

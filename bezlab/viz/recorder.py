@@ -72,17 +72,9 @@ def _log_static(rec: rr.RecordingStream, env, bodies: dict[int, str]) -> list[st
 
 
 def _com_view(env):
-    """A (N, 3) callable giving each robot's centre of mass (subtree COM of the torso)."""
+    """A (N, 3) callable giving each robot's centre of mass (the torso subtree's), on either backend."""
     t = env.sim.torso_body
-    try:
-        com = env.sim.batch.bind("subtree_com")
-        return lambda: com[:, t]
-    except Exception:  # fall back to mass-weighted body COMs of the torso subtree
-        m = env.sim.model
-        ids = np.flatnonzero(m.body_rootid == t)
-        w = m.body_mass[ids] / m.body_mass[ids].sum()
-        xipos = env.sim.batch.bind("xipos")
-        return lambda: np.einsum("nbk,b->nk", xipos[:, ids], w)
+    return lambda: env.sim.subtree_com[:, t]
 
 
 def _blueprint(reward_names: list[str]) -> rrb.Blueprint:
