@@ -307,49 +307,178 @@ def _com_frame(leg: LegIK, com_target, root_quat, start, root_init, near, feet_t
     return None, None
 
 
-def _ballistic_flights(leg: LegIK, opts: RetargetOptions, fps: float, contact, feet_pos, feet_quat,
-                       root_pos, root_quat, joints) -> list:
-    """While neither foot touches, put the centre of mass on a ballistic parabola (root_pos and
-    joints updated in place, feet kept on their targets); returns facts about each flight."""
-    n = len(joints)
+def _flight_spans(contact, n: int, opts: RetargetOptions) -> list:
+    """Frames [idx] of each flight to make ballistic: the last contact frame to the first one
+    (a flight at an end of the clip, a run's last take-off, runs to that end)."""
     flight = ~(contact["left"] | contact["right"])
-    flights = []
-    clipk = BezKinematics(bez_model())
+    out = []
     for a, b in runs(flight):
         if not opts.ballistic or b - a < 2 or (a == 0 and b == n - 1):
             continue
-        qp = clipk.qpos(root_pos, root_quat, joints)
-        com = clipk.com(qp)
-        # the last contact frame to the first one; a flight at an end of the clip (a run's last
-        # take-off) is ballistic too, from its take-off to the last frame (the validator judges it)
-        idx = np.arange(max(a - 1, 0), min(b + 1, n - 1) + 1)
+        out.append(np.arange(max(a - 1, 0), min(b + 1, n - 1) + 1))
+    return out
+
+
+def _joint_flight_targets(com, spans: list, fps: float, n: int, blend: float):
+    """COM targets for all flights at once: on each flight's parabola, and across a stance
+    shorter than two blends one quintic from the landing's correction to the next take-off's (a
+    run's 7-frame stance: the second flight's blend-in overwrote the first one's landing, which
+    then fell at 1.3 g on a foot on the floor). Returns the parabolas and {frame: target}."""
+    pars, errs, targets = [], [], {}
+    for idx in spans:
+        par, t = _flight_com_targets(com, idx, fps, n, blend)
+        pars.append(par)
+        errs.append(par - com[idx])
+        for i in idx:
+            targets[int(i)] = t[int(i)]
+    nb = max(3, int(round(blend * fps)))
+    for k in range(len(spans)):
+        # the contact frames before flight k: a blend from 0 (the clip's start, a long stance) or
+        # from the previous flight's landing
+        prev_end = int(spans[k - 1][-1]) if k > 0 else None
+        start = int(spans[k][0])
+        if prev_end is None or start - prev_end - 1 >= 2 * nb:
+            continue
+        d0 = boundary_state(errs[k - 1], len(errs[k - 1]) - 1, -1)
+        d1 = boundary_state(errs[k], 0, +1)
+        corr = hermite_correction(start - prev_end + 1, d0, d1)
+        for j, i in enumerate(range(prev_end + 1, start)):
+            targets[i] = com[i] + corr[j + 1]
+    return pars, targets
+
+
+PUSH_MARGIN = 0.3  # m/s^2 above -g the COM keeps on a foot on the floor (the validator allows 0.5 below)
+
+
+def _floor_only_pushes(z, free, check, fps: float, iters: int = 400) -> np.ndarray:
+    """`z` [n] (COM heights) moved as little as it takes, on `free` frames only, for the second
+    difference to stay >= -g at the `check` frames: a floor pushes, it cannot pull (joined to a
+    parabola, the COM of a run's take-off fell at 2.7 g on the stance foot). Alternating projections
+    onto each constraint (1, -2, 1) / dt^2 >= -g."""
+    z = np.asarray(z, float).copy()
+    lo = (-GRAVITY + PUSH_MARGIN) / fps ** 2
+    w = np.array([1.0, -2.0, 1.0])
+    frames = [i for i in np.flatnonzero(check) if 0 < i < len(z) - 1]
+    for _ in range(iters):
+        worst = 0.0
+        for i in frames:
+            d = z[i - 1] - 2 * z[i] + z[i + 1] - lo
+            if d >= 0:
+                continue
+            g = w * free[i - 1:i + 2]
+            gg = float(g @ g)
+            if gg == 0:
+                continue
+            z[i - 1:i + 2] -= d * g / gg
+            worst = min(worst, d)
+        if worst > -1e-12:
+            break
+    return z
+
+
+def _pushing_targets(com, targets: dict, contact, fps: float) -> dict:
+    """`targets` with their heights where a foot is on the floor kept from falling faster than
+    gravity (`_floor_only_pushes`); the airborne frames keep their parabola."""
+    n = len(com)
+    z = com[:, 2].copy()
+    free = np.zeros(n)
+    for i, t in targets.items():
+        z[i] = t[2]
+        free[i] = 1.0
+    on = contact["left"] | contact["right"]
+    z = _floor_only_pushes(z, free * on, on, fps)  # an airborne frame keeps its parabola
+    out = {}
+    for i, t in targets.items():
+        out[i] = np.array([t[0], t[1], z[i]])
+    return out
+
+
+def _solve_flight_frames(leg, targets: dict, contact, feet_pos, feet_quat, root_pos, root_quat, joints) -> bool:
+    """Put the COM on `targets` frame by frame (root_pos, joints in place); False (nothing kept
+    for the frame that failed) where the legs reach a target only on another branch or not at all."""
+    n = len(joints)
+    for i in sorted(targets):
+        # warm-started from the previous frame as finally set: the leg IK stays on its branch
+        start = joints[i].copy()
+        if i - 1 in targets:
+            start[LEGS] = joints[i - 1, LEGS]
+        kept = i + 1 < n and i + 1 not in targets  # the next frame stays as it is
+        near = (joints[i - 1] if i > 0 else joints[i], joints[i + 1] if kept else None)
+        rp, ok = _com_frame(leg, targets[i], root_quat[i], start, root_pos[i], near,
+                            {sd: (feet_pos[sd][i], feet_quat[sd][i]) for sd in SIDES},
+                            [sd for sd in SIDES if contact[sd][i]])
+        if ok is None:
+            return False
+        root_pos[i], joints[i] = rp, ok
+    return True
+
+
+def _flight_facts(idx, par, fps: float, ballistic: bool) -> dict:
+    """Start, end, duration, take-off speed, apex and distance of one flight's parabola."""
+    T_f = (idx[-1] - idx[0]) / fps
+    vz = float((par[1, 2] - par[0, 2]) * fps + 0.5 * GRAVITY / fps)
+    return {"start_s": round(idx[0] / fps, 4), "end_s": round(idx[-1] / fps, 4), "ballistic": ballistic,
+            "duration_s": round(T_f, 4), "takeoff_vz": round(vz, 4),
+            "apex_above_takeoff_m": round(float(par[:, 2].max() - par[0, 2]), 5),
+            "distance_m": round(float(np.linalg.norm(par[-1, :2] - par[0, :2])), 5)}
+
+
+def _ballistic_flights(leg: LegIK, opts: RetargetOptions, fps: float, contact, feet_pos, feet_quat,
+                       root_pos, root_quat, joints) -> list:
+    """While neither foot touches, put the centre of mass on a ballistic parabola (root_pos and
+    joints updated in place, feet kept on their targets); returns facts about each flight. All
+    flights together first (short stances between them joined); where that fails, one by one."""
+    n = len(joints)
+    spans = _flight_spans(contact, n, opts)
+    if not spans:
+        return []
+    clipk = BezKinematics(bez_model())
+    before = (root_pos.copy(), joints.copy())
+    com = clipk.com(clipk.qpos(root_pos, root_quat, joints))
+    pars, targets = _joint_flight_targets(com, spans, fps, n, opts.flight_blend)
+    targets = _pushing_targets(com, targets, contact, fps)
+    if _solve_flight_frames(leg, targets, contact, feet_pos, feet_quat, root_pos, root_quat, joints):
+        return [_flight_facts(idx, par, fps, True) for idx, par in zip(spans, pars)]
+    root_pos[:], joints[:] = before
+    flights = []
+    for idx in spans:
+        com = clipk.com(clipk.qpos(root_pos, root_quat, joints))
         par, targets = _flight_com_targets(com, idx, fps, n, opts.flight_blend)
-        before = (root_pos.copy(), joints.copy())
-        ballistic = True
-        for i in sorted(targets):
-            # warm-started from the previous frame as finally set: the leg IK stays on its branch
-            start = joints[i].copy()
-            if i - 1 in targets:
-                start[LEGS] = joints[i - 1, LEGS]
-            kept = i + 1 < n and i + 1 not in targets  # the next frame stays as it is
-            near = (joints[i - 1] if i > 0 else joints[i], joints[i + 1] if kept else None)
-            rp, ok = _com_frame(leg, targets[i], root_quat[i], start, root_pos[i], near,
-                                {sd: (feet_pos[sd][i], feet_quat[sd][i]) for sd in SIDES},
-                                [sd for sd in SIDES if contact[sd][i]])
-            if ok is None:
-                # a COM target the legs reach only on another branch (or not at all): the whole flight
-                # keeps the IK's motion, continuous but not ballistic (the validator says so)
-                root_pos[:], joints[:] = before
-                ballistic = False
-                break
-            root_pos[i], joints[i] = rp, ok
-        T_f = (idx[-1] - idx[0]) / fps
-        vz = float((par[1, 2] - par[0, 2]) * fps + 0.5 * GRAVITY / fps)
-        flights.append({"start_s": round(idx[0] / fps, 4), "end_s": round(idx[-1] / fps, 4), "ballistic": ballistic,
-                        "duration_s": round(T_f, 4), "takeoff_vz": round(vz, 4),
-                        "apex_above_takeoff_m": round(float(par[:, 2].max() - par[0, 2]), 5),
-                        "distance_m": round(float(np.linalg.norm(par[-1, :2] - par[0, :2])), 5)})
+        kept = (root_pos.copy(), joints.copy())
+        ballistic = _solve_flight_frames(leg, targets, contact, feet_pos, feet_quat, root_pos, root_quat, joints)
+        if not ballistic:
+            # a COM target the legs reach only on another branch (or not at all): the whole flight
+            # keeps the IK's motion, continuous but not ballistic (the validator says so)
+            root_pos[:], joints[:] = kept
+        flights.append(_flight_facts(idx, par, fps, ballistic))
     return flights
+
+
+PUSH_WINDOW = 0.1  # s each side of a frame where the floor would pull, over which the COM is raised
+
+
+def _floor_pushes(leg: LegIK, fps: float, contact, feet_pos, feet_quat, root_pos, root_quat, joints) -> bool:
+    """Where a foot is on the floor but the COM falls faster than gravity (a kicking leg swung down
+    dropped the DeepMimic kick's COM at 2.5 g), raise the COM as little as it takes
+    (`_floor_only_pushes`, over `PUSH_WINDOW` s around it) with the feet on their targets; root_pos
+    and joints in place, kept only if every frame solves (continuously). Whether it changed them."""
+    clipk = BezKinematics(bez_model())
+    com = clipk.com(clipk.qpos(root_pos, root_quat, joints))
+    on = contact["left"] | contact["right"]
+    acc = np.zeros(len(com))
+    acc[1:-1] = np.diff(com[:, 2], n=2) * fps ** 2
+    bad = on & (acc < -GRAVITY + PUSH_MARGIN)
+    bad[[0, -1]] = False
+    if not bad.any():
+        return False
+    free = (dilate(bad.astype(float), int(round(PUSH_WINDOW * fps))) > 0) & on
+    z = _floor_only_pushes(com[:, 2], free.astype(float), on, fps)
+    targets = {int(i): np.array([com[i, 0], com[i, 1], z[i]]) for i in np.flatnonzero(np.abs(z - com[:, 2]) > 1e-7)}
+    before = (root_pos.copy(), joints.copy())
+    if _solve_flight_frames(leg, targets, contact, feet_pos, feet_quat, root_pos, root_quat, joints):
+        return True
+    root_pos[:], joints[:] = before
+    return False
 
 
 # ----------------------------------------------------------------------------- one pass
@@ -407,6 +536,7 @@ def build_clip(ha: HumanAnalysis, geo: BezGeometry, ik, opts: RetargetOptions, a
         lean *= 1.0 - 0.3 * np.clip(hit / max(hit.max(), 1e-9), 0.0, 1.0)
     torso_pos, torso_quat, root_pos, root_quat, joints, missed = body
     flights = _ballistic_flights(leg, opts, fps, contact, feet_pos, feet_quat, root_pos, root_quat, joints)
+    pushed = _floor_pushes(leg, fps, contact, feet_pos, feet_quat, root_pos, root_quat, joints)
 
     # ---- limits
     for k, jn in enumerate(C.JOINT_NAMES):
@@ -419,7 +549,7 @@ def build_clip(ha: HumanAnalysis, geo: BezGeometry, ik, opts: RetargetOptions, a
             "time_stretch": float(np.max(warp)), "time_stretch_min": float(np.min(warp)),
             "time_scale": froude * float(np.max(warp)), "human_duration_s": T_h,
             "contact_phases": {sd: [[a / fps, b / fps] for a, b in phases[sd]] for sd in SIDES},
-            "flights": flights}
+            "flights": flights, "com_raised_where_floor_pulled": pushed}
     clip = MotionClip(fps, root_pos, root_quat, joints, name=name, meta=meta)
     if opts.debug:
         meta["_targets"] = {"torso_pos": torso_pos, "torso_quat": torso_quat, "feet_pos": feet_pos,

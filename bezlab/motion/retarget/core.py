@@ -181,13 +181,22 @@ def _capped(opts: RetargetOptions, amp: float, warp: np.ndarray, has_flight: boo
     return "it is still too fast at the caps of the automatic slow-down: " + "; ".join(parts)
 
 
+def _narrower(opts: RetargetOptions, has_flight: bool, hor: float) -> bool:
+    """Whether a round may still shorten the strides of a clip with flight (`horizontal`, automatic
+    unless given): gravity does not mind horizontal scale, so flights keep their height."""
+    return has_flight and opts.horizontal is None and hor > opts.min_horizontal + 1e-9
+
+
 def flight_frames(ha: HumanAnalysis) -> np.ndarray:
-    """Human frames in a flight (neither foot touches, not at the clip's ends)."""
+    """Human frames in a flight: neither foot touches, between two contacts or, at an end of the
+    clip, after (before) one (a run's clip ends in the air after its last take-off; that flight is
+    made ballistic too, and slowed it was no longer a run). A clip never on the floor has none."""
     air = ~(ha.contact["left"] | ha.contact["right"])
     out = np.zeros_like(air)
+    if air.all():
+        return out
     for a, b in runs(air):
-        if a > 0 and b < len(air) - 1:
-            out[a:b + 1] = True
+        out[a:b + 1] = True
     return out
 
 
@@ -217,6 +226,7 @@ def retarget(human: S.HumanMotion, options: RetargetOptions | None = None, name:
     lock_w = np.clip(dist / opts.flight_window - 1.0, 0.0, 1.0)  # 0 inside the window, 1 a window further
     lock_w = smoothstep(lock_w)
     amp = 1.0 if opts.amplitude is None else float(opts.amplitude)
+    hor = 1.0 if opts.horizontal is None else float(opts.horizontal)
     stretch0 = 1.0 if opts.time_stretch is None else float(opts.time_stretch)
     warp = np.full(T, stretch0)
     tol = Tolerances()
@@ -228,7 +238,7 @@ def retarget(human: S.HumanMotion, options: RetargetOptions | None = None, name:
     bopts = opts
     started = time.monotonic()
     for rnd in range(opts.max_rounds):
-        clip, meta = build_clip(ha, geo, ik, bopts, amp, warp, name, 1.0 if opts.horizontal is None else opts.horizontal)
+        clip, meta = build_clip(ha, geo, ik, bopts, amp, warp, name, hor)
         rv, ra = _frame_ratios(clip, bounds)
         score = max(float(rv.max()), float(ra.max()))
         # a clip within the bounds is judged by the validator too: the best one is one it accepts
@@ -238,7 +248,7 @@ def retarget(human: S.HumanMotion, options: RetargetOptions | None = None, name:
             best = (rank, clip, meta)
         x = robot_timeline(ha, math.sqrt(amp * geo.leg_length / ha.leg_length), warp, opts.fps)
         locked = lock_w[np.clip(np.round(x).astype(int), 0, T - 1)] < 1e-6 if has_flight else np.zeros(len(x), bool)
-        history.append({"amplitude": round(amp, 5), "smooth_s": round(bopts.smooth, 4),
+        history.append({"amplitude": round(amp, 5), "horizontal": round(hor, 5), "smooth_s": round(bopts.smooth, 4),
                         "time_stretch_max": round(float(warp.max()), 4),
                         "duration_s": round(clip.duration, 4), "speed_ratio": round(float(rv.max()), 4),
                         "acc_ratio": round(float(ra.max()), 4)})
@@ -255,6 +265,9 @@ def retarget(human: S.HumanMotion, options: RetargetOptions | None = None, name:
                 # at 2.5 g, a lifting sole slid 0.062 m/s; slowed by k those go as 1/k^2 and 1/k)
                 warp = np.minimum(warp * 1.25, cap)
                 continue
+            if _narrower(opts, has_flight, hor):
+                hor = max(opts.min_horizontal, hor * 0.6)
+                continue
             if not (has_flight and opts.amplitude is None and amp > opts.min_amplitude):
                 break  # within the bounds, and no knob for what the validator says: it says so below
             # within the bounds but not valid (a flight the legs cannot make ballistic, a sole they
@@ -264,8 +277,12 @@ def retarget(human: S.HumanMotion, options: RetargetOptions | None = None, name:
         over = _over_budget(opts, warp, clip, started)
         if over:
             raise RetargetError(f"{name}: {over}; {_worst_joint(best[1], bounds, tol)}: refused", best[1])
-        before = (amp, bopts.smooth, warp.copy())
-        if has_flight and opts.amplitude is None and locked.any() and amp > opts.min_amplitude:
+        before = (amp, bopts.smooth, warp.copy(), hor)
+        if has_flight and locked.any() and _narrower(opts, has_flight, hor) and max(rv[locked].max(), ra[locked].max()) > 1.0:
+            # near a flight: the strides shorter first (the run's take-off and landing accelerations
+            # come from its legs' horizontal sweep), so that its flights keep their height
+            hor = max(opts.min_horizontal, hor * 0.6)
+        elif has_flight and opts.amplitude is None and locked.any() and amp > opts.min_amplitude:
             rvl = float(rv[locked].max())
             if rvl > 1.0:
                 # joint speeds scale about as sqrt(amplitude) at the Froude rate (accelerations
@@ -279,7 +296,7 @@ def retarget(human: S.HumanMotion, options: RetargetOptions | None = None, name:
                 amp = max(opts.min_amplitude, amp * float(np.clip(m / ral, 0.6, 0.9)))
         ral = float(ra[locked].max()) if locked.any() else 0.0
         if (has_flight and ral > 1.0 and bopts.smooth < opts.max_smooth
-                and (opts.amplitude is not None or before[0] <= opts.min_amplitude)):
+                and (opts.amplitude is not None or before[0] <= opts.min_amplitude) and hor == before[3]):
             # at the smallest amplitude: low-pass harder (it was the first knob, and raising it made
             # a run's take-off harder: the legs are solved onto their targets after the low-pass)
             bopts = replace(bopts, smooth=min(opts.max_smooth, bopts.smooth * max(1.15, math.sqrt(ral / m))))
@@ -297,7 +314,7 @@ def retarget(human: S.HumanMotion, options: RetargetOptions | None = None, name:
                 warp = warp * (1.0 + (np.maximum(hk, 1.0) * 1.03 - 1.0) * (lock_w if has_flight else 1.0))
                 # the cap: slower than this is no longer the motion (and a flip is never slow enough)
                 warp = np.minimum(warp, max(opts.max_time_stretch, stretch0))
-        if (amp, bopts.smooth) == before[:2] and np.array_equal(warp, before[2]):
+        if (amp, bopts.smooth, hor) == (*before[:2], before[3]) and np.array_equal(warp, before[2]):
             # every knob is at its cap (or cannot help) and the clip is still too fast: refused
             raise RetargetError(f"{name}: {_capped(opts, amp, warp, has_flight)}; "
                                 f"{_worst_joint(best[1], bounds, tol)}: refused", best[1])

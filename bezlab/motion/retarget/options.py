@@ -19,6 +19,7 @@ class RetargetOptions:
     max_duration: float = 120.0         # s of robot time a retargeted clip may last
     max_seconds: float = 120.0          # wall-clock budget of the rounds
     min_amplitude: float = 0.05         # the automatic amplitude goes no lower
+    min_horizontal: float = 0.3         # the automatic horizontal factor (clips with flight) goes no lower
     smooth: float = 0.015               # s (robot time): sigma of the zero-phase Gaussian low-pass
     max_smooth: float = 0.035           # s: the most the automatic rounds raise it to (near flights)
     contact_height: float = 0.03        # leg lengths above a point's resting height

@@ -15,7 +15,7 @@ experiment:
   change: "from the shipped kick: kick_steady's rewards and posture_after_kick -0.5"
   note: "1.5 M frames, 7.1 min beside one training and a helper: eval seed 1000 1.64 m/s, 10/10 accurate, fell 8/10 (the shipped kick there: 1.60, 10/10, fell 0/10): pulling the joints back to the ready pose after the kick made it fall; not kept"
   claim: ""
-  changes: [algo.critic_warmup, curriculum.stages, frames, init_from, task.rewards]
+  changes: [task.rewards]
 init_from: policy:kick
 algo:
   critic_warmup: 10

@@ -11,7 +11,7 @@ experiment:
   change: "from walk_commands: fall -60 -> -200, action rate -0.01 -> -0.02, velocity cap 0.7 -> 0.6 m/s, straight share 0.2 -> 0.5"
   note: "2 M frames, 10.0 min beside one training and a helper (from the walk_commands run): eval seed 1000 0.404 m/s straight, 0.380 random, fell 1/10 and 3/10; seed 7 0.407 / 0.316, fell 5/10 and 4/10: fewer falls than walk_commands but the straight walk lost a third of its speed; not kept"
   claim: ""
-  changes: [frames, task.params.fixed_share, task.rewards]
+  changes: [algo.critic_warmup, frames, init_from, task.params.fixed_share, task.rewards]
 algo:
   critic_warmup: 0
 frames: 2_000_000

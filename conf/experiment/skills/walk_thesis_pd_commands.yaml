@@ -16,7 +16,7 @@ experiment:
   change: "from the shipped thesis-physics walk: goals as commands, goal bonus 5, alive 0.1, velocity cap 1.5 m/s, fall -60"
   note: "3 M frames, 29.7 min beside one or two trainings and a helper: eval seed 1000 0.508 m/s straight, 0.369 random, fell 2/10 and 2/10; seed 7 0.446 / 0.376, fell 1/10 and 1/10 (the shipped walk_thesis_pd: seed 7 0.505 / 0.290, fell 1 and 1; seed 1000 0.53 / 0.29, fell 0 and 1): toward random goals 27-30 % faster, straight 4-12 % slower; not shipped (neither target met, the straight walk lost)"
   claim: ""
-  changes: [algo.critic_warmup, curriculum.stages, frames, init_from, task.params.goal_mode, task.params.fixed_share, task.rewards, task.terminations.goal_reached, task.events]
+  changes: [frames, task.rewards, task.terminations.goal_reached, task.events]
 init_from: policy:walk_thesis_pd
 algo:
   critic_warmup: 10
