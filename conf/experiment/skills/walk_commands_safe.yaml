@@ -11,7 +11,7 @@ experiment:
   parent: skills/walk_commands
   init_from_parent: false
   change: "walk_commands with fall -200, action rate -0.02, velocity cap 0.6 m/s, straight share 0.5 from the start"
-  note: ""
+  note: "3 M frames, 18.5 min beside one training and a helper: eval seed 1000 0.377 m/s straight, 0.338 random, fell 5/10 and 2/10; seed 7 0.412 / 0.273, fell 0/10 and 5/10: slower than the shipped walk, no fewer falls; not kept. Goals as commands raise the random-goal speed (walk_commands 0.36-0.40) only with falls, and the penalties that stop the falls take the speed"
   claim: ""
   changes: [task.params.fixed_share, task.rewards]
 init_from: policy:walk
