@@ -14,7 +14,7 @@ experiment:
   parent: skills/kick_steady
   init_from_parent: false
   change: "from the shipped kick: lr 3e-4 -> 1e-4, kl_target 0.008 -> 0.004, fall -300 -> -400"
-  note: ""
+  note: "1.5 M frames, 9.5 min beside one training and a helper: eval seed 1000 1.59 m/s, 8/10 accurate, fell 6/10 (the shipped kick there: 1.60, 10/10, fell 0/10): worse even at a third of the rate; not kept"
   claim: ""
   changes: [algo.lr, algo.kl_target, task.rewards]
 init_from: policy:kick
