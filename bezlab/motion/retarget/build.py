@@ -16,8 +16,8 @@ from bezlab.motion.kinematics import BezKinematics, bez_model
 from bezlab.motion.retarget.feet import feet_targets
 from bezlab.motion.retarget.human import BezGeometry, HumanAnalysis, interp_frames, RetargetPass, robot_timeline
 from bezlab.motion.retarget.ik import SIDES
-from bezlab.motion.retarget.geometry import (boundary_state, gaussian_filter, hermite_correction, mat_to_quat, rot_z,
-                                             rotvec_to_mat, runs)
+from bezlab.motion.retarget.geometry import (boundary_state, gaussian_filter, hermite_correction, mat_to_quat,
+                                             quat_to_mat, rot_z, rotvec_to_mat, runs)
 from bezlab.motion.retarget.options import RetargetOptions
 from bezlab.motion.validate import GRAVITY
 from bezlab.robot import constants as C
@@ -193,14 +193,17 @@ def unwrap_towards(q: np.ndarray, ref: np.ndarray) -> np.ndarray:
 
 
 def continuous_solution(solved: np.ndarray, previous: np.ndarray, following: np.ndarray | None = None,
-                        step: float = MAX_LOCK_STEP) -> np.ndarray | None:
+                        step: float = MAX_LOCK_STEP, cols=None) -> np.ndarray | None:
     """`solved` unwrapped towards `previous` if it is then inside the joint ranges and no joint moves
     more than `step` from `previous` (nor from `following`, the next frame where that one is kept);
-    None otherwise (another IK branch, or a flip across a range)."""
+    None otherwise (another IK branch, or a flip across a range). With `cols`, only those joints
+    are judged (a leg solved alone: the other leg's low-passed angles, clamped later, past a
+    limit rejected a kick's stance leg for eight frames, and its sole slid 0.1 m/s)."""
     q = unwrap_towards(solved, previous)
-    inside = np.all((q >= LOWER - 1e-6) & (q <= UPPER + 1e-6))
+    c = slice(None) if cols is None else cols
+    inside = np.all((q[c] >= LOWER[c] - 1e-6) & (q[c] <= UPPER[c] + 1e-6))
     near = [previous] + ([] if following is None else [following])
-    return q if inside and all(np.abs(q - r).max() <= step for r in near) else None
+    return q if inside and all(np.abs(q[c] - r[c]).max() <= step for r in near) else None
 
 
 def _smooth_root(root_pos, root_quat, sig: float):
@@ -231,6 +234,28 @@ def _exactness(feet_pos, contact, sig: float) -> dict:
     return out
 
 
+def _leg_on_target(leg: LegIK, i: int, sd: str, feet_pos, feet_quat, root_pos, root_quat, joints):
+    """Frame i's joints with <sd>'s leg exactly on its foot's target, continuous with frame i-1, or
+    None. Started from the whole-body solution, then from frame i-1's leg (a nearly straight
+    stance knee let the leg IK cross to the reversed knee from the former, 1 rad away)."""
+    cols = leg.leg_cols[sd]
+    starts = [joints[i]]
+    if i > 0:
+        starts.append(joints[i].copy())
+        starts[-1][cols] = joints[i - 1, cols]
+    for start in starts:
+        try:
+            solved = leg.solve(root_pos[i], root_quat[i], start, {sd: (feet_pos[sd][i], feet_quat[sd][i])}, tol=1e-10)
+        except IKError:
+            continue
+        q = joints[i].copy()
+        q[cols] = solved[cols]
+        ok = continuous_solution(q, joints[i - 1] if i > 0 else joints[i], cols=cols)
+        if ok is not None:
+            return ok
+    return None
+
+
 def _track_feet(leg: LegIK, feet_pos, feet_quat, root_pos, root_quat, joints, contact, exact) -> np.ndarray:
     """Each leg on its foot's target (the project's leg IK, the legs independent given the torso
     pose) as far as `exact` [n] per side says, blended with the low-passed whole-body solution;
@@ -244,15 +269,7 @@ def _track_feet(leg: LegIK, feet_pos, feet_quat, root_pos, root_quat, joints, co
             if w <= 1e-6:
                 continue
             cols = leg.leg_cols[sd]
-            try:
-                solved = leg.solve(root_pos[i], root_quat[i], joints[i], {sd: (feet_pos[sd][i], feet_quat[sd][i])},
-                                   tol=1e-10)
-            except IKError:
-                missed[i] |= bool(contact[sd][i])
-                continue
-            q = joints[i].copy()
-            q[cols] = solved[cols]
-            ok = continuous_solution(q, joints[i - 1] if i > 0 else joints[i])
+            ok = _leg_on_target(leg, i, sd, feet_pos, feet_quat, root_pos, root_quat, joints)
             if ok is None:
                 missed[i] |= bool(contact[sd][i])
                 continue
@@ -350,7 +367,7 @@ def _joint_flight_targets(com, spans: list, fps: float, n: int, blend: float):
 PUSH_MARGIN = 0.3  # m/s^2 above -g the COM keeps on a foot on the floor (the validator allows 0.5 below)
 
 
-def _floor_only_pushes(z, free, check, fps: float, iters: int = 400) -> np.ndarray:
+def _floor_only_pushes(z, free, check, fps: float, iters: int = 3000) -> np.ndarray:
     """`z` [n] (COM heights) moved as little as it takes, on `free` frames only, for the second
     difference to stay >= -g at the `check` frames: a floor pushes, it cannot pull (joined to a
     parabola, the COM of a run's take-off fell at 2.7 g on the stance foot). Alternating projections
@@ -371,7 +388,7 @@ def _floor_only_pushes(z, free, check, fps: float, iters: int = 400) -> np.ndarr
                 continue
             z[i - 1:i + 2] -= d * g / gg
             worst = min(worst, d)
-        if worst > -1e-12:
+        if worst > -0.02 / fps ** 2:  # within 0.02 m/s^2 of the bound (PUSH_MARGIN keeps 0.3 in hand)
             break
     return z
 
@@ -393,20 +410,24 @@ def _pushing_targets(com, targets: dict, contact, fps: float) -> dict:
     return out
 
 
-def _solve_flight_frames(leg, targets: dict, contact, feet_pos, feet_quat, root_pos, root_quat, joints) -> bool:
+def _solve_flight_frames(leg, targets: dict, contact, feet_pos, feet_quat, root_pos, root_quat, joints,
+                         swing_on_target: bool = True, chain: bool = True) -> bool:
     """Put the COM on `targets` frame by frame (root_pos, joints in place); False (nothing kept
-    for the frame that failed) where the legs reach a target only on another branch or not at all."""
+    for the frame that failed) where the legs reach a target only on another branch or not at all.
+    Without `swing_on_target` only the feet in contact are held (a swinging leg rides along);
+    without `chain` each frame starts from its own joints (small corrections stay on their branch)."""
     n = len(joints)
     for i in sorted(targets):
         # warm-started from the previous frame as finally set: the leg IK stays on its branch
         start = joints[i].copy()
-        if i - 1 in targets:
+        if chain and i - 1 in targets:
             start[LEGS] = joints[i - 1, LEGS]
         kept = i + 1 < n and i + 1 not in targets  # the next frame stays as it is
         near = (joints[i - 1] if i > 0 else joints[i], joints[i + 1] if kept else None)
+        touching = [sd for sd in SIDES if contact[sd][i]]
         rp, ok = _com_frame(leg, targets[i], root_quat[i], start, root_pos[i], near,
-                            {sd: (feet_pos[sd][i], feet_quat[sd][i]) for sd in SIDES},
-                            [sd for sd in SIDES if contact[sd][i]])
+                            {sd: (feet_pos[sd][i], feet_quat[sd][i]) for sd in (SIDES if swing_on_target else touching)},
+                            touching)
         if ok is None:
             return False
         root_pos[i], joints[i] = rp, ok
@@ -423,35 +444,70 @@ def _flight_facts(idx, par, fps: float, ballistic: bool) -> dict:
             "distance_m": round(float(np.linalg.norm(par[-1, :2] - par[0, :2])), 5)}
 
 
+def _clusters(spans: list, nb: int) -> list:
+    """The flights' spans in groups joined by stances shorter than two blends of nb frames (their
+    blends would overlap); the groups' blends do not."""
+    groups = []
+    for idx in spans:
+        if groups and idx[0] - groups[-1][-1][-1] - 1 < 2 * nb:
+            groups[-1].append(idx)
+        else:
+            groups.append([idx])
+    return groups
+
+
 def _ballistic_flights(leg: LegIK, opts: RetargetOptions, fps: float, contact, feet_pos, feet_quat,
                        root_pos, root_quat, joints) -> list:
     """While neither foot touches, put the centre of mass on a ballistic parabola (root_pos and
-    joints updated in place, feet kept on their targets); returns facts about each flight. All
-    flights together first (short stances between them joined); where that fails, one by one."""
+    joints updated in place, feet kept on their targets); returns facts about each flight. Flights
+    joined by short stances together (`_joint_flight_targets`, the floor only pushing); where that
+    fails, one by one."""
     n = len(joints)
     spans = _flight_spans(contact, n, opts)
-    if not spans:
-        return []
     clipk = BezKinematics(bez_model())
-    before = (root_pos.copy(), joints.copy())
-    com = clipk.com(clipk.qpos(root_pos, root_quat, joints))
-    pars, targets = _joint_flight_targets(com, spans, fps, n, opts.flight_blend)
-    targets = _pushing_targets(com, targets, contact, fps)
-    if _solve_flight_frames(leg, targets, contact, feet_pos, feet_quat, root_pos, root_quat, joints):
-        return [_flight_facts(idx, par, fps, True) for idx, par in zip(spans, pars)]
-    root_pos[:], joints[:] = before
     flights = []
-    for idx in spans:
+    for group in _clusters(spans, max(3, int(round(opts.flight_blend * fps)))):
+        before = (root_pos.copy(), joints.copy())
         com = clipk.com(clipk.qpos(root_pos, root_quat, joints))
-        par, targets = _flight_com_targets(com, idx, fps, n, opts.flight_blend)
-        kept = (root_pos.copy(), joints.copy())
-        ballistic = _solve_flight_frames(leg, targets, contact, feet_pos, feet_quat, root_pos, root_quat, joints)
-        if not ballistic:
-            # a COM target the legs reach only on another branch (or not at all): the whole flight
-            # keeps the IK's motion, continuous but not ballistic (the validator says so)
-            root_pos[:], joints[:] = kept
-        flights.append(_flight_facts(idx, par, fps, ballistic))
+        pars, targets = _joint_flight_targets(com, group, fps, n, opts.flight_blend)
+        targets = _pushing_targets(com, targets, contact, fps)
+        if _solve_flight_frames(leg, targets, contact, feet_pos, feet_quat, root_pos, root_quat, joints):
+            flights += [_flight_facts(idx, par, fps, True) for idx, par in zip(group, pars)]
+            continue
+        root_pos[:], joints[:] = before
+        for idx in group:
+            com = clipk.com(clipk.qpos(root_pos, root_quat, joints))
+            par, targets = _flight_com_targets(com, idx, fps, n, opts.flight_blend)
+            kept = (root_pos.copy(), joints.copy())
+            ballistic = _solve_flight_frames(leg, targets, contact, feet_pos, feet_quat, root_pos, root_quat, joints)
+            if not ballistic:
+                # a COM target the legs reach only on another branch (or not at all): the whole flight
+                # keeps the IK's motion, continuous but not ballistic (the validator says so)
+                root_pos[:], joints[:] = kept
+            flights.append(_flight_facts(idx, par, fps, ballistic))
     return flights
+
+
+def _pushed_from_below(z, a: int, b: int, fps: float) -> np.ndarray:
+    """`z` [n] over frames a..b replaced by the highest curve under it whose second difference
+    stays >= -g (+ PUSH_MARGIN): the lower convex hull of z + g t^2 / 2. It only lowers the COM
+    (bending the stance knee; a straight stance leg cannot raise it) and keeps both ends."""
+    g = GRAVITY - PUSH_MARGIN
+    t = np.arange(a, b + 1) / fps
+    w = z[a:b + 1] + 0.5 * g * t ** 2
+    hull = [0]
+    for k in range(1, len(w)):
+        # Andrew's monotone chain, lower side: drop points above the chord to the new one
+        while len(hull) >= 2:
+            i, j = hull[-2], hull[-1]
+            if (w[j] - w[i]) * (t[k] - t[i]) >= (w[k] - w[i]) * (t[j] - t[i]):
+                hull.pop()
+            else:
+                break
+        hull.append(k)
+    out = np.asarray(z, float).copy()
+    out[a:b + 1] = np.interp(t, t[hull], w[hull]) - 0.5 * g * t ** 2
+    return out
 
 
 PUSH_WINDOW = 0.1  # s each side of a frame where the floor would pull, over which the COM is raised
@@ -459,8 +515,8 @@ PUSH_WINDOW = 0.1  # s each side of a frame where the floor would pull, over whi
 
 def _floor_pushes(leg: LegIK, fps: float, contact, feet_pos, feet_quat, root_pos, root_quat, joints) -> bool:
     """Where a foot is on the floor but the COM falls faster than gravity (a kicking leg swung down
-    dropped the DeepMimic kick's COM at 2.5 g), raise the COM as little as it takes
-    (`_floor_only_pushes`, over `PUSH_WINDOW` s around it) with the feet on their targets; root_pos
+    dropped the DeepMimic kick's COM at 2.5 g), lower the COM before it as little as it takes
+    (`_pushed_from_below`, over `PUSH_WINDOW` s around it) with the feet in contact held; root_pos
     and joints in place, kept only if every frame solves (continuously). Whether it changed them."""
     clipk = BezKinematics(bez_model())
     com = clipk.com(clipk.qpos(root_pos, root_quat, joints))
@@ -472,10 +528,13 @@ def _floor_pushes(leg: LegIK, fps: float, contact, feet_pos, feet_quat, root_pos
     if not bad.any():
         return False
     free = (dilate(bad.astype(float), int(round(PUSH_WINDOW * fps))) > 0) & on
-    z = _floor_only_pushes(com[:, 2], free.astype(float), on, fps)
+    z = com[:, 2].copy()
+    for a, b in runs(free):
+        z = _pushed_from_below(z, a, b, fps)
     targets = {int(i): np.array([com[i, 0], com[i, 1], z[i]]) for i in np.flatnonzero(np.abs(z - com[:, 2]) > 1e-7)}
     before = (root_pos.copy(), joints.copy())
-    if _solve_flight_frames(leg, targets, contact, feet_pos, feet_quat, root_pos, root_quat, joints):
+    # a kicking foot is off its exact target (out of reach): it rides along, and the stance foot stays
+    if _solve_flight_frames(leg, targets, contact, feet_pos, feet_quat, root_pos, root_quat, joints, False, False):
         return True
     root_pos[:], joints[:] = before
     return False
@@ -496,6 +555,11 @@ def _body(ha, geo, ik, leg, opts, p: RetargetPass, lean, dyaw, contact, feet_pos
     # alternate between two poses from frame to frame, which no servo follows (contacts are re-locked next)
     joints[:, LEGS] = gaussian_filter(joints[:, LEGS], p.sig)
     root_pos, root_quat = _smooth_root(root_pos, root_quat, p.sig)
+    # the whole-body IK pulls the torso towards a swinging foot (weight 0.1): a kick's stance leg
+    # was then out of reach of its lock for eight frames, its sole sliding 0.1 m/s; bend it instead
+    R_root = quat_to_mat(root_quat)
+    root_pos = _lower_for_reach(geo, root_pos + np.einsum("tij,j->ti", R_root, geo.hip_offset), R_root,
+                                feet_pos, contact, p.sig)
     missed = _track_feet(leg, feet_pos, feet_quat, root_pos, root_quat, joints, contact,
                          _exactness(feet_pos, contact, p.sig))
     return torso_pos, torso_quat, root_pos, root_quat, joints, missed

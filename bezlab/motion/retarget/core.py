@@ -33,14 +33,21 @@ The path from a human clip to a robot clip that `bezlab.motion.validate` accepts
    `max_ik_step` of the previous frame (no jump to another branch of the IK: a flip), the legs then
    low-passed like the targets. Feet in contact are polished onto their locks exactly by
    `bezlab.motion.ik.LegIK`, whose solutions are unwrapped to the turn nearest the previous frame
-   and kept only where they stay continuous.
+   and kept only where they stay continuous (judged on that leg's joints; a solution on the
+   reversed knee is retried from the previous frame's leg), against the low-passed torso lowered
+   where a foot in contact is out of its leg's reach.
 6. Flight: while neither foot touches, the whole-body centre of mass is put on the least-squares
    parabola (acceleration exactly -g) through the retargeted one, the correction blending in and
    out over `flight_blend` s of the neighbouring contact phases (`LegIK.solve_com`, feet kept on
-   their targets).
+   their targets); all flights at once, a stance shorter than two blends joined by one quintic
+   from one flight's correction to the next. Where a foot is on the floor the COM's height is kept
+   from falling faster than gravity (the floor cannot pull): near flights by the least change of
+   the targets, elsewhere (a kicking leg swung down) by lowering the COM, the stance foot held.
 7. Limits: joints are clamped to their ranges; while a joint exceeds its servo's no-load speed
    (or the validator's acceleration bound) the clip is rebuilt (`max_rounds`, the best one kept):
-   without flight, slower as a whole (`time_stretch`, uniform); with flight, smaller (`amplitude`,
+   without flight, slower as a whole (`time_stretch`, uniform); with flight, first with shorter
+   strides (`horizontal`, down to `min_horizontal`: gravity does not mind, so the flights keep
+   their height), then smaller (`amplitude`,
    down to `min_amplitude`; joint speeds go about as sqrt(amplitude) at the Froude rate) and with a
    stronger low-pass near the flights, where time must keep the Froude rate (a slowed flight is
    no longer ballistic), while the parts more than `flight_window` s of human time away from a
@@ -181,6 +188,30 @@ def _capped(opts: RetargetOptions, amp: float, warp: np.ndarray, has_flight: boo
     return "it is still too fast at the caps of the automatic slow-down: " + "; ".join(parts)
 
 
+def _speed_near_flights(clip: MotionClip, bounds: Bounds, locked: np.ndarray) -> tuple[float, str, float] | None:
+    """The largest joint speed over its servo limit in the frames kept at the Froude rate: the
+    ratio, the joint and its speed (rad/s); None without such frames."""
+    if not locked.any() or clip.num_frames < 2:
+        return None
+    v = np.pad(np.abs(np.diff(clip.joint_pos, axis=0)) * clip.fps, ((0, 1), (0, 0)))[locked]
+    f, j = np.unravel_index(int(np.argmax(v / bounds.speed)), v.shape)
+    return float(v[f, j] / bounds.speed[j]), C.JOINT_NAMES[j], float(v[f, j])
+
+
+def _flight_note(need: list, bounds: Bounds) -> str:
+    """Why slowing cannot help a clip whose flights are too fast for its servos, in words: what the
+    first round (Bez's size) and the last needed near the flights; empty when speed was not it."""
+    if not need or need[0][1] is None or need[0][1][0] <= 1.0:
+        return ""
+    (amp0, (r0, j0, v0)), (amp1, last) = need[0], need[-1]
+    text = (f"; its flights must keep the Froude rate (a slowed flight is not ballistic), and at Bez's size "
+            f"(amplitude {amp0:.2f}) they need {r0:.1f}x the servo speed ({j0} at {v0:.1f} rad/s, "
+            f"{bounds.profile} profile)")
+    if last is not None and amp1 < amp0 and last[0] > 1.0:
+        text += f", still {last[0]:.1f}x ({last[1]}) at amplitude {amp1:.3f}"
+    return text
+
+
 def _narrower(opts: RetargetOptions, has_flight: bool, hor: float) -> bool:
     """Whether a round may still shorten the strides of a clip with flight (`horizontal`, automatic
     unless given): gravity does not mind horizontal scale, so flights keep their height."""
@@ -188,15 +219,17 @@ def _narrower(opts: RetargetOptions, has_flight: bool, hor: float) -> bool:
 
 
 def flight_frames(ha: HumanAnalysis) -> np.ndarray:
-    """Human frames in a flight: neither foot touches, between two contacts or, at an end of the
-    clip, after (before) one (a run's clip ends in the air after its last take-off; that flight is
-    made ballistic too, and slowed it was no longer a run). A clip never on the floor has none."""
+    """Human frames in a flight: neither foot touches, between two contacts, or at an end of the
+    clip if no longer than the clip's longest such flight (a run's clip ends in the air after its
+    last take-off: that flight is made ballistic too, and slowed it was no longer a run; a getup
+    that starts with its feet in the air, lying down, is not flying)."""
     air = ~(ha.contact["left"] | ha.contact["right"])
     out = np.zeros_like(air)
-    if air.all():
-        return out
+    inner = [(a, b) for a, b in runs(air) if a > 0 and b < len(air) - 1]
+    longest = max((b - a + 1 for a, b in inner), default=0)
     for a, b in runs(air):
-        out[a:b + 1] = True
+        if (a, b) in inner or b - a + 1 <= longest:
+            out[a:b + 1] = True
     return out
 
 
@@ -233,6 +266,7 @@ def retarget(human: S.HumanMotion, options: RetargetOptions | None = None, name:
     bounds = Bounds.of(tol, robot, profile)
     name = name or human.name
     history = []
+    flight_need = []  # (amplitude, speed near flights) per round, for a refusal's words
     m = opts.speed_margin
     best = None
     bopts = opts
@@ -248,6 +282,8 @@ def retarget(human: S.HumanMotion, options: RetargetOptions | None = None, name:
             best = (rank, clip, meta)
         x = robot_timeline(ha, math.sqrt(amp * geo.leg_length / ha.leg_length), warp, opts.fps)
         locked = lock_w[np.clip(np.round(x).astype(int), 0, T - 1)] < 1e-6 if has_flight else np.zeros(len(x), bool)
+        if has_flight:
+            flight_need.append((amp, _speed_near_flights(clip, bounds, locked)))
         history.append({"amplitude": round(amp, 5), "horizontal": round(hor, 5), "smooth_s": round(bopts.smooth, 4),
                         "time_stretch_max": round(float(warp.max()), 4),
                         "duration_s": round(clip.duration, 4), "speed_ratio": round(float(rv.max()), 4),
@@ -276,7 +312,8 @@ def retarget(human: S.HumanMotion, options: RetargetOptions | None = None, name:
             continue
         over = _over_budget(opts, warp, clip, started)
         if over:
-            raise RetargetError(f"{name}: {over}; {_worst_joint(best[1], bounds, tol)}: refused", best[1])
+            raise RetargetError(f"{name}: {over}; {_worst_joint(best[1], bounds, tol)}"
+                                f"{_flight_note(flight_need, bounds)}: refused", best[1])
         before = (amp, bopts.smooth, warp.copy(), hor)
         if has_flight and locked.any() and _narrower(opts, has_flight, hor) and max(rv[locked].max(), ra[locked].max()) > 1.0:
             # near a flight: the strides shorter first (the run's take-off and landing accelerations
@@ -293,7 +330,7 @@ def retarget(human: S.HumanMotion, options: RetargetOptions | None = None, name:
                 # accelerations near a flight (slowing down is not allowed there): smaller. At the
                 # Froude rate they would not change with amplitude if the joints moved in proportion,
                 # but the legs' IK does not: a run's take-off at 0.5 needs 0.5x the hip acceleration
-                amp = max(opts.min_amplitude, amp * float(np.clip(m / ral, 0.6, 0.9)))
+                amp = max(opts.min_amplitude, amp * float(np.clip(m / ral, 0.75, 0.9)))
         ral = float(ra[locked].max()) if locked.any() else 0.0
         if (has_flight and ral > 1.0 and bopts.smooth < opts.max_smooth
                 and (opts.amplitude is not None or before[0] <= opts.min_amplitude) and hor == before[3]):
@@ -317,13 +354,15 @@ def retarget(human: S.HumanMotion, options: RetargetOptions | None = None, name:
         if (amp, bopts.smooth, hor) == (*before[:2], before[3]) and np.array_equal(warp, before[2]):
             # every knob is at its cap (or cannot help) and the clip is still too fast: refused
             raise RetargetError(f"{name}: {_capped(opts, amp, warp, has_flight)}; "
-                                f"{_worst_joint(best[1], bounds, tol)}: refused", best[1])
+                                f"{_worst_joint(best[1], bounds, tol)}{_flight_note(flight_need, bounds)}: refused",
+                                best[1])
     else:  # the rounds ran out: if the best is within the bounds the validator says what is wrong below
         if best[0][1] <= 1.0:
             pass
         else:  # every round was too fast: the best of them is still
             raise RetargetError(f"{name}: still too fast after {opts.max_rounds} rounds (max_rounds) of the automatic "
-                                f"slow-down; {_worst_joint(best[1], bounds, tol)}: refused", best[1])
+                                f"slow-down; {_worst_joint(best[1], bounds, tol)}{_flight_note(flight_need, bounds)}: "
+                                "refused", best[1])
     _, clip, meta = best
     problems = validate_clip(clip, robot=robot, profile=profile)
     info = dict(meta)
