@@ -510,7 +510,7 @@ def _pushed_from_below(z, a: int, b: int, fps: float) -> np.ndarray:
     return out
 
 
-PUSH_WINDOW = 0.1  # s each side of a frame where the floor would pull, over which the COM is raised
+PUSH_WINDOW = 0.1  # s each side of a frame where the floor would pull, over which the COM is lowered
 
 
 def _floor_pushes(leg: LegIK, fps: float, contact, feet_pos, feet_quat, root_pos, root_quat, joints) -> bool:
@@ -613,7 +613,7 @@ def build_clip(ha: HumanAnalysis, geo: BezGeometry, ik, opts: RetargetOptions, a
             "time_stretch": float(np.max(warp)), "time_stretch_min": float(np.min(warp)),
             "time_scale": froude * float(np.max(warp)), "human_duration_s": T_h,
             "contact_phases": {sd: [[a / fps, b / fps] for a, b in phases[sd]] for sd in SIDES},
-            "flights": flights, "com_raised_where_floor_pulled": pushed}
+            "flights": flights, "com_lowered_where_floor_pulled": pushed}
     clip = MotionClip(fps, root_pos, root_quat, joints, name=name, meta=meta)
     if opts.debug:
         meta["_targets"] = {"torso_pos": torso_pos, "torso_quat": torso_quat, "feet_pos": feet_pos,
