@@ -13,7 +13,7 @@ experiment:
   parent: skills/walk_thesis_pd_fast
   init_from_parent: false
   change: "walk_thesis_pd_fast from its shipped result, 3 M frames, straight share 0.5 -> 0.8"
-  note: ""
+  note: "3 M frames, 31.0 min beside one training and a helper: eval seed 7 0.561 m/s straight, fell 0/10; random goals 0.302, fell 3/10; seed 1000 0.553 / 0.299, fell 0 and 4 (the shipped walk_thesis_pd, seed 7: 0.505 / 0.290, fell 1 and 1): straight 10 % faster without falls, random-goal falls over the 2/10 target; not shipped"
   claim: ""
   changes: [frames, task.params.fixed_share]
 init_from: policy:walk_thesis_pd
