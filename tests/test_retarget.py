@@ -388,7 +388,8 @@ def test_the_ik_stays_on_its_branch_through_a_spinkick():
     hip pitch snapped across its whole range (3.14 rad) in one frame; now no joint moves more than
     the IK's step (0.2 rad) or a contact lock's (0.3 rad) between frames, arms included."""
     pytest.importorskip("pybullet_data")
-    from bezlab.motion.retarget.build import MAX_LOCK_STEP, build_clip
+    from bezlab.motion.retarget.build import build_clip
+    from bezlab.motion.retarget.joints import MAX_LOCK_STEP
     from bezlab.motion.retarget.core import analyse_human, bez_geometry, make_ik
     from bezlab.motion.kinematics import bez_model
 

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from bezlab.motion.retarget import sources as S
-from bezlab.motion.retarget.build import PUSH_MARGIN, _floor_only_pushes, _pushed_from_below
+from bezlab.motion.retarget.flights import PUSH_MARGIN, _floor_only_pushes, _pushed_from_below
 from bezlab.motion.retarget.core import RetargetError, RetargetOptions, retarget
 from bezlab.motion.validate import GRAVITY
 

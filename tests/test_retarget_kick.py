@@ -4,7 +4,6 @@ whole-body IK no longer rolls the torso after the kicking foot (which sank the s
 
 from __future__ import annotations
 
-import numpy as np
 import pytest
 
 from bezlab.motion.retarget import sources as S

@@ -4,7 +4,6 @@ its target and the PD walk was refused for a sliding sole)."""
 
 from __future__ import annotations
 
-import numpy as np
 import pytest
 
 from bezlab.motion.retarget import sources as S

@@ -75,8 +75,8 @@ from bezlab.motion.retarget import sources as S
 # analysis (steps 1 and 2) and the human-to-robot timeline in `human`; the options in `options`.
 # Their public names are re-exported here, where callers look for them. The command line,
 # bezlab-retarget, is `bezlab.motion.retarget.cli` (its key=value arguments read by bezlab.cli).
-from bezlab.motion.retarget.build import build_clip, dilate
-from bezlab.motion.retarget.geometry import gaussian_filter, runs, smoothstep
+from bezlab.motion.retarget.build import build_clip
+from bezlab.motion.retarget.geometry import dilate, gaussian_filter, runs, smoothstep
 from bezlab.motion.retarget.human import (  # noqa: F401 (BezGeometry: re-exported)
     BezGeometry,
     HumanAnalysis,

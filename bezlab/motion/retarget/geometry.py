@@ -134,3 +134,11 @@ def boundary_state(x: np.ndarray, i: int, direction: int) -> tuple:
         if 0 <= j2 < n:
             a = x[i] - 2 * x[j1] + x[j2]
     return x[i], v, a
+
+
+def dilate(x: np.ndarray, width: int) -> np.ndarray:
+    """A frame mask widened by `width` frames on each side (a sliding maximum)."""
+    if width < 1:
+        return x
+    padded = np.pad(x, width, mode="edge")
+    return np.max(np.lib.stride_tricks.sliding_window_view(padded, 2 * width + 1), axis=1)
