@@ -16,12 +16,12 @@ from bezlab.motion.kinematics import BezKinematics, bez_model
 from bezlab.motion.retarget.feet import feet_targets
 from bezlab.motion.retarget.human import BezGeometry, HumanAnalysis, interp_frames, RetargetPass, robot_timeline
 from bezlab.motion.retarget.ik import SIDES
-from bezlab.motion.retarget.geometry import (dilate, gaussian_filter, mat_to_quat,
-                                             quat_to_mat, rot_z, rotvec_to_mat)
+from bezlab.motion.retarget.geometry import dilate, gaussian_filter, mat_to_quat, rot_z, rotvec_to_mat
 from bezlab.motion.retarget.flights import ballistic_flights, floor_pushes
 from bezlab.motion.retarget.joints import LEGS, continuous_solution
 from bezlab.motion.retarget.options import RetargetOptions
 from bezlab.robot import constants as C
+from bezlab.robot.rotations import quat_to_mat
 
 
 # ----------------------------------------------------------------------------- torso
@@ -173,8 +173,6 @@ def _solve_ik(ik, ready, torso_pos, torso_quat, feet_pos, feet_quat, joints_dire
     return Q[:, root:root + 3].copy(), Q[:, root + 3:root + 7].copy(), Q[:, qposadr].copy()
 
 
-
-
 def _smooth_root(root_pos, root_quat, sig: float):
     """The whole-body IK's torso pose low-passed like the legs (quaternions kept in one
     hemisphere, then renormalised): the legs are solved exactly against it next, and a torso
@@ -246,13 +244,13 @@ def _track_feet(leg: LegIK, feet_pos, feet_quat, root_pos, root_quat, joints, co
     return missed
 
 
-
-
 # ----------------------------------------------------------------------------- one pass
 def _body(ha, geo, ik, leg, opts, p: RetargetPass, lean, dyaw, contact, feet_pos, feet_quat, ready, joints_direct):
     """Torso targets (tilt scaled by `lean`, turned by `dyaw`), the whole-body IK and the legs put exactly on their
-    feet: torso_pos, torso_quat, root_pos, root_quat, joints and the frames a foot in contact was
-    missed (`_track_feet`). `feet_pos` may be pulled into a swinging leg's reach (in place)."""
+    feet: torso_pos, torso_quat, root_pos, root_quat, joints, the frames a foot in contact was
+    missed (`_track_feet`) and the feet's positions, a swinging foot pulled into its leg's reach
+    (a copy: each pass pulls from the same targets)."""
+    feet_pos = {sd: v.copy() for sd, v in feet_pos.items()}
     hip_r, _, _, R_torso = _torso_targets(ha, geo, opts, p, lean, dyaw)
     torso_pos = _lower_for_reach(geo, hip_r, R_torso, feet_pos, contact, p.sig)
     _swing_in_reach(geo, torso_pos, R_torso, feet_pos, contact, p.sig)
@@ -270,7 +268,7 @@ def _body(ha, geo, ik, leg, opts, p: RetargetPass, lean, dyaw, contact, feet_pos
                                 feet_pos, contact, p.sig)
     missed = _track_feet(leg, feet_pos, feet_quat, root_pos, root_quat, joints, contact,
                          _exactness(feet_pos, contact, p.sig))
-    return torso_pos, torso_quat, root_pos, root_quat, joints, missed
+    return torso_pos, torso_quat, root_pos, root_quat, joints, missed, feet_pos
 
 
 def build_clip(ha: HumanAnalysis, geo: BezGeometry, ik, opts: RetargetOptions, amplitude: float,
@@ -285,7 +283,7 @@ def build_clip(ha: HumanAnalysis, geo: BezGeometry, ik, opts: RetargetOptions, a
 
     # ---- robot targets: feet (locked in contact), arms and head; the torso's, the IK and the
     # exact feet in `_body`, leaning less where a stance foot is out of its leg's reach
-    hip_r, heading, yaw, R_torso = _torso_targets(ha, geo, opts, p)
+    _, heading, yaw, _ = _torso_targets(ha, geo, opts, p)  # the feet's headings; the torso's own in `_body`
     contact = {sd: interp_frames(ha.contact[sd].astype(float), x) > 0.5 for sd in SIDES}
     feet_pos, feet_R, phases = feet_targets(ha, geo, opts, p, contact, heading, yaw)
     dyaw = _yaw_in_hip_range(yaw, feet_R, contact, p.sig)
@@ -297,7 +295,7 @@ def build_clip(ha: HumanAnalysis, geo: BezGeometry, ik, opts: RetargetOptions, a
     lean = np.ones(len(ha.trunk_yaw))
     for attempt in range(opts.lean_passes + 1):
         body = _body(ha, geo, ik, leg, opts, p, lean, dyaw, contact, feet_pos, feet_quat, ready, joints_direct)
-        missed = body[-1]
+        missed = body[5]
         if not missed.any() or attempt == opts.lean_passes:
             break
         # a stance leg that cannot reach (a side kick's trunk leans 94 deg, past the stance hip's
@@ -306,7 +304,7 @@ def build_clip(ha: HumanAnalysis, geo: BezGeometry, ik, opts: RetargetOptions, a
         hit[np.clip(np.round(x[missed]).astype(int), 0, len(lean) - 1)] = 1.0
         hit = gaussian_filter(dilate(hit, max(1, int(round(0.05 * ha.fps)))), 0.03 * ha.fps)
         lean *= 1.0 - 0.3 * np.clip(hit / max(hit.max(), 1e-9), 0.0, 1.0)
-    torso_pos, torso_quat, root_pos, root_quat, joints, missed = body
+    torso_pos, torso_quat, root_pos, root_quat, joints, missed, feet_pos = body
     flights = ballistic_flights(leg, opts, fps, contact, feet_pos, feet_quat, root_pos, root_quat, joints)
     pushed = floor_pushes(leg, fps, contact, feet_pos, feet_quat, root_pos, root_quat, joints)
 

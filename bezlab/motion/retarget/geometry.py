@@ -65,14 +65,6 @@ def mat_to_quat(R: np.ndarray) -> np.ndarray:
     return q
 
 
-def quat_to_mat(q: np.ndarray) -> np.ndarray:
-    """Rotation matrices [n, 3, 3] of MuJoCo quaternions [n, 4] (w, x, y, z)."""
-    R = np.zeros((len(q), 9))
-    for i, qi in enumerate(q):
-        mujoco.mju_quat2Mat(R[i], np.asarray(qi, float))
-    return R.reshape(-1, 3, 3)
-
-
 def rot_z(psi) -> np.ndarray:
     psi = np.atleast_1d(np.asarray(psi, dtype=float))
     return S.axis_rotation("z", psi)
