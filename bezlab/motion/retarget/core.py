@@ -174,9 +174,14 @@ def _frame_ratios(clip: MotionClip, bounds: Bounds) -> tuple[np.ndarray, np.ndar
     return (v / bounds.speed).max(axis=1), (acc / bounds.acc).max(axis=1)
 
 
+def _stretch_cap(opts: RetargetOptions) -> float:
+    """The most the rounds may slow a clip: `max_time_stretch`, or the stretch asked for if larger."""
+    return max(opts.max_time_stretch, 1.0 if opts.time_stretch is None else float(opts.time_stretch))
+
+
 def _capped(opts: RetargetOptions, amp: float, warp: np.ndarray, has_flight: bool) -> str:
     """Which caps the automatic rounds reached (or why no knob helps any more), in words."""
-    cap = max(opts.max_time_stretch, 1.0 if opts.time_stretch is None else opts.time_stretch)
+    cap = _stretch_cap(opts)
     if warp.max() >= cap - 1e-9:
         parts = [f"slowed to the max_time_stretch cap of {cap:g}x"]
     else:
@@ -295,7 +300,7 @@ def retarget(human: S.HumanMotion, options: RetargetOptions | None = None, name:
         if not opts.auto_limits or problems == []:
             break
         if problems:
-            cap = max(opts.max_time_stretch, stretch0)
+            cap = _stretch_cap(opts)
             if not has_flight and opts.time_stretch is None and warp.max() < cap - 1e-9:
                 # within the bounds, not valid, and no flight: slower (a kick's centre of mass fell
                 # at 2.5 g, a lifting sole slid 0.062 m/s; slowed by k those go as 1/k^2 and 1/k)
@@ -350,16 +355,14 @@ def retarget(human: S.HumanMotion, options: RetargetOptions | None = None, name:
                     hk = np.full(T, hk.max())
                 warp = warp * (1.0 + (np.maximum(hk, 1.0) * 1.03 - 1.0) * (lock_w if has_flight else 1.0))
                 # the cap: slower than this is no longer the motion (and a flip is never slow enough)
-                warp = np.minimum(warp, max(opts.max_time_stretch, stretch0))
+                warp = np.minimum(warp, _stretch_cap(opts))
         if (amp, bopts.smooth, hor) == (*before[:2], before[3]) and np.array_equal(warp, before[2]):
             # every knob is at its cap (or cannot help) and the clip is still too fast: refused
             raise RetargetError(f"{name}: {_capped(opts, amp, warp, has_flight)}; "
                                 f"{_worst_joint(best[1], bounds, tol)}{_flight_note(flight_need, bounds)}: refused",
                                 best[1])
-    else:  # the rounds ran out: if the best is within the bounds the validator says what is wrong below
-        if best[0][1] <= 1.0:
-            pass
-        else:  # every round was too fast: the best of them is still
+    else:  # the rounds ran out: a best within the bounds is judged by the validator below
+        if best[0][1] > 1.0:  # every round was too fast: the best of them is still
             raise RetargetError(f"{name}: still too fast after {opts.max_rounds} rounds (max_rounds) of the automatic "
                                 f"slow-down; {_worst_joint(best[1], bounds, tol)}{_flight_note(flight_need, bounds)}: "
                                 "refused", best[1])
