@@ -4,13 +4,13 @@
       events:
         reference_state: {mode: reset, clips: [jump], share: 0.5}   # AMP's reference-state init
         push: {mode: interval, interval_s: [2.0, 4.0], speed: 0.3}  # a shove every 2-4 s
-    next_goal: {mode: step, distance: 0.1}                      # checked every control step
+        next_goal: {mode: step, distance: 0.1}                      # checked every control step
 
 A reset event is `(env, ids, start, gen, *, <params>)`: it may edit `start` (the `ResetStart` of
 the robots `ids`: their qpos and qvel, numpy [n, nq] / [n, nv], before the physics takes them;
 the feet are then put on the floor). An interval event is `(env, ids, gen, *, <params>)` on the
-robots whose timer ran out this control step (mode step: every robot, every control step); each robot draws its next interval uniformly from
-`interval_s`. Like terms, an event may be a class (built with its params) when it keeps state.
+robots whose timer ran out this control step (mode step: every robot, every control step); each
+robot draws its next interval uniformly from `interval_s`. Like terms, an event may be a class (built with its params) when it keeps state.
 """
 
 from __future__ import annotations
