@@ -6,18 +6,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from bezlab.motion.retarget.geometry import gaussian_filter, rot_y, rot_z, runs, smoothstep
+from bezlab.motion.retarget.geometry import gaussian_filter, rot_y, rot_z, runs, smoothstep, wrap_angle
 from bezlab.motion.retarget.human import BezGeometry, HumanAnalysis, interp_frames, RetargetPass
 from bezlab.motion.retarget.ik import SIDES
 from bezlab.motion.retarget.options import RetargetOptions
 
 
 # ----------------------------------------------------------------------------- helpers
-def _wrap(a):
-    """Angles into [-pi, pi)."""
-    return (np.asarray(a) + np.pi) % (2 * np.pi) - np.pi
-
-
 def _deadband(x, w):
     return np.sign(x) * np.maximum(np.abs(x) - w, 0.0)
 
@@ -44,8 +39,8 @@ def _mapped_feet(ha: HumanAnalysis, geo: BezGeometry, opts: RetargetOptions, p: 
         sign = 1.0 if sd == "left" else -1.0
         # the deviation from the heading wrapped: a kicking foot pointing up has no good yaw, and
         # unwrapped through that it ended a kick 360 deg off (the landing foot turned a full circle)
-        dev = np.unwrap(_wrap(interp_frames(ha.foot_yaw[sd], p.x) - heading))
-        fyaws[sd] = gaussian_filter(heading + p.beta * _wrap(dev), p.sig)
+        dev = np.unwrap(wrap_angle(interp_frames(ha.foot_yaw[sd], p.x) - heading))
+        fyaws[sd] = gaussian_filter(heading + p.beta * wrap_angle(dev), p.sig)
         ank = p.pts(ha, f"{sd}_ankle")
         corr = np.stack([np.full(p.n, geo.foot_rest[sd][0]),
                          np.full(p.n, geo.foot_rest[sd][1] - sign * p.Sh * ha.hip_half_width), np.zeros(p.n)], 1)

@@ -134,3 +134,8 @@ def dilate(x: np.ndarray, width: int) -> np.ndarray:
         return x
     padded = np.pad(x, width, mode="edge")
     return np.max(np.lib.stride_tricks.sliding_window_view(padded, 2 * width + 1), axis=1)
+
+
+def wrap_angle(a):
+    """Angles into [-pi, pi)."""
+    return (np.asarray(a) + np.pi) % (2 * np.pi) - np.pi

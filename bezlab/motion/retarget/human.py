@@ -12,7 +12,7 @@ import numpy as np
 
 from bezlab.motion.kinematics import BezKinematics, bez_model
 from bezlab.motion.retarget import sources as S
-from bezlab.motion.retarget.geometry import clean_runs, mat_to_rotvec, rot_z, runs
+from bezlab.motion.retarget.geometry import clean_runs, mat_to_rotvec, rot_z, runs, wrap_angle
 from bezlab.motion.retarget.ik import SIDES
 from bezlab.motion.retarget.options import RetargetOptions
 from bezlab.robot import constants as C
@@ -93,11 +93,6 @@ def _merge_pivots(contact: dict, foot_height: dict, lift: float) -> None:
                 contact[s][a:b + 1] = True
 
 
-def _wrap(a):
-    """Angles into [-pi, pi)."""
-    return (np.asarray(a) + np.pi) % (2 * np.pi) - np.pi
-
-
 def _despin_points(ha: HumanAnalysis) -> dict:
     """The human's key points with the turn of each foot in contact undone: a foot on the floor
     that pivots (a kick turning the body 145 deg on its stance foot) cannot be a flat lock, and
@@ -111,7 +106,7 @@ def _despin_points(ha: HumanAnalysis) -> dict:
     for i in range(T):
         on = [s for s in SIDES if ha.contact[s][i] and i > 0 and ha.contact[s][i - 1]]
         if on:
-            dpsi = float(np.mean([_wrap(ha.foot_yaw[s][i] - ha.foot_yaw[s][i - 1]) for s in on]))
+            dpsi = float(np.mean([wrap_angle(ha.foot_yaw[s][i] - ha.foot_yaw[s][i - 1]) for s in on]))
             c = np.mean([(ha.points[f"{s}_ankle"][i, :2] + ha.points[f"{s}_toe"][i, :2]) / 2
                          if f"{s}_toe" in ha.points else ha.points[f"{s}_ankle"][i, :2] for s in on], axis=0)
             Rp = rot_z(-dpsi)[0][:2, :2]
