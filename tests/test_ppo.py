@@ -52,3 +52,21 @@ def test_init_from_a_shipped_policy_keeps_its_actor_under_a_fresh_critic(tmp_pat
     actor = checkpoint.load(tmp_path)["actor"]
     linear = [k for k in shipped["actor"] if k.endswith("weight")]
     assert linear and all(torch.equal(actor[k], shipped["actor"][k]) for k in linear)
+
+
+def test_a_zero_entropy_weight_computes_no_entropy_term():
+    cfg = compose_config("train", ["num_envs=8", "algo.horizon=8", "algo.minibatch=64", "algo.hidden=[16,16]"])
+    env = env_from_config(cfg, seed=0)
+    actor, critic, norm = make_actor_critic(env.obs_dim, env.action_spec, cfg.algo)
+    batch = rollout(env, actor)
+    for coef, has_term in ((0.0, False), (0.01, True)):
+        cfg.algo.entropy_coef = coef
+        ppo = PPO(actor, critic, norm, cfg.algo)
+        data = batch.clone()
+        ppo.advantage(data)
+        out = ppo.loss(data.reshape(-1))
+        assert ("loss_entropy" in out.keys()) is has_term  # weight 0: not even estimated
+    before = weights(actor)
+    cfg.algo.entropy_coef = 0.0
+    PPO(actor, critic, norm, cfg.algo).update(batch.clone())
+    assert changed(before, weights(actor))  # and the policy still learns without it
