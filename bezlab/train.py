@@ -12,6 +12,7 @@ iterations and at the end), CSV/TensorBoard/W&B metrics, eval.json/eval.md and r
 from __future__ import annotations
 
 import contextlib
+import copy
 import logging
 import os
 import time
@@ -156,6 +157,8 @@ def _train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None) -> dict:
         cfg.task.keep_rewards = sorted({*cfg.task.get("keep_rewards", []), *rewards_it_sets(cfg.curriculum)})
     base_env = env_from_config(cfg)
     actor, critic, norm = make_actor_critic(base_env.obs_dim, base_env.action_spec, cfg.algo, base_env.privileged_dim)
+    for module in (actor, critic, norm):  # the env's device: sim.backend=warp on a GPU trains there end to end
+        module.to(base_env.device)
     env = recurrent_env(base_env, actor)  # adds the LSTM's state to the env for an LSTM policy
     recurrent = lstm_of(actor) is not None
     if cfg.init_from and not resume:  # warm start: an earlier stage's policy and normalisation
@@ -168,7 +171,7 @@ def _train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None) -> dict:
     amp = None
     if amp_cfg is not None:  # a discriminator to start from is read here, where the run dirs are
         judge = checkpoint.load(amp_cfg.discriminator_from) if amp_cfg.get("discriminator_from") else None
-        amp = AMPStyle(amp_cfg, base_env.control_dt, cfg.seed, robot=cfg.robot, start=judge)
+        amp = AMPStyle(amp_cfg, base_env.control_dt, cfg.seed, robot=cfg.robot, start=judge, device=base_env.device)
     ppo = PPO(actor, critic, norm, cfg.algo, extensions=[amp] if amp is not None else [], recurrent=recurrent)
 
     frames_done, iteration, minutes_before = 0, 0, 0.0
@@ -191,7 +194,7 @@ def _train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None) -> dict:
                         **({"project": cfg.logger.project} if cfg.logger.backend == "wandb" else {}))
     workers = int(cfg.collector.workers) if cfg.collector.kind == "multisync" else 1
     tracker = EpisodeTracker(cfg.num_envs * workers, [t.name for t in base_env.reward_terms],
-                             [t.name for t in base_env.term_terms])
+                             [t.name for t in base_env.term_terms], device=base_env.device)
     curriculum = Curriculum(cfg.curriculum, base_env)
     if resume and "curriculum" in resume:
         curriculum.load_state_dict(resume["curriculum"])
@@ -302,7 +305,10 @@ def record_during_training(cfg: DictConfig, actor, path: Path) -> None:
 
     from bezlab.viz.recorder import record_rollout
 
-    env = env_from_config(OmegaConf.merge(cfg, {"num_envs": 1}), seed=cfg.seed)
+    # one robot on MuJoCo's C engine, with a CPU copy of the actor if it trains on a GPU
+    env = env_from_config(OmegaConf.merge(cfg, {"num_envs": 1, "sim": {"backend": "c"}}), seed=cfg.seed)
+    if next(actor.parameters()).device != env.device:
+        actor = copy.deepcopy(actor).to(env.device)
     with set_exploration_type(ExplorationType.DETERMINISTIC):
         record_rollout(env, actor, str(path), steps=cfg.record.steps)
 

@@ -290,7 +290,7 @@ def test_resume_overrides_are_checked_too(tmp_path, trained):
 
 # ---------------------------------------------------------------- 3-6, 13: make_env and the env
 @pytest.mark.parametrize("kwargs, message", [
-    ({"device": "cuda"}, "runs on the CPU only"),
+    ({"device": "cuda"}, "live where its physics runs, here 'cpu'"),
     ({"sim": 3}, "sim is a config group and takes a mapping"),
     ({"sim": {"substepz": 4}}, "substepz"),
     ({"task": {"rewards": {"upright": {"weight": "big"}}}}, "task.rewards.upright.weight must be a number"),

@@ -160,3 +160,22 @@ def test_a_state_read_after_the_batch_stepped_refuses_its_derived_fields(walk_en
     from bezlab.envs.state import BezState
     with pytest.raises(AttributeError, match="pass foot_contact=... when building it by hand"):
         BezState(torso_pos=old.torso_pos).foot_contact
+
+
+def test_the_c_engine_gives_the_env_torch_views_of_its_batch():
+    """sim.tensors are the batch's own memory; expand's views reach the per-robot model; push,
+    reset and step speak torch (the interface the warp backend shares)."""
+    env = bezlab.make_env("walk", 3, seed=0)
+    sim = env.sim
+    assert env.device == sim.device == torch.device("cpu") and sim.tensors.qpos.dtype == torch.float64
+    assert sim.tensors.qpos.data_ptr() == sim.batch.qpos.ctypes.data
+    sim.expand("body_mass")[1, sim.torso_body] = 2.5
+    assert sim.batch.expanded("body_mass")[1, sim.torso_body] == 2.5
+    v0 = sim.qvel[:, sim.root_dof:sim.root_dof + 2].copy()
+    sim.push(torch.tensor([2]), torch.tensor([[0.3, -0.2]]))
+    np.testing.assert_allclose(sim.qvel[:, sim.root_dof:sim.root_dof + 2] - v0, [[0, 0], [0, 0], [0.3, -0.2]])
+    qpos, qvel = sim.standing_start(1)
+    sim.reset(torch.tensor([0]), qpos, qvel)
+    assert np.abs(sim.qvel[0]).max() == 0 and sim.site_xpos[0, sim.corner_sites, 2].min() == pytest.approx(1e-4)
+    failed = sim.step()
+    assert failed.dtype == torch.long and len(failed) == 0

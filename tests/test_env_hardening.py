@@ -175,9 +175,10 @@ def test_scalar_override_of_a_config_group_is_an_error(group):
         bezlab.make_env("walk", 2, **{group: 3})
 
 
-def test_env_on_another_device_than_the_cpu_is_an_error():
-    with pytest.raises(ValueError, match="CPU only"):
+def test_env_on_another_device_than_its_physics_is_an_error():
+    with pytest.raises(ValueError, match=r"device='cuda'.*here 'cpu' \(sim.backend=c\)"):
         BezEnv(env_config("walk", 2), 2, device="cuda")
+    assert BezEnv(env_config("walk", 2), 2, device="cpu").device == torch.device("cpu")
 
 
 def test_set_seed_none_draws_a_fresh_seed():

@@ -107,7 +107,7 @@ def test_randomized_fields_reach_warp_worlds():
         assert w is not None and w.shape == c.shape, field
         np.testing.assert_allclose(w, c, rtol=1e-5, atol=1e-6, err_msg=field)
     mass = w_env.sim.expanded("body_mass")
-    np.testing.assert_allclose(mass, w_env.randomizer.nominal["mass"] * w_env.randomizer.values["mass"].numpy(),
+    np.testing.assert_allclose(mass, (w_env.randomizer.nominal["mass"] * w_env.randomizer.values["mass"]).numpy(),
                                rtol=1e-5)
     assert np.ptp(mass[:, 1]) > 0.05  # the worlds differ
     assert_agree(worst, dict.fromkeys(TOL, 1e-5))
@@ -132,33 +132,37 @@ def test_blown_up_world_is_reset_alone(walk_pair):
 
 
 @pytest.mark.slow
-def test_host_copies_match_warp_memory(walk_pair):
-    """A GPU's path (host copies uploaded and downloaded around each step), run on the CPU
-    device beside the zero-copy path: resets, pushes, a per-world mass and steps agree exactly."""
-    from bezlab.envs.sim_warp import WarpSim
+def test_the_warp_env_stays_on_its_device_without_numpy(monkeypatch):
+    """Resets, randomised physics, pushes, reference-state starts and steps read and write warp's
+    memory through torch views only: no warp array is turned into numpy, and every tensor the env
+    returns is on its device, which is the physics' own (warp's CPU device here)."""
+    import warp as wp
 
-    model, substeps = walk_pair[1].sim.model, walk_pair[1].sim.substeps
-    sims = [WarpSim(model, N, substeps, host_copies=copies) for copies in (False, True)]
-    ids = np.arange(N)
-    qpos = np.repeat(sims[0].ready_qpos[None], N, axis=0)
-    qvel = np.zeros((N, model.nv))
-    qvel[:, 6:] = 0.3 * np.sin(np.arange(N * (model.nv - 6))).reshape(N, -1)
-    for sim in sims:
-        sim.expand("body_mass")[1] *= 1.3
-        sim.set_const(ids)
-        sim.reset(ids, qpos, qvel)
-    for k in range(6):
-        for sim in sims:
-            sim.ctrl[:] = sim.ready_joints + 0.2 * np.sin(k + np.arange(18))
-            if k == 2:
-                sim.push(np.array([2]), np.array([[0.3, -0.2]]))
-            if k == 4:
-                sim.reset(np.array([0]), qpos[:1], np.zeros((1, model.nv)))
-            assert len(sim.step()) == 0
-        for field in ("qpos", "qvel", "site_xpos", "xquat", "actuator_force", "ctrl"):
-            np.testing.assert_array_equal(getattr(sims[1], field), getattr(sims[0], field), err_msg=field)
-    np.testing.assert_array_equal(sims[1].expanded("body_subtreemass"), sims[0].expanded("body_subtreemass"))
-    assert sims[1].expanded("body_subtreemass")[1, 0] != sims[1].expanded("body_subtreemass")[0, 0]
+    over = [*WARP, "randomization=thesis", "+task.events.push={mode: interval, interval_s: [0.02, 0.05], speed: 0.3}",
+            "+task.events.reference_state={mode: reset, clips: [walk], share: 0.5}"]
+    env = bezlab.make_env("walk", N, over, seed=0)
+    sim = env.sim
+    assert env.device == sim.device == torch.device(wp.device_to_torch(sim.wp_device))
+    assert sim.tensors.qpos.data_ptr() == sim.dw.qpos.ptr  # a view of warp's memory, not a copy
+    assert sim.tensors.qpos.dtype == torch.float32 and sim.expand("body_mass").data_ptr() == sim.mw.body_mass.ptr
+
+    def no_numpy(self, *args, **kwargs):
+        raise AssertionError("a warp array was turned into numpy on the env's path")
+
+    monkeypatch.setattr(wp.array, "numpy", no_numpy)
+    td = env.reset()
+    gen = torch.Generator().manual_seed(0)
+    for _ in range(6):
+        td["action"] = 0.3 * (2 * torch.rand(N, 18, generator=gen) - 1)
+        out = env.step(td)
+        td = env.step_mdp(out)
+        td["_reset"] = torch.tensor([[True], [False], [False], [False]])
+        td = env.reset(td)
+    for key, value in out.items(include_nested=True, leaves_only=True):
+        assert value.device == env.device, key
+    assert env.state.foot_contact.device == env.device and torch.isfinite(out["next", "observation"]).all()
+    monkeypatch.undo()
+    assert np.ptp(sim.expanded("body_mass")[:, 1]) > 0  # the worlds were drawn their own masses
 
 
 @pytest.mark.slow

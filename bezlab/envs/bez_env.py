@@ -14,7 +14,6 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 
-import numpy as np
 import torch
 from tensordict import TensorDict, TensorDictBase
 from torchrl.data import Bounded, Categorical, Composite, Unbounded
@@ -22,7 +21,7 @@ from torchrl.envs import EnvBase
 
 from bezlab.envs.events import Events, ResetStart
 from bezlab.envs.randomization import DomainRandomizer, imu_bias_columns
-from bezlab.envs.backends import make_sim
+from bezlab.envs.backends import make_sim, resolved, sim_device
 from bezlab.envs.sim import build_model
 from bezlab.envs.state import BezState, read_state
 from bezlab.envs.tasks import TASKS
@@ -44,45 +43,48 @@ def _params(cfg: Mapping | None, field: str) -> dict:
 class BezEnv(EnvBase):
     """Batch-locked env of `num_envs` robots; `cfg` holds `task`, `sim` and `robot` (conf/).
 
-    Its tensors are on the CPU (the terms read numpy views of the physics): `device` must be
-    "cpu", also with `sim.backend=warp`, whose physics runs on a GPU when there is one.
-    `seed=None` seeds 0, so that an env built without a seed is reproducible; `env.set_seed(None)`
-    later draws a fresh nondeterministic seed instead.
+    Its tensors live on the physics' device (`sim.backend=c`: the CPU; `warp`: `cuda` when warp
+    sees a GPU, else the CPU), from the engine's state through the terms to the output: `device`
+    None takes that device, any other must name it. `seed=None` seeds 0, so that an env built
+    without a seed is reproducible; `env.set_seed(None)` later draws a fresh nondeterministic seed.
     """
 
     batch_locked = True
     _has_frame_skip = True  # sim.substeps are MuJoCo steps; no FrameSkipTransform on top
 
-    def __init__(self, cfg: Mapping, num_envs: int, seed: int | None = None, device: str = "cpu"):
+    def __init__(self, cfg: Mapping, num_envs: int, seed: int | None = None, device: str | None = None):
         if not isinstance(num_envs, int) or num_envs <= 0:
             raise ValueError(f"num_envs must be a positive integer, got {num_envs!r}")
-        if torch.device(device).type != "cpu":  # a CUDA env would only relabel CPU tensors
-            raise ValueError(f"BezEnv runs on the CPU only (MuJoCo's C engine), got device={device!r}: "
-                             "move its outputs to the GPU in the policy or a transform instead")
         task_cfg, sim_cfg, robot_cfg = cfg["task"], cfg["sim"], cfg["robot"]
         if task_cfg["name"] not in TASKS:
             raise ValueError(f"unknown task {task_cfg['name']!r}; available: {sorted(TASKS)}")
-        super().__init__(device=device, batch_size=torch.Size([num_envs]))
+        physics_device = sim_device(sim_cfg)
+        if device is not None and resolved(device) != physics_device:  # a relabelled copy would hide the copies
+            raise ValueError(f"device={device!r}: BezEnv's tensors live where its physics runs, here "
+                             f"{str(physics_device)!r} (sim.backend={sim_cfg.get('backend', 'c')}); "
+                             "pass device=None or that device")
+        super().__init__(device=physics_device, batch_size=torch.Size([num_envs]))
+        on = self._on = dict(device=physics_device)
         self._run_type_checks = False
         self.num_envs = num_envs
         self.task = TASKS[task_cfg["name"]](task_cfg)
         self._configure_terms(task_cfg)
         self.frozen = [C.joint_index(j) for j in task_cfg.get("frozen_joints", []) or []]
-        self._free = torch.ones(C.NUM_JOINTS)  # 0 for frozen joints: their target is the ready pose
+        self._free = torch.ones(C.NUM_JOINTS, **on)  # 0 for frozen joints: their target is the ready pose
         self._free[self.frozen] = 0.0
         self.action_scale = config_number(task_cfg["action_scale"], "task.action_scale")
-        if not 0 < self.action_scale <= np.pi:
+        if not 0 < self.action_scale <= math.pi:
             raise ValueError(f"task.action_scale must lie in (0, pi], got {self.action_scale}")
         self.contact_height = config_number(task_cfg["contact_height"], "task.contact_height")
         self.reset_cfg = _params(task_cfg["reset"], "task.reset")
         self.joint_noise, self.yaw_range = (config_number(self.reset_cfg.get(k, 0.0), f"task.reset.{k}")
                                             for k in ("joint_noise", "yaw_range"))
-        self.sim = make_sim(build_model(robot_cfg, sim_cfg, with_ball=self.task.uses_ball), sim_cfg, num_envs)
+        self.sim = sim = make_sim(build_model(robot_cfg, sim_cfg, with_ball=self.task.uses_ball), sim_cfg, num_envs)
         episode_s = config_number(task_cfg["episode_length_s"], "task.episode_length_s")
         self.max_steps = int(round(episode_s / self.sim.control_dt))
-        self.gen = torch.Generator().manual_seed(0 if seed is None else seed)
+        self.gen = torch.Generator(**on).manual_seed(0 if seed is None else seed)
         self.randomizer = DomainRandomizer(cfg.get("randomization"), self.sim, self.gen)
-        self.events = Events(task_cfg.get("events"), num_envs, self.sim.control_dt)
+        self.events = Events(task_cfg.get("events"), num_envs, self.sim.control_dt, sim.device)
         self.events.check(self)
         cutoff = task_cfg.get("action_filter_hz")
         if cutoff is not None and config_number(cutoff, "task.action_filter_hz") <= 0:
@@ -94,23 +96,19 @@ class BezEnv(EnvBase):
         self.amp_observation = bool(task_cfg.get("amp_observation", False))
 
         n = num_envs
-        self.ready_pose = torch.tensor(C.ready_pose_vector(), dtype=torch.float32)
-        self.lower = torch.tensor(self.sim.lower, dtype=torch.float32)
-        self.upper = torch.tensor(self.sim.upper, dtype=torch.float32)
-        self.start_xy, self.start_heading = torch.zeros(n, 2), torch.zeros(n)  # each robot's own start
-        self.task.allocate(n)  # the task's buffers: goals, ball starts
-        self.action = torch.zeros(n, C.NUM_JOINTS)
-        self.prev_action = torch.zeros(n, C.NUM_JOINTS)
-        # control steps since each robot's reset, counted in numpy (cheaper per op right after the
-        # physics); terms and tasks read the torch view `episode_step` [N] of the same memory
-        self._episode_np = np.zeros((n, 1), dtype=np.int64)
-        self.episode_step = torch.from_numpy(self._episode_np)[:, 0]
-        self.filtered_action = torch.zeros(n, C.NUM_JOINTS)
+        self.ready_pose = torch.tensor(C.ready_pose_vector(), dtype=torch.float32, **on)
+        self.lower, self.upper = (torch.tensor(a, dtype=torch.float32, **on) for a in (sim.lower, sim.upper))
+        self.start_xy, self.start_heading = torch.zeros(n, 2, **on), torch.zeros(n, **on)  # each robot's own start
+        self.task.allocate(n, sim.device)  # the task's buffers: goals, ball starts
+        self.action = torch.zeros(n, C.NUM_JOINTS, **on)
+        self.prev_action = torch.zeros(n, C.NUM_JOINTS, **on)
+        self.episode_step = torch.zeros(n, dtype=torch.long, **on)  # control steps since each robot's reset
+        self.filtered_action = torch.zeros(n, C.NUM_JOINTS, **on)
         self.prev_lin_vel: torch.Tensor | None = None
         self.state: BezState | None = None
         # targets of the last control steps, for actuation latency: the ready pose at the start
         self._target_history = [self.ready_pose.expand(n, -1).clone() for _ in range(self.randomizer.max_latency)]
-        self._reset_robots(torch.arange(n))
+        self._reset_robots(torch.arange(n, **on))
         self.state = self._read()
         self._make_specs()
         if seed is not None:
@@ -183,7 +181,7 @@ class BezEnv(EnvBase):
             if weight != 0.0 or name in keep:  # a zero weight costs nothing
                 self.reward_terms.append(term)
                 self.reward_weights.append(weight)
-        self._reward_w = torch.tensor(self.reward_weights)  # [terms], multiplies the stacked values
+        self._reward_w = torch.tensor(self.reward_weights, device=self.device)  # [terms], multiplies the stacked values
         self.term_terms = [TERMINATIONS.bind(name, _params(p, f"task.terminations.{name}"), "task.terminations")
                            for name, p in (task_cfg.get("terminations") or {}).items()
                            if p is not None]  # `task.terminations.<term>=null` switches it off
@@ -195,7 +193,7 @@ class BezEnv(EnvBase):
         sizes = [term(self.state).shape[-1] for term in self.obs_terms]
         self.obs_dim = sum(sizes)
         # sensor noise: the observation columns of the noisy terms and each column's std
-        stds = torch.cat([torch.full((k,), std) for k, std in zip(sizes, self._noise_per_term)])
+        stds = torch.cat([torch.full((k,), std, **self._on) for k, std in zip(sizes, self._noise_per_term)])
         self._noisy_cols = stds.nonzero().squeeze(-1)
         self._noisy_std = stds[self._noisy_cols]
         self.gyro_columns, self.accel_columns = imu_bias_columns(self.obs_terms, sizes)
@@ -220,6 +218,9 @@ class BezEnv(EnvBase):
         self.done_spec = Composite(
             {k: Categorical(2, (n, 1), dtype=torch.bool) for k in ("done", "terminated", "truncated")},
             shape=(n,))
+        if self.device.type != "cpu":
+            for name in ("observation_spec", "action_spec", "reward_spec", "done_spec"):
+                setattr(self, name, getattr(self, name).to(self.device))
 
     def set_param(self, path: str, value) -> None:
         """Change a task parameter while running (curricula, schedules): `task.params.<key>`,
@@ -240,7 +241,7 @@ class BezEnv(EnvBase):
             i = names.index(parts[2])
             if parts[3] == "weight" and parts[1] == "rewards":
                 self.reward_weights[i] = config_number(value, path)
-                self._reward_w = torch.tensor(self.reward_weights)
+                self._reward_w = torch.tensor(self.reward_weights, device=self.device)
             else:
                 registry = REWARDS if parts[1] == "rewards" else TERMINATIONS
                 terms[i] = registry.bind(parts[2], {**terms[i].params, parts[3]: value}, f"task.{parts[1]}")
@@ -267,7 +268,7 @@ class BezEnv(EnvBase):
     def _observe(self, s: BezState, noise: bool = True) -> torch.Tensor:
         obs = torch.cat([term(s) for term in self.obs_terms], dim=-1)
         if noise and len(self._noisy_cols):  # one draw for all noisy columns, added in one op
-            draw = torch.randn(self.num_envs, len(self._noisy_cols), generator=self.gen)
+            draw = torch.randn(self.num_envs, len(self._noisy_cols), generator=self.gen, **self._on)
             obs.index_add_(1, self._noisy_cols, draw * self._noisy_std)
         bias = self.randomizer.imu_bias()
         if noise and bias is not None:  # a per-episode IMU bias (domain randomisation)
@@ -282,27 +283,26 @@ class BezEnv(EnvBase):
         n = len(ids)
         if n == 0:
             return
-        idx = ids.numpy()
-        joints = self.ready_pose + self.joint_noise * torch.randn(n, C.NUM_JOINTS, generator=self.gen)
+        sim, on, gen = self.sim, self._on, self.gen
+        joints = self.ready_pose + self.joint_noise * torch.randn(n, C.NUM_JOINTS, generator=gen, **on)
         joints = torch.minimum(torch.maximum(joints, self.lower), self.upper)
-        yaw = (torch.rand(n, generator=self.gen) * 2 - 1) * self.yaw_range
-        qpos = np.repeat(self.sim.ready_qpos[None], n, axis=0)
-        qpos[:, self.sim.joint_qpos] = joints.double().numpy()
-        r = self.sim.root_qpos
-        qpos[:, r + 3] = np.cos(yaw.double().numpy() / 2)
-        qpos[:, r + 6] = np.sin(yaw.double().numpy() / 2)
-        self.start_xy[ids] = torch.from_numpy(qpos[:, r:r + 2]).float()
+        yaw = (torch.rand(n, generator=gen, **on) * 2 - 1) * self.yaw_range
+        qpos, qvel = sim.standing_start(n)
+        qpos[:, sim.idx.joint_qpos] = joints.to(sim.dtype)
+        r = sim.root_qpos
+        qpos[:, r + 3] = torch.cos(yaw / 2).to(sim.dtype)
+        qpos[:, r + 6] = torch.sin(yaw / 2).to(sim.dtype)
+        self.start_xy[ids] = qpos[:, r:r + 2].float()
         self.start_heading[ids] = yaw
-        self.task.reset(self, ids, self.gen)
-        self.randomizer.resample(idx)
-        if self.sim.has_ball:
-            b = self.sim.ball_qpos
-            qpos[:, b:b + 2] = self.ball_start_xy[ids].double().numpy()
-        qvel = np.zeros((n, self.sim.model.nv))
-        self.events.reset(self, ids, ResetStart(qpos, qvel, yaw.double().numpy()), self.gen)
-        self.sim.reset(idx, qpos, qvel)
-        self.sim.ctrl[idx] = self.sim.ready_joints
-        self.sim.mocap_pos[idx, 0, :2] = self.goal_xy[ids].double().numpy()
+        self.task.reset(self, ids, gen)
+        self.randomizer.resample(ids)
+        if sim.has_ball:
+            b = sim.ball_qpos
+            qpos[:, b:b + 2] = self.ball_start_xy[ids].to(sim.dtype)
+        self.events.reset(self, ids, ResetStart(qpos, qvel, yaw), gen)
+        sim.reset(ids, qpos, qvel)
+        sim.tensors.ctrl[ids] = self.ready_pose.to(sim.dtype)
+        sim.tensors.mocap_pos[ids, 0, :2] = self.goal_xy[ids].to(sim.dtype)
         self.action[ids] = 0.0
         self.prev_action[ids] = 0.0
         self.filtered_action[ids] = 0.0
@@ -317,19 +317,19 @@ class BezEnv(EnvBase):
     # ---------------------------------------------------------------- EnvBase API
     def _reset(self, tensordict: TensorDictBase | None = None, **kwargs) -> TensorDictBase:
         mask = None if tensordict is None else tensordict.get("_reset", None)
-        ids = torch.arange(self.num_envs) if mask is None else mask.reshape(-1).nonzero().squeeze(-1)
+        ids = torch.arange(self.num_envs, **self._on) if mask is None else mask.reshape(-1).nonzero().squeeze(-1)
         self._reset_robots(ids)
         self.state = self._read()
-        return self._output(self.state, torch.zeros(self.num_envs, dtype=torch.bool))
+        return self._output(self.state, torch.zeros(self.num_envs, dtype=torch.bool, **self._on))
 
     def _output(self, s: BezState, unstable: torch.Tensor, values: torch.Tensor | None = None,
                 fired: torch.Tensor | None = None, **done_and_reward) -> TensorDict:
         """The step's TensorDict; `values` [N, reward terms] and `fired` [N, terminations]."""
         n = self.num_envs
         if values is None:  # a reset: no reward yet, nothing done
-            values = torch.zeros(n, len(self.reward_terms))
-            fired = torch.zeros(n, len(self.term_terms), dtype=torch.bool)
-            zeros = torch.zeros(n, 1, dtype=torch.bool)
+            values = torch.zeros(n, len(self.reward_terms), **self._on)
+            fired = torch.zeros(n, len(self.term_terms), dtype=torch.bool, **self._on)
+            zeros = torch.zeros(n, 1, dtype=torch.bool, **self._on)
             done_and_reward = {"done": zeros, "terminated": zeros.clone(), "truncated": zeros.clone()}
         group = lambda d: TensorDict._new_unsafe(d, batch_size=self.batch_size)  # noqa: E731
         out = {"observation": self._observe(s), "unstable": unstable[:, None], **done_and_reward}
@@ -342,7 +342,7 @@ class BezEnv(EnvBase):
         if self.randomizer.values:  # what each robot's episode was drawn with (absent when off)
             out["randomization"] = group({k: v.clone() for k, v in self.randomizer.values.items()})
         if self.amp_observation:
-            out["amp_obs"] = amp_observation_from_sim(self.sim)
+            out["amp_obs"] = amp_observation_from_sim(self.sim).to(self.device)  # on a GPU: from host copies
         # the values are fresh tensors of the specs' shapes: skip TensorDict's per-entry checks
         return TensorDict._new_unsafe(out, batch_size=self.batch_size)
 
@@ -357,7 +357,7 @@ class BezEnv(EnvBase):
                              f"got shape {list(action.shape)}")
         if not action.is_floating_point():
             raise ValueError(f"action must be a float32 tensor of shape {list(expected)}, got dtype {action.dtype}")
-        action = action.detach().to(torch.float32)
+        action = action.detach().to(self.device, torch.float32)
         # clamp copies (a NaN stays NaN; +-inf becomes +-1, so check finiteness before it)
         if math.isfinite(float(action.sum())):  # one reduction in the common case
             return action.clamp(-1.0, 1.0), None
@@ -372,17 +372,15 @@ class BezEnv(EnvBase):
             action = self.filtered_action
         target = torch.addcmul(self.ready_pose, action, self._action_gain)
         target = self.randomizer.delayed(target, self._target_history)
-        self.sim.ctrl[:] = target.clamp(self.lower, self.upper).numpy()
+        self.sim.tensors.ctrl.copy_(target.clamp(self.lower, self.upper))
         failed = self.sim.step()
-        self._episode_np += 1
+        self.episode_step += 1
         self.randomizer.maybe_push(self.episode_step)
         if self.events.on_interval:
             self.events.step(self, self.gen)
         s = self._read()
-        # NaN, inf or an exploding speed anywhere: numpy's min and max propagate NaN, NaN < x is False
-        qvel = s.qvel.numpy()
-        any_unstable = (bad_action is not None or len(failed) > 0
-                        or not (-MAX_SPEED < qvel.min() and qvel.max() < MAX_SPEED))
+        # NaN, inf or an exploding speed anywhere: amax propagates NaN, and NaN < x is False
+        any_unstable = bad_action is not None or len(failed) > 0 or not bool(s.qvel.abs().amax() < MAX_SPEED)
         if any_unstable:  # reset blown-up robots now so that nothing non-finite leaves the env
             sane = s.qvel.abs().amax(dim=1) < MAX_SPEED
             sane[failed] = False
@@ -393,15 +391,15 @@ class BezEnv(EnvBase):
             self._reset_robots(unstable.nonzero().squeeze(-1))
             s = self._read()
         else:
-            unstable = torch.zeros(self.num_envs, dtype=torch.bool)
+            unstable = torch.zeros(self.num_envs, dtype=torch.bool, **self._on)
         self._keep(state=s)
         n = self.num_envs
         # [N, terms]: each term's weighted value in one tensor, its column views go to the output
         values = (torch.stack([t(s) for t in self.reward_terms], -1) * self._reward_w
-                  if self.reward_terms else torch.zeros(n, 0))
+                  if self.reward_terms else torch.zeros(n, 0, **self._on))
         fired = (torch.stack([t(s) for t in self.term_terms], -1) if self.term_terms
-                 else torch.zeros(n, 0, dtype=torch.bool))
-        truncated = torch.from_numpy(self._episode_np >= self.max_steps)
+                 else torch.zeros(n, 0, dtype=torch.bool, **self._on))
+        truncated = self.episode_step[:, None] >= self.max_steps
         if any_unstable:  # their transition is not the policy's doing: no reward, no terminal
             values = values.masked_fill(unstable[:, None], 0.0)
             fired = fired & ~unstable[:, None]

@@ -7,7 +7,8 @@
         next_goal: {mode: step, distance: 0.1}                      # checked every control step
 
 A reset event is `(env, ids, start, gen, *, <params>)`: it may edit `start` (the `ResetStart` of
-the robots `ids`: their qpos and qvel, numpy [n, nq] / [n, nv], before the physics takes them;
+the robots `ids`: their qpos and qvel, tensors [n, nq] / [n, nv] in the physics' dtype on its
+device, before the physics takes them;
 the feet are then put on the floor). An interval event is `(env, ids, gen, *, <params>)` on the
 robots whose timer ran out this control step (mode step: every robot, every control step); each
 robot draws its next interval uniformly from `interval_s`. Like terms, an event may be a class (built with its params) when it keeps state.
@@ -17,11 +18,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import numpy as np
+import math
+
 import torch
 
+from bezlab.envs.state import quat_rotate, quat_rotate_inverse
 from bezlab.envs.terms.registry import Registry, config_number
-from bezlab.robot.rotations import quat_to_mat
 
 EVENTS = Registry("event", keyword_only=True)  # params after `*`
 event = EVENTS.register
@@ -32,15 +34,15 @@ MODES = ("reset", "interval", "step")
 class ResetStart:
     """The state reset robots start from; reset events edit it in place."""
 
-    qpos: np.ndarray  # [n, nq]
-    qvel: np.ndarray  # [n, nv]
-    yaw: np.ndarray   # [n] the heading each robot was given, rad
+    qpos: torch.Tensor  # [n, nq]
+    qvel: torch.Tensor  # [n, nv]
+    yaw: torch.Tensor   # [n] the heading each robot was given, rad
 
 
 class Events:
     """The configured events of an env: `reset(...)` inside its reset, `step(...)` after each control step."""
 
-    def __init__(self, cfg, num_envs: int, control_dt: float):
+    def __init__(self, cfg, num_envs: int, control_dt: float, device: torch.device | str = "cpu"):
         self.on_reset, self.on_interval = [], []
         for name, p in (cfg or {}).items():
             if p is None:  # `task.events.<name>=null` switches it off
@@ -50,7 +52,8 @@ class Events:
             if mode not in MODES:
                 raise ValueError(f"task.events.{name}.mode must be one of {list(MODES)}, got {mode!r}")
             if mode == "step":  # every control step: an interval event whose timer is always due
-                self.on_interval.append([EVENTS.bind(name, p, "task.events"), 1.0, 1.0, torch.zeros(num_envs)])
+                self.on_interval.append([EVENTS.bind(name, p, "task.events"), 1.0, 1.0,
+                                         torch.zeros(num_envs, device=device)])
             elif mode == "interval":
                 span = p.pop("interval_s", None)
                 if span is None or len(span) != 2 or not 0 < float(span[0]) <= float(span[1]):
@@ -58,7 +61,7 @@ class Events:
                                      f"0 < low <= high, got {span!r}")
                 low, high = (config_number(v, f"task.events.{name}.interval_s") / control_dt for v in span)
                 self.on_interval.append([EVENTS.bind(name, p, "task.events"), low, high,
-                                         torch.zeros(num_envs)])  # steps left until each robot's next
+                                         torch.zeros(num_envs, device=device)])  # steps left until each robot's next
             else:
                 self.on_reset.append(EVENTS.bind(name, p, "task.events"))
 
@@ -72,7 +75,7 @@ class Events:
         for term in self.on_reset:
             term.fn(env, ids, start, gen, **term.params)
         for _, low, high, left in self.on_interval:  # a new episode draws a new first interval
-            left[ids] = low + (high - low) * torch.rand(len(ids), generator=gen)
+            left[ids] = low + (high - low) * torch.rand(len(ids), generator=gen, device=gen.device)
 
     def step(self, env, gen: torch.Generator) -> None:
         for term, low, high, left in self.on_interval:
@@ -80,14 +83,14 @@ class Events:
             due = (left <= 0).nonzero().squeeze(-1)
             if len(due):
                 term.fn(env, due, gen, **term.params)
-                left[due] = low + (high - low) * torch.rand(len(due), generator=gen)
+                left[due] = low + (high - low) * torch.rand(len(due), generator=gen, device=gen.device)
 
 
 @event
 def push(env, ids: torch.Tensor, gen: torch.Generator, *, speed: float = 0.3) -> None:
     """Add a horizontal velocity of `speed` m/s in a random direction to the torso (a shove)."""
-    angle = 2 * np.pi * torch.rand(len(ids), generator=gen).double().numpy()
-    env.sim.push(ids.numpy(), speed * np.stack([np.cos(angle), np.sin(angle)], -1))
+    angle = 2 * math.pi * torch.rand(len(ids), generator=gen, device=gen.device).to(env.sim.dtype)
+    env.sim.push(ids, speed * torch.stack([torch.cos(angle), torch.sin(angle)], -1))
 
 
 @event
@@ -115,7 +118,10 @@ class next_goal:
 class reference_state:
     """Start a `share` of the reset robots in a random frame of the clips (AMP's reference-state
     initialisation): its joint angles and speeds, the root's height, tilt and velocity, turned to
-    the robot's own heading; the robot keeps its own place on the floor."""
+    the robot's own heading; the robot keeps its own place on the floor. Each chosen robot draws a
+    clip, then a frame of it, uniformly."""
+
+    FIELDS = ("root_pos", "root_quat", "root_lin_vel", "root_ang_vel", "joint_pos", "joint_vel")
 
     def __init__(self, clips: list[str] = ("walk",), share: float = 1.0):
         from bezlab.motion.clip import load_clip
@@ -124,29 +130,44 @@ class reference_state:
             raise ValueError(f"task.events.reference_state.share must be in [0, 1], got {share}")
         self.clips = [load_clip(c, check=True) for c in clips]
         self.share = share
+        self._frames = None  # every clip's frames in one table per field, on the env's device
+
+    def _table(self, device) -> dict:
+        if self._frames is None:
+            self._frames = {k: torch.cat([torch.as_tensor(getattr(c, k), dtype=torch.float64)
+                                          for c in self.clips]).to(device) for k in self.FIELDS}
+            lengths = torch.tensor([len(c.joint_pos) for c in self.clips], device=device)
+            self._frames["length"], self._frames["first"] = lengths, torch.cumsum(lengths, 0) - lengths
+        return self._frames
 
     def __call__(self, env, ids: torch.Tensor, start: ResetStart, gen: torch.Generator) -> None:
-        chosen = (torch.rand(len(ids), generator=gen) < self.share).nonzero().squeeze(-1).numpy()
-        sim = env.sim
-        for i in chosen:
-            clip = self.clips[int(torch.randint(len(self.clips), (1,), generator=gen))]
-            f = int(torch.randint(len(clip.joint_pos), (1,), generator=gen))
-            yaw = start.yaw[i]
-            turn = np.array([np.cos(yaw / 2), 0.0, 0.0, np.sin(yaw / 2)])  # about z, (w, x, y, z)
-            quat = quat_multiply(turn, clip.root_quat[f])
-            rot = quat_to_mat(quat)
-            r, d = sim.root_qpos, sim.root_dof
-            start.qpos[i, r + 2] = clip.root_pos[f, 2]
-            start.qpos[i, r + 3:r + 7] = quat
-            start.qpos[i, sim.joint_qpos] = np.clip(clip.joint_pos[f], sim.lower, sim.upper)
-            start.qvel[i, d:d + 3] = quat_to_mat(turn) @ clip.root_lin_vel[f]          # world frame
-            start.qvel[i, d + 3:d + 6] = rot.T @ (quat_to_mat(turn) @ clip.root_ang_vel[f])  # body frame
-            start.qvel[i, sim.joint_dof] = clip.joint_vel[f]
+        on = dict(generator=gen, device=gen.device)
+        chosen = (torch.rand(len(ids), **on) < self.share).nonzero().squeeze(-1)
+        n = len(chosen)
+        if n == 0:
+            return
+        t, sim = self._table(start.qpos.device), env.sim
+        clip = torch.randint(len(self.clips), (n,), **on)
+        f = t["first"][clip] + (torch.rand(n, **on) * t["length"][clip]).long().clamp(max=t["length"][clip] - 1)
+        half = start.yaw[chosen].double()[:, None] / 2
+        zero = torch.zeros_like(half)
+        turn = torch.cat([torch.cos(half), zero, zero, torch.sin(half)], -1)  # about z, (w, x, y, z)
+        quat = quat_multiply(turn, t["root_quat"][f])
+        r, d, dt = sim.root_qpos, sim.root_dof, start.qpos.dtype
+        rows = chosen[:, None]
+        start.qpos[chosen, r + 2] = t["root_pos"][f, 2].to(dt)
+        start.qpos[rows, r + 3 + torch.arange(4, device=f.device)] = quat.to(dt)
+        joints = torch.minimum(torch.maximum(t["joint_pos"][f], env.lower.double()), env.upper.double())
+        start.qpos[rows, sim.idx.joint_qpos] = joints.to(dt)
+        lin_world = quat_rotate(turn, t["root_lin_vel"][f])
+        ang_body = quat_rotate_inverse(quat, quat_rotate(turn, t["root_ang_vel"][f]))
+        start.qvel[rows, d + torch.arange(6, device=f.device)] = torch.cat([lin_world, ang_body], -1).to(dt)
+        start.qvel[rows, sim.idx.joint_dof] = t["joint_vel"][f].to(dt)
 
 
-def quat_multiply(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Hamilton product of (w, x, y, z) quaternions."""
-    w1, x1, y1, z1 = a
-    w2, x2, y2, z2 = b
-    return np.array([w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2, w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
-                     w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2, w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2])
+def quat_multiply(a: torch.Tensor, b: torch.Tensor) -> torch.Tensor:
+    """Hamilton products [n, 4] of (w, x, y, z) quaternions [n, 4]."""
+    w1, x1, y1, z1 = a.unbind(-1)
+    w2, x2, y2, z2 = b.unbind(-1)
+    return torch.stack([w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2, w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+                        w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2, w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2], -1)

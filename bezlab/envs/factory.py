@@ -71,15 +71,16 @@ def _plain(value):
 
 
 def make_env(task: str | None = None, /, num_envs: int = 64, overrides: Sequence[str] = (),
-             seed: int | None = None, device: str = "cpu", amp: bool = False, **kwargs) -> BezEnv:
-    """A batch-locked BezEnv of `num_envs` robots for `task` (default "walk"), on the CPU.
+             seed: int | None = None, device: str | None = None, amp: bool = False, **kwargs) -> BezEnv:
+    """A batch-locked BezEnv of `num_envs` robots for `task` (default "walk"), on its physics' device.
 
     >>> env = make_env("walk", 16, ["task.params.goal_mode=random"], sim={"substeps": 4})
     >>> env = make_env(task="kick", num_envs=16)
     >>> env = make_env("walk", 16, task={"rewards": {"upright": {"weight": 0.5}}})
 
     A string `task=` keyword is the task's name; a mapping `task=` overrides the task config.
-    `seed=None` uses the config's `seed` (0 by default). `device` must be "cpu" (MuJoCo's C engine).
+    `seed=None` uses the config's `seed` (0 by default). `device` None is the physics' (the CPU for
+    MuJoCo's C engine; with `sim.backend=warp`, cuda when warp sees a GPU); any other must name it.
     `amp=True` adds ("amp_obs"), what an AMP discriminator reads (bezlab.objectives.amp.AMPStyle).
     """
     cfg = env_config(task, num_envs, overrides, **kwargs)
@@ -89,7 +90,7 @@ def make_env(task: str | None = None, /, num_envs: int = 64, overrides: Sequence
     return env_from_config(cfg, seed=seed, device=device)
 
 
-def env_from_config(cfg: Mapping, seed: int | None = None, device: str = "cpu") -> BezEnv:
+def env_from_config(cfg: Mapping, seed: int | None = None, device: str | None = None) -> BezEnv:
     """A BezEnv from a composed config holding task, sim, robot and num_envs, checked against
     bezlab.schema first (an unknown key or a bad value names its field)."""
     check_env(cfg)

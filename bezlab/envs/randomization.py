@@ -5,8 +5,8 @@ Configured under `randomization:` (conf/randomization/). Each entry names a dist
     mass: {dist: gaussian, mean: 1.0, std: 0.1}     # scale of every body's mass
     friction: {dist: uniform, low: 0.7, high: 1.3}  # scale of the floor/foot friction
 
-Physics values go into the batch's per-simulation model fields (`sim.expand`: MuJoCo's
-`mujoco.batch.Batch.expand`, or MuJoCo Warp's per-world model arrays),
+Physics values go into the batch's per-simulation model fields (`sim.expand`, torch views of
+MuJoCo's `mujoco.batch.Batch.expand` or of MuJoCo Warp's per-world model arrays, on their device),
 so robot i runs on its own masses, friction, gravity and servos. The values drawn are in the
 env's output under `("randomization", name)` [N, k]. Disabled (`enabled: false`) nothing is
 expanded and the nominal model runs unchanged.
@@ -16,7 +16,6 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
-import numpy as np
 import torch
 
 
@@ -41,10 +40,11 @@ def draw(spec: Mapping, shape: tuple, gen: torch.Generator, field: str) -> torch
     """Samples of one configured distribution."""
     dist = spec.get("dist", "gaussian")
     if dist == "gaussian":
-        return float(spec.get("mean", 0.0)) + float(spec.get("std", 0.0)) * torch.randn(shape, generator=gen)
+        return float(spec.get("mean", 0.0)) + float(spec.get("std", 0.0)) * torch.randn(shape, generator=gen,
+                                                                                        device=gen.device)
     if dist == "uniform":
         low, high = float(spec["low"]), float(spec["high"])
-        return low + (high - low) * torch.rand(shape, generator=gen)
+        return low + (high - low) * torch.rand(shape, generator=gen, device=gen.device)
     raise ValueError(f"randomization.{field}.dist must be one of {list(DISTRIBUTIONS)}, got {dist!r}")
 
 
@@ -59,66 +59,64 @@ class DomainRandomizer:
             raise ValueError(f"randomization has unknown entries {sorted(unknown)}; allowed: {sorted(PARAMS)}")
         self.cfg = {k: dict(v) for k, v in cfg.items() if v is not None} if self.enabled else {}
         self.sim, self.gen, n = sim, gen, sim.num_envs
-        self.values = {k: torch.full((n, PARAMS[k][0]), PARAMS[k][1]) for k in self.cfg}
+        self.values = {k: torch.full((n, PARAMS[k][0]), PARAMS[k][1], device=gen.device) for k in self.cfg}
         for k, spec in self.cfg.items():  # fail on a bad distribution before any physics
             draw(spec, (1, PARAMS[k][0]), torch.Generator(), k)
         m = sim.model
-        self.nominal = {"mass": m.body_mass.copy(), "ipos": m.body_ipos.copy(), "friction": m.geom_friction.copy(),
-                        "solref": m.geom_solref.copy(),
-                        "gravity": m.opt.gravity.copy(), "gain": m.actuator_gainprm.copy(),
-                        "bias": m.actuator_biasprm.copy(), "force": m.actuator_forcerange.copy(),
-                        "damping": m.dof_damping.copy()}
+        self.nominal = {k: torch.as_tensor(v, dtype=sim.dtype, device=sim.device).clone() for k, v in (
+            ("mass", m.body_mass), ("ipos", m.body_ipos), ("friction", m.geom_friction), ("solref", m.geom_solref),
+            ("gravity", m.opt.gravity), ("gain", m.actuator_gainprm), ("bias", m.actuator_biasprm),
+            ("force", m.actuator_forcerange), ("damping", m.dof_damping))}
         self.max_latency = int(self.cfg.get("latency", {}).get("high", 0)) if "latency" in self.cfg else 0
         self.push_every = None
         if "push" in self.cfg:
             self.push_every = max(1, int(round(float(self.cfg["push"].pop("interval_s", 4.0)) / sim.control_dt)))
 
-    def resample(self, ids: np.ndarray) -> None:
+    def resample(self, ids: torch.Tensor) -> None:
         """New parameters for robots `ids` (called at their reset)."""
         if not self.cfg or len(ids) == 0:
             return
-        tids = torch.as_tensor(ids)
         for k, spec in self.cfg.items():
             if k == "push":
                 continue
             v = draw(spec, (len(ids), PARAMS[k][0]), self.gen, k)
-            self.values[k][tids] = v.round() if k == "latency" else v
+            self.values[k][ids] = v.round() if k == "latency" else v
         self._write(ids)
 
-    def _write(self, ids: np.ndarray) -> None:
-        b, nom, v = self.sim, self.nominal, {k: x[torch.as_tensor(ids)].double().numpy() for k, x in self.values.items()}
+    def _write(self, ids: torch.Tensor) -> None:
+        b, nom, n = self.sim, self.nominal, len(ids)
+        v = {k: x[ids].to(b.dtype) for k, x in self.values.items()}
+        per_robot = lambda name: nom[name].repeat(n, *[1] * nom[name].dim())  # noqa: E731  [n, ...] copies
         if "mass" in v:
             b.expand("body_mass")[ids] = nom["mass"] * v["mass"]
         if "com" in v:
-            ipos = np.repeat(nom["ipos"][None], len(ids), 0)
-            ipos[:, self.sim.torso_body] += v["com"]
+            ipos = per_robot("ipos")
+            ipos[:, b.torso_body] += v["com"]
             b.expand("body_ipos")[ids] = ipos
         if "friction" in v:
-            fr = np.repeat(nom["friction"][None], len(ids), 0)
+            fr = per_robot("friction")
             fr[:, :, 0] *= v["friction"]
             b.expand("geom_friction")[ids] = fr
         if "contact_time" in v:
             # MuJoCo mixes two geoms' solref by their solmix; all geoms share one here, so the
             # contact's time constant is the drawn scale times the nominal one
-            solref = np.repeat(nom["solref"][None], len(ids), 0)
+            solref = per_robot("solref")
             solref[:, :, 0] *= v["contact_time"]
             b.expand("geom_solref")[ids] = solref
         if "gravity" in v:
             b.expand("opt.gravity")[ids] = nom["gravity"] + v["gravity"]
         if {"kp", "torque", "speed"} & v.keys():
-            a, dof = self.sim.actuators, self.sim.joint_dof
-            kp = v.get("kp", np.ones((len(ids), 1)))
-            tq = v.get("torque", np.ones((len(ids), 1)))
-            sp = v.get("speed", np.ones((len(ids), 1)))
-            gain = np.repeat(nom["gain"][None], len(ids), 0)
-            bias = np.repeat(nom["bias"][None], len(ids), 0)
+            a, dof = b.idx.actuators, b.idx.joint_dof
+            one = torch.ones(n, 1, dtype=b.dtype, device=b.device)
+            kp, tq, sp = (v.get(k, one) for k in ("kp", "torque", "speed"))
+            gain, bias = per_robot("gain"), per_robot("bias")
             gain[:, a, 0] *= kp
             bias[:, a, 1] *= kp
             b.expand("actuator_gainprm")[ids] = gain
             b.expand("actuator_biasprm")[ids] = bias
             b.expand("actuator_forcerange")[ids] = nom["force"][None] * tq[:, :, None]
             # back-EMF damping stall/speed scales with torque/speed; passive damping is small beside it
-            damping = np.repeat(nom["damping"][None], len(ids), 0)
+            damping = per_robot("damping")
             damping[:, dof] *= tq / sp
             b.expand("dof_damping")[ids] = damping
         if {"mass", "com"} & v.keys():
@@ -132,7 +130,7 @@ class DomainRandomizer:
         del history[self.max_latency + 1:]
         lag = self.values["latency"][:, 0].long().clamp(max=len(history) - 1)
         stacked = torch.stack(history)  # [L+1, N, 18], newest first
-        return stacked[lag, torch.arange(target.shape[0])]
+        return stacked[lag, torch.arange(target.shape[0], device=target.device)]
 
     def imu_bias(self) -> torch.Tensor | None:
         return self.values.get("imu_bias")
@@ -146,7 +144,7 @@ class DomainRandomizer:
             ids = due.nonzero().squeeze(-1)
             kick = draw(self.cfg["push"], (len(ids), 2), self.gen, "push")
             self.values["push"][ids] = kick
-            self.sim.push(ids.numpy(), kick.double().numpy())
+            self.sim.push(ids, kick)
 
 
 def imu_bias_columns(obs_terms, sizes) -> tuple[list[int], list[int]]:

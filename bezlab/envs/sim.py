@@ -1,4 +1,12 @@
-"""N Bez robots stepped as one batch, with live numpy views of their state.
+"""N Bez robots stepped as one batch, with live views of their state.
+
+Both engines give the env the same torch interface on their own device (`sim.device`):
+`sim.tensors` holds live views of the state (qpos, qvel, ctrl, mocap_pos) and of the fields the
+physics derives (site_xpos, xpos, xquat, actuator_force, subtree_com), [N, ...] in `sim.dtype`;
+`sim.idx` the model's index arrays as tensors there; `step()` returns the ids of the robots whose
+physics went bad as a tensor; `reset`, `push`, `expand` and `set_const` take tensors. The same
+fields are numpy arrays as attributes (`sim.qpos`, ...) for the readers off the hot path
+(recorders, replays, tests): views on the CPU, downloaded copies on a GPU.
 
 `sim.backend` picks the engine: `c` (default) steps MuJoCo's C engine as a `mujoco.batch.Batch`
 (`BezSim`); `warp` steps MuJoCo Warp on a GPU, or on warp's CPU device without one
@@ -7,11 +15,13 @@
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Mapping, Sequence
 
 import mujoco
 import mujoco.batch
 import numpy as np
+import torch
 
 from bezlab.envs.terms.registry import config_number
 from bezlab.robot import constants as C
@@ -25,9 +35,10 @@ INTEGRATORS = {"implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST,
                "implicit": mujoco.mjtIntegrator.mjINT_IMPLICIT}
 # mjWARN_BADQPOS, BADQVEL, BADQACC are consecutive: a slice of the warning counters is a view
 BAD_STATE_WARNINGS = slice(int(mujoco.mjtWarning.mjWARN_BADQPOS), int(mujoco.mjtWarning.mjWARN_BADQACC) + 1)
-NO_IDS = np.zeros(0, dtype=np.int64)
 CONES = {"pyramidal": mujoco.mjtCone.mjCONE_PYRAMIDAL, "elliptic": mujoco.mjtCone.mjCONE_ELLIPTIC}
 BACKENDS = ("c", "warp")
+# the state and derived fields every backend exposes as `sim.tensors`
+FIELDS = ("qpos", "qvel", "ctrl", "mocap_pos", "site_xpos", "xpos", "xquat", "actuator_force", "subtree_com")
 
 
 def _choice(table: Mapping, value: str, field: str):
@@ -73,11 +84,21 @@ def build_model(robot: Mapping, sim: Mapping, with_ball: bool) -> mujoco.MjModel
     return model
 
 
-class RobotLayout:
-    """Where Bez's joints, actuators, sites and bodies sit in a compiled model (both backends)."""
+class Tensors:
+    """Live torch views of a backend's state and derived fields (`FIELDS`), [N, ...]."""
 
-    def __init__(self, model: mujoco.MjModel, num_envs: int, substeps: int):
-        self.model, self.num_envs, self.substeps = model, num_envs, substeps
+    def __init__(self, **views: torch.Tensor):
+        self.__dict__.update(views)
+
+
+class RobotLayout:
+    """Where Bez's joints, actuators, sites and bodies sit in a compiled model (both backends),
+    and what both backends do alike in torch on `device`."""
+
+    dtype = torch.float64  # of `tensors` and the model fields `expand` gives
+
+    def __init__(self, model: mujoco.MjModel, num_envs: int, substeps: int, device: torch.device):
+        self.model, self.num_envs, self.substeps, self.device = model, num_envs, substeps, torch.device(device)
         self.control_dt = model.opt.timestep * substeps
         self.steps = 0  # control steps and resets so far: a BezState knows when its snapshot is stale
         self.joint_qpos = np.array([model.joint(j).qposadr[0] for j in C.JOINT_NAMES])
@@ -96,6 +117,23 @@ class RobotLayout:
         self.upper = model.jnt_range[[model.joint(j).id for j in C.JOINT_NAMES], 1].copy()
         self.ready_joints = np.array(C.ready_pose_vector())
         self.ready_qpos = self._standing_qpos(self.ready_joints)
+        on = dict(device=self.device)
+        self.idx = Tensors(**{k: torch.as_tensor(getattr(self, k), **on)
+                              for k in ("joint_qpos", "joint_dof", "actuators", "corner_sites")})
+        self.no_ids = torch.zeros(0, dtype=torch.long, **on)
+
+    def standing_start(self, n: int) -> tuple[torch.Tensor, torch.Tensor]:
+        """qpos [n, nq] of the ready pose standing at the origin and qvel [n, nv] zeros, as `dtype` tensors."""
+        on = dict(dtype=self.dtype, device=self.device)
+        return (torch.as_tensor(self.ready_qpos, **on).repeat(n, 1), torch.zeros(n, self.model.nv, **on))
+
+    def push(self, ids: torch.Tensor, velocity_xy: torch.Tensor) -> None:
+        """Add a horizontal velocity [n, 2] (m/s, world frame) to the torsos of robots `ids`: a shove."""
+        d = self.root_dof
+        self.tensors.qvel[self._ids(ids), d:d + 2] += torch.as_tensor(velocity_xy, dtype=self.dtype, device=self.device)
+
+    def _ids(self, ids) -> torch.Tensor:
+        return torch.as_tensor(ids, dtype=torch.long, device=self.device).reshape(-1)
 
     def _standing_qpos(self, joints: np.ndarray) -> np.ndarray:
         """qpos with `joints` and the root placed so the lowest foot corner touches the floor."""
@@ -110,7 +148,8 @@ class RobotLayout:
 
 
 class BezSim(RobotLayout):
-    """The batch and the indices bezlab reads from it; all arrays are (N, ...) numpy views."""
+    """The batch and the indices bezlab reads from it: (N, ...) numpy views of the batch, and
+    `tensors`, float64 torch views of the same memory on the CPU."""
 
     backend = "c"
 
@@ -124,31 +163,32 @@ class BezSim(RobotLayout):
         self.site_xpos, self.xpos, self.xquat = b.bind("site_xpos"), b.bind("xpos"), b.bind("xquat")
         self.actuator_force, self.subtree_com = b.bind("actuator_force"), b.bind("subtree_com")
         self._bad_state_warnings = b.warning[:, BAD_STATE_WARNINGS, 0]  # a view: counts per robot
-        super().__init__(model, num_envs, substeps)
+        with warnings.catch_warnings():  # the derived fields' views are read-only: torch only reads them
+            warnings.filterwarnings("ignore", "The given NumPy array is not writable")
+            self.tensors = Tensors(**{k: torch.from_numpy(getattr(self, k)) for k in FIELDS})
+        super().__init__(model, num_envs, substeps, "cpu")
 
-    def step(self) -> np.ndarray:
+    def step(self) -> torch.Tensor:
         """Advance every robot one control step; return the ids whose physics went bad: MuJoCo
         raised, or warned of a bad qpos/qvel/qacc (it then resets that data on its own)."""
         self.steps += 1
         try:
             self.batch.step(nstep=self.substeps)
         except mujoco.batch.SimulationError as err:
-            return np.union1d(err.ids, self._take_warned())
+            return torch.from_numpy(np.union1d(err.ids, self._take_warned()).astype(np.int64))
         # one check in the common case; the counters are cleared once read, so any count is new
-        return self._take_warned() if self._bad_state_warnings.any() else NO_IDS
+        return torch.from_numpy(self._take_warned()) if self._bad_state_warnings.any() else self.no_ids
 
     def _take_warned(self) -> np.ndarray:
         ids = np.flatnonzero(self._bad_state_warnings.any(axis=1))
         self._bad_state_warnings[ids] = 0
         return ids
 
-    def push(self, ids: np.ndarray, velocity_xy: np.ndarray) -> None:
-        """Add a horizontal velocity [n, 2] (m/s, world frame) to the torsos of robots `ids`: a shove."""
-        self.qvel[ids, self.root_dof:self.root_dof + 2] += velocity_xy
-
-    def reset(self, ids: np.ndarray, qpos: np.ndarray, qvel: np.ndarray) -> None:
-        """Reset robots `ids` to the given state, with feet placed on the floor."""
+    def reset(self, ids, qpos, qvel) -> None:
+        """Reset robots `ids` to the given state [n, nq] / [n, nv] (tensors or arrays), with feet
+        placed on the floor."""
         self.steps += 1
+        ids, qpos, qvel = (np.asarray(torch.as_tensor(a).cpu()) for a in (ids, qpos, qvel))
         self.batch.reset(ids, stage=mujoco.mjtStage.mjSTAGE_NONE)
         self.qpos[ids] = qpos
         self.qvel[ids] = qvel
@@ -157,13 +197,13 @@ class BezSim(RobotLayout):
         self.qpos[ids, self.root_qpos + 2] -= lowest - 1e-4
         self.batch.forward(ids)
 
-    def expand(self, name: str) -> np.ndarray:
-        """Model field `name` per robot [N, ...], writable (`opt.gravity` for an option)."""
-        return self.batch.expand(name)
+    def expand(self, name: str) -> torch.Tensor:
+        """Model field `name` per robot [N, ...], a writable view (`opt.gravity` for an option)."""
+        return torch.from_numpy(self.batch.expand(name))
 
-    def set_const(self, ids: np.ndarray) -> None:
+    def set_const(self, ids) -> None:
         """Recompute the constants derived from masses and inertias of robots `ids`."""
-        self.batch.set_const(ids)
+        self.batch.set_const(np.asarray(torch.as_tensor(ids)))
 
     def physics_step(self) -> None:
         """The engine's stepping alone, one control step of every robot: the benchmarks' limit."""

@@ -13,7 +13,6 @@ per step, shared by the IMU terms and the heading.
 
 from __future__ import annotations
 
-import numpy as np
 import torch
 
 GRAVITY = torch.tensor([0.0, 0.0, -9.81])
@@ -31,7 +30,7 @@ for _row, _terms in enumerate([
 
 def rotation_matrix(q: torch.Tensor) -> torch.Tensor:
     """Body-to-world rotation matrices [N,3,3] of unit quaternions q [N,4] (w, x, y, z)."""
-    return ((q[:, :, None] * q[:, None, :]).reshape(-1, 16) @ _QUAT_TO_ROT).view(-1, 3, 3)
+    return ((q[:, :, None] * q[:, None, :]).reshape(-1, 16) @ _on(_QUAT_TO_ROT, q.device)).view(-1, 3, 3)
 
 
 def to_body(rot: torch.Tensor, v: torch.Tensor) -> torch.Tensor:
@@ -67,9 +66,17 @@ class lazy:
         return value
 
 
-def _block(a: np.ndarray, start: int, k: int) -> torch.Tensor:
-    # a contiguous copy: torch's small ops are several times slower on strided views
-    return torch.from_numpy(np.ascontiguousarray(a[:, start:start + k]))
+def _on(table: torch.Tensor, device: torch.device) -> torch.Tensor:
+    """A module constant on `device` (kept there after the first call)."""
+    if table.device == device:
+        return table
+    key = (id(table), device)
+    if key not in _CONSTANTS:
+        _CONSTANTS[key] = table.to(device)
+    return _CONSTANTS[key]
+
+
+_CONSTANTS: dict = {}
 
 
 class BezState:
@@ -94,34 +101,36 @@ class BezState:
     @classmethod
     def from_sim(cls, sim, prev_lin_vel_world: torch.Tensor | None, contact_height: float,
                  **task) -> "BezState":
-        """Snapshot the batch: qpos/qvel now, the derived fields (one substep behind) on demand."""
+        """Snapshot the batch: qpos/qvel now, the derived fields (one substep behind) on demand.
+        Every tensor is a float32 copy on the batch's device (`sim.tensors`)."""
         s = cls(dt=sim.control_dt, **task)
         s._contact_height = contact_height
-        qpos, qvel = sim.qpos.astype(np.float32), sim.qvel.astype(np.float32)
-        s._qpos, s._qvel = torch.from_numpy(qpos), torch.from_numpy(qvel)
+        qpos, qvel = (sim.tensors.qpos.to(torch.float32, copy=True), sim.tensors.qvel.to(torch.float32, copy=True))
+        s._qpos, s._qvel = qpos, qvel
         s._prev_v = prev_lin_vel_world
         s._sim, s._sim_step = sim, sim.steps
         r, d = sim.root_qpos, sim.root_dof
-        s.torso_pos = _block(qpos, r, 3)  # world, m
-        s.torso_quat = _block(qpos, r + 3, 4)  # world, (w, x, y, z)
-        s.lin_vel_world = _block(qvel, d, 3)  # torso origin, world frame, m/s
-        s.ang_vel = _block(qvel, d + 3, 3)  # gyro: a free joint's angular velocity is in the body frame
-        s.joint_pos = torch.from_numpy(qpos[:, sim.joint_qpos])  # JOINT_NAMES order, rad
-        s.joint_vel = torch.from_numpy(qvel[:, sim.joint_dof])
+        # contiguous copies: torch's small ops are several times slower on strided views
+        s.torso_pos = qpos[:, r:r + 3].contiguous()  # world, m
+        s.torso_quat = qpos[:, r + 3:r + 7].contiguous()  # world, (w, x, y, z)
+        s.lin_vel_world = qvel[:, d:d + 3].contiguous()  # torso origin, world frame, m/s
+        s.ang_vel = qvel[:, d + 3:d + 6].contiguous()  # gyro: a free joint's angular velocity is in the body frame
+        s.joint_pos = qpos[:, sim.idx.joint_qpos]  # JOINT_NAMES order, rad
+        s.joint_vel = qvel[:, sim.idx.joint_dof]
         if sim.has_ball:
-            s.ball_pos = _block(qpos, sim.ball_qpos, 3)
-            s.ball_vel = _block(qvel, sim.ball_dof, 3)
+            s.ball_pos = qpos[:, sim.ball_qpos:sim.ball_qpos + 3].contiguous()
+            s.ball_vel = qvel[:, sim.ball_dof:sim.ball_dof + 3].contiguous()
         return s
 
     def _derived(self, name: str, read) -> torch.Tensor:
-        """A float32 copy of `read(sim)`, one of the batch's derived fields, valid until it steps again."""
+        """A float32 copy of `read(sim.tensors, sim)`, one of the batch's derived fields, valid until it steps again."""
         if self._sim is None:
             raise AttributeError(f"BezState.{name}: this state was not read from a batch; pass {name}=... "
                                  "when building it by hand")
         if self._sim.steps != self._sim_step:
             raise RuntimeError(f"BezState.{name}: this state is older than the batch: read derived fields (foot "
                                "contacts, targets, torques, head orientation) in the control step the state was made")
-        return torch.from_numpy(read(self._sim).astype(np.float32))
+        return read(self._sim.tensors, self._sim).to(torch.float32, copy=True)
 
     @property
     def num_envs(self) -> int:
@@ -151,7 +160,7 @@ class BezState:
     def accel(self) -> torch.Tensor:
         """Accelerometer: finite difference of the torso velocity minus gravity, torso frame."""
         prev = self.lin_vel_world if self._prev_v is None else self._prev_v
-        return to_body(self.torso_rot, (self.lin_vel_world - prev) / self.dt - GRAVITY)
+        return to_body(self.torso_rot, (self.lin_vel_world - prev) / self.dt - _on(GRAVITY, prev.device))
 
     @lazy
     def gravity(self) -> torch.Tensor:
@@ -161,23 +170,23 @@ class BezState:
     @lazy
     def foot_contact(self) -> torch.Tensor:
         """+1 touching, -1 not, for the 8 sole corners."""
-        corner_z = self._derived("foot_contact", lambda sim: sim.site_xpos[:, sim.corner_sites, 2])
+        corner_z = self._derived("foot_contact", lambda t, sim: t.site_xpos[:, sim.idx.corner_sites, 2])
         return torch.where(corner_z < self._contact_height, 1.0, -1.0)
 
     @lazy
     def joint_target(self) -> torch.Tensor:
         """The servos' position targets, rad."""
-        return self._derived("joint_target", lambda sim: sim.ctrl)
+        return self._derived("joint_target", lambda t, sim: t.ctrl)
 
     @lazy
     def joint_torque(self) -> torch.Tensor:
         """Actuator (servo) torque, N·m."""
-        return self._derived("joint_torque", lambda sim: sim.actuator_force)
+        return self._derived("joint_torque", lambda t, sim: t.actuator_force)
 
     @lazy
     def head_quat(self) -> torch.Tensor:
         """Head orientation in the world (w, x, y, z): its pitch is the thesis's lean metric."""
-        return self._derived("head_quat", lambda sim: sim.xquat[:, sim.head_body])
+        return self._derived("head_quat", lambda t, sim: t.xquat[:, sim.head_body])
 
     @lazy
     def heading_axis(self) -> torch.Tensor:

@@ -17,9 +17,12 @@ ENV_GROUPS = ("robot", "sim", "randomization")  # config groups an evaluation ma
 
 def checkpoint_config(ckpt: dict, num_envs: int, overrides: Sequence[str] = ()) -> DictConfig:
     """The run's config with `num_envs` robots and dotted overrides (e.g. task.params.goal_mode=random),
-    checked like a training config: an unknown key or a bad value is a ValueError naming it."""
+    checked like a training config: an unknown key or a bad value is a ValueError naming it.
+    Evaluations run on MuJoCo's C engine whatever backend trained (`sim.backend` is not physics:
+    the same model; a few robots are fastest there); an override `sim.backend=warp` keeps warp."""
     cfg = OmegaConf.create(ckpt["config"])
     cfg.num_envs = num_envs
+    cfg.sim.backend = "c"
     groups = [o for o in overrides if o.split("=", 1)[0] in ENV_GROUPS]
     overrides = [o for o in overrides if o not in groups]
     for o in groups:  # a whole group from conf/, e.g. robot=thesis_pd

@@ -93,7 +93,7 @@ class PPO:
         rows = max(1, algo["minibatch"] // data.shape[-1]) if self.recurrent else algo["minibatch"]
         kls = []
         for _ in range(algo["epochs"]):
-            for idx in torch.randperm(data.shape[0]).split(rows):
+            for idx in torch.randperm(data.shape[0], device=data.device).split(rows):
                 with set_recurrent_mode(self.recurrent):
                     out = self.loss(data[idx])
                 warming = self.updates < self.critic_warmup

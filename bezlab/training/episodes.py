@@ -9,11 +9,12 @@ from tensordict import TensorDictBase
 class EpisodeTracker:
     """Keeps each robot's running sums across batches and reports the episodes that ended."""
 
-    def __init__(self, num_envs: int, term_names: list[str], termination_names: list[str] = ()):
+    def __init__(self, num_envs: int, term_names: list[str], termination_names: list[str] = (),
+                 device: torch.device | str = "cpu"):
         self.names = ["return", *term_names]
         self.terminations = list(termination_names)
-        self.sums = torch.zeros(num_envs, len(self.names))
-        self.lengths = torch.zeros(num_envs, dtype=torch.long)
+        self.sums = torch.zeros(num_envs, len(self.names), device=device)  # on the batches' device
+        self.lengths = torch.zeros(num_envs, dtype=torch.long, device=device)
 
     def update(self, batch: TensorDictBase) -> dict[str, float]:
         """Add a batch; return the mean episode sums (and length) of the episodes that ended."""

@@ -12,7 +12,7 @@ figure is `BezEnv.step` with zero actions (TorchRL's step, observation, reward a
 included). The ratio env/physics is the overhead the env adds. The floor column is the same loop
 on the smallest TorchRL env that steps the same batch (joint targets in, zeros out): what TorchRL's
 `step`/`step_mdp` and a TensorDict cost by themselves, the best ratio any EnvBase could reach here
-(with warp, plus the host copies of the state that the numpy env reads: `WarpSim.step`).
+(with warp, plus the stability check every step needs: `WarpSim.step`).
 Peak memory is the resident-set high-water mark of a fresh process that builds the env and steps it.
 """
 
@@ -37,10 +37,11 @@ class FloorEnv(EnvBase):
     batch_locked = True
 
     def __init__(self, env):
-        super().__init__(batch_size=env.batch_size)
+        super().__init__(batch_size=env.batch_size, device=env.device)
         self._run_type_checks = False
-        self.sim, self.ready, self.obs_dim, self.num_envs = env.sim, env.sim.ready_joints, env.obs_dim, env.num_envs
-        # the C batch's bare step; warp's step with the host copies the env cannot do without
+        self.sim, self.obs_dim, self.num_envs = env.sim, env.obs_dim, env.num_envs
+        self.ready = torch.as_tensor(env.sim.ready_joints, dtype=env.sim.dtype, device=env.device)
+        # the C batch's bare step; warp's step with the stability check the env cannot do without
         self.advance = env.sim.physics_step if env.sim.backend == "c" else env.sim.step
         n = env.num_envs
         self.observation_spec = Composite(observation=Unbounded((n, self.obs_dim)), shape=(n,))
@@ -50,16 +51,17 @@ class FloorEnv(EnvBase):
 
     def _output(self, reward: bool) -> TensorDict:
         n = self.batch_size[0]
-        done = torch.zeros(n, 1, dtype=torch.bool)
-        out = {"observation": torch.zeros(n, self.obs_dim), "done": done, "terminated": done.clone(),
-               "truncated": done.clone(), **({"reward": torch.zeros(n, 1)} if reward else {})}
+        on = dict(device=self.device)
+        done = torch.zeros(n, 1, dtype=torch.bool, **on)
+        out = {"observation": torch.zeros(n, self.obs_dim, **on), "done": done, "terminated": done.clone(),
+               "truncated": done.clone(), **({"reward": torch.zeros(n, 1, **on)} if reward else {})}
         return TensorDict._new_unsafe(out, batch_size=self.batch_size)
 
     def _reset(self, tensordict=None, **kwargs):
         return self._output(reward=False)
 
     def _step(self, tensordict):
-        self.sim.ctrl[:] = self.ready + tensordict.get("action").numpy()
+        self.sim.tensors.ctrl.copy_(self.ready + tensordict.get("action"))
         self.advance()
         return self._output(reward=True)
 
@@ -97,7 +99,7 @@ def physics_steps_per_s(env, seconds: float) -> float:
 def env_steps_per_s(env, seconds: float) -> float:
     """`env` is a BezEnv or a FloorEnv; its batch is reset through the BezEnv beforehand."""
     td = env.reset()
-    action = torch.zeros(env.num_envs, 18)  # a fixed policy: the loop times the env, not the action
+    action = torch.zeros(env.num_envs, 18, device=env.device)  # a fixed policy: the loop times the env, not the action
     td["action"] = action
     n, start = 0, time.perf_counter()
     while time.perf_counter() - start < seconds:
@@ -105,6 +107,7 @@ def env_steps_per_s(env, seconds: float) -> float:
         td = env.step_mdp(out)
         td["action"] = action
         n += 1
+    getattr(env.sim, "synchronize", lambda: None)()
     return n * env.num_envs / (time.perf_counter() - start)
 
 

@@ -67,10 +67,10 @@ class KickTask(Task):
         start, heading = env.start_xy[ids], env.start_heading[ids]
         fwd = torch.stack([torch.cos(heading), torch.sin(heading)], -1)
         left = torch.stack([-torch.sin(heading), torch.cos(heading)], -1)
-        lateral = torch.full((n,), float(self.get("ball_lateral")))
+        lateral = torch.full((n,), float(self.get("ball_lateral")), device=gen.device)
         noise = float(self.get("ball_noise"))
         if noise > 0:
-            lateral = lateral + (torch.rand(n, generator=gen) * 2 - 1) * noise
+            lateral = lateral + (torch.rand(n, generator=gen, device=gen.device) * 2 - 1) * noise
         self.ball_start_xy[ids] = start + fwd * float(self.get("ball_distance")) + left * lateral[:, None]
         gx, gy = (float(x) for x in self.get("goal"))
         self.goal_xy[ids] = start + fwd * gx + left * gy

@@ -40,14 +40,14 @@ class WalkTask(Task):
             return
         offset = self._random_offsets(n, gen)
         if self.goal_mode == "mixed":
-            straight = torch.rand(n, 1, generator=gen) < float(self.cfg.get("fixed_share", 0.5))
+            straight = torch.rand(n, 1, generator=gen, device=gen.device) < float(self.cfg.get("fixed_share", 0.5))
             offset = torch.where(straight, fixed, offset)
         self.goal_xy[ids] = start + offset
 
     def _random_offsets(self, n: int, gen: torch.Generator) -> torch.Tensor:
         """[n, 2] goals uniform in the `box` square around the origin, at least `min_distance` away."""
         half = float(self.cfg.get("box", 2.0)) / 2
-        offset = (torch.rand(n, 2, generator=gen) * 2 - 1) * half
+        offset = (torch.rand(n, 2, generator=gen, device=gen.device) * 2 - 1) * half
         r = offset.norm(dim=-1, keepdim=True)
         min_d = float(self.cfg.get("min_distance", 0.3))
         return torch.where(r < min_d, offset / r.clamp_min(1e-6) * min_d, offset)

@@ -42,7 +42,7 @@ def height(s: BezState, target: float = 0.325) -> torch.Tensor:
 @reward
 def alive(s: BezState) -> torch.Tensor:
     """1 on every step."""
-    return torch.ones(s.num_envs)
+    return s.torso_pos.new_ones(s.num_envs)
 
 
 @reward
@@ -94,7 +94,7 @@ class feet_air_time:
     def __call__(self, s: BezState) -> torch.Tensor:
         touching = (s.foot_contact.view(-1, 2, 4) > 0).any(-1)  # [N, 2]: any sole corner down
         if self.air_time is None or self.air_time.shape[0] != s.num_envs:
-            self.air_time = torch.zeros(s.num_envs, 2)
+            self.air_time = s.torso_pos.new_zeros(s.num_envs, 2)
         landing = touching & (self.air_time > 0)  # down now, in the air the step before
         reward = ((self.air_time - self.threshold) * landing).sum(-1)
         self.air_time = torch.where(touching, 0.0, self.air_time + s.dt)

@@ -42,7 +42,7 @@ class AMPStyle:
     (the style reward into ("next", "reward")), `update()` per PPO minibatch (a discriminator step)."""
 
     def __init__(self, cfg: Mapping, control_dt: float, seed: int = 0, robot: Mapping | None = None,
-                 start: Mapping | None = None):
+                 start: Mapping | None = None, device: torch.device | str = "cpu"):
         """`start`: the checkpoint dict of the run `cfg.discriminator_from` names, loaded by the
         caller (`bezlab.training.checkpoint.load`; this layer reads no run directories); its
         discriminator is where this one starts."""
@@ -53,7 +53,7 @@ class AMPStyle:
             make_discriminator(self.sampler.observation_dim, tuple(cfg["hidden"])),
             loss_type=cfg["loss_type"], gradient_penalty_coef=cfg["gradient_penalty_coef"],
             logit_reg_coef=cfg["logit_reg_coef"], weight_decay_coef=cfg["weight_decay_coef"],
-            reward_scale=cfg["reward_scale"])
+            reward_scale=cfg["reward_scale"]).to(device)  # the env's: the style reward joins its batches there
         self.optim = torch.optim.Adam(self.loss.parameters(), lr=float(cfg["lr"]))
         self.buffer = make_policy_replay_buffer(int(cfg["buffer_size"]))
         self.batch_size = int(cfg["batch"])
