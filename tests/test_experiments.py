@@ -15,7 +15,7 @@ def flat(cfg, prefix=""):
     out = {}
     for key, value in cfg.items():
         path = f"{prefix}{key}"
-        if isinstance(value, dict):
+        if isinstance(value, dict) and value:  # an empty mapping is a value: `lin_vel: {}` switches a term on
             out |= flat(value, path + ".")
         else:
             out[path] = value

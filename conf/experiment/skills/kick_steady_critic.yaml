@@ -1,0 +1,42 @@
+# @package _global_
+# Skill recipe: skills/kick_steady_long (the shipped kick trained on with 4 s episodes and a fall
+# costing -300: seed 1000 1.51 m/s, 9/10, fell 0/10; seed 7 1.36 m/s, 8/10, fell 3/10) with an
+# asymmetric critic: the value function reads the true torso velocity and the sole contacts
+# beside the policy's observation (the policy's inputs do not change). Falls come after contact,
+# when the kicking leg lands; a critic that sees the feet and the body's true speed can tell
+# the states that end in a fall from those that do not.
+# Target (issue 12): >= 1.5 m/s, 10/10 accurate, fell <= 1/10.
+defaults:
+  - override /task: kick
+  - _self_
+
+experiment:
+  name: skills/kick_steady_critic
+  parent: skills/kick_steady_long
+  init_from_parent: false
+  change: "kick_steady_long with a privileged critic (true torso velocity, sole contacts)"
+  note: ""
+  claim: ""
+  changes: [task.critic_observations]
+init_from: policy:kick
+algo:
+  critic_warmup: 10
+frames: 1_500_000
+task:
+  episode_length_s: 4.0
+  critic_observations:
+    lin_vel: {}
+    foot_contacts: {}
+  rewards:
+    velocity_to_ball: {weight: 1.0, max_speed: 0.5, until_kicked: 0.05}
+    ball_velocity_forward: {weight: 3.0, min_speed: 0.0, max_speed: 1.8}
+    win: {weight: 0.2, bonus: 100.0, time_scaled: false}
+    velocity_after_kick: {weight: -0.5, distance: 0.1}
+    height_after_kick: {weight: -5.0, target: 0.32, distance: 0.1}
+    alive: {weight: 0.3}
+    upright: {weight: 0.2}
+    fall: {weight: -300.0}
+    action_rate: {weight: -0.01}
+  terminations:
+    ball_in_goal: null
+    too_far: null

@@ -1,0 +1,34 @@
+# @package _global_
+# Skill recipe: skills/walk_commands (goals as commands: 0.36-0.40 m/s toward random goals, but it
+# fell 3-7 times in 10) with an asymmetric critic: the value function reads the true torso
+# velocity and the sole contacts beside the policy's observation (task.critic_observations; the
+# policy's inputs do not change). Every penalty that stopped the falls also cost the speed; this
+# asks whether a better value estimate near falls (where the IMU alone is ambiguous) does better.
+# Target (issue 12): >= 0.4 m/s toward random goals, >= 0.6 m/s straight, fell <= 1/10.
+experiment:
+  name: skills/walk_commands_critic
+  parent: skills/walk_commands
+  init_from_parent: false
+  change: "walk_commands with a privileged critic (true torso velocity, sole contacts)"
+  note: ""
+  claim: ""
+  changes: [task.critic_observations]
+init_from: policy:walk
+algo:
+  critic_warmup: 10
+frames: 3_000_000
+task:
+  params:
+    goal_mode: mixed
+    fixed_share: 0.2
+  critic_observations:
+    lin_vel: {}
+    foot_contacts: {}
+  rewards:
+    velocity_forward: {max_speed: 0.7}
+    goal_reached: {weight: 5.0}
+    fall: {weight: -60.0}
+  terminations:
+    goal_reached: null
+  events:
+    next_goal: {mode: step, distance: 0.1}
