@@ -1,0 +1,43 @@
+# @package _global_
+# Skill recipe: skills/kick_thesis_pd_steady (the shipped thesis-physics kick trained on to stay
+# up: 1.26-1.37 m/s, 8-10/10 accurate, fell 3-6/10) with an asymmetric critic: the value function
+# reads the true torso velocity and the sole contacts beside the policy's observation (the
+# policy's inputs do not change). In the default servos the same critic took kick_steady_long's
+# falls from 3/10 to 0/10 on seed 7 (skills/kick_steady_critic).
+# Target (issue 12): >= 1.3 m/s, >= 9/10 accurate, fell <= 2/10.
+defaults:
+  - override /task: kick
+  - override /robot: thesis_pd
+  - override /sim: thesis
+  - _self_
+
+experiment:
+  name: skills/kick_thesis_pd_critic
+  parent: skills/kick_thesis_pd_steady
+  init_from_parent: false
+  change: "kick_thesis_pd_steady with a privileged critic (true torso velocity, sole contacts)"
+  note: ""
+  claim: ""
+  changes: [task.critic_observations]
+init_from: policy:kick_thesis_pd
+algo:
+  critic_warmup: 10
+frames: 2_000_000
+task:
+  episode_length_s: 4.0
+  critic_observations:
+    lin_vel: {}
+    foot_contacts: {}
+  rewards:
+    velocity_to_ball: {weight: 1.0, max_speed: 0.5, until_kicked: 0.05}
+    ball_velocity_forward: {weight: 3.0, min_speed: 0.0, max_speed: 1.5}
+    win: {weight: 0.2, bonus: 100.0, time_scaled: false}
+    velocity_after_kick: {weight: -0.5, distance: 0.1}
+    height_after_kick: {weight: -5.0, target: 0.32, distance: 0.1}
+    alive: {weight: 0.3}
+    upright: {weight: 0.2}
+    fall: {weight: -600.0}
+    action_rate: {weight: -0.05}
+  terminations:
+    ball_in_goal: null
+    too_far: null
