@@ -10,7 +10,7 @@ experiment:
   parent: skills/walk_commands
   init_from_parent: false
   change: "walk_commands with a privileged critic (true torso velocity, sole contacts)"
-  note: ""
+  note: "3 M frames, 15.9 min beside one training (AMD EPYC, 1 thread each): eval seed 1000 0.384 m/s straight, 0.253 toward random goals (progress -0.03 m/s), fell 0/10 and 2/10, no goal reached (walk_commands on seed 1000: 0.491 / 0.399, fell 3 and 6): fewer falls but slower than walk_commands and than the shipped walk; not kept"
   claim: ""
   changes: [task.critic_observations]
 init_from: policy:walk
