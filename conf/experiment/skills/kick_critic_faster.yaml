@@ -13,7 +13,7 @@ experiment:
   parent: skills/kick_steady_critic
   init_from_parent: true
   change: "from kick_steady_critic's result: the ball's speed paid up to 2.0 m/s (1.8), 1 M frames"
-  note: "1 M frames, 7.5 min beside one training: eval seed 1000 1.09 m/s, 1/10 accurate, fell 0/10, the same figures to the last digit as kick_critic_uncapped: the ball never passed 2.0 m/s in training, so the two runs computed the same thing. Training on from kick_steady_critic lost the aim with either cap; whether it does with the parent's own 1.8 m/s cap (a fresh learning rate on a converged policy) is untested; not kept"
+  note: "1 M frames, 6.5 min beside one training: eval seed 1000 1.09 m/s, 1/10 accurate, fell 0/10, the same figures to the last digit as kick_critic_uncapped: the ball never passed 2.0 m/s in training, so the two runs computed the same thing. Training on from kick_steady_critic lost the aim with either cap; whether it does with the parent's own 1.8 m/s cap (a fresh learning rate on a converged policy) is untested; not kept"
   claim: ""
   changes: [frames, init_from, task.rewards.ball_velocity_forward.max_speed]
 init_from: null  # the parent's result (init_from_parent)

@@ -12,7 +12,7 @@ experiment:
   parent: skills/kick_steady_critic
   init_from_parent: true
   change: "from kick_steady_critic's result: the ball's speed paid without the 1.8 m/s cap, 1 M frames"
-  note: "1 M frames, 6.6 min beside one training (AMD EPYC, 1 thread each): eval seed 1000 1.09 m/s, 1/10 accurate, fell 0/10: the uncapped ball speed pulled the kick off its aim; not kept"
+  note: "1 M frames, 6.2 min beside one training (AMD EPYC, 1 thread each): eval seed 1000 1.09 m/s, 1/10 accurate, fell 0/10: the uncapped ball speed pulled the kick off its aim; not kept"
   claim: ""
   changes: [frames, init_from, task.rewards.ball_velocity_forward.max_speed]
 init_from: null  # the parent's result (init_from_parent)

@@ -16,7 +16,7 @@ experiment:
   parent: skills/kick_thesis_pd_steady
   init_from_parent: false
   change: "kick_thesis_pd_steady with a privileged critic (true torso velocity, sole contacts)"
-  note: "2 M frames, 24.9 min beside one training (AMD EPYC, 1 thread each): eval seed 1000 1.88 m/s, 10/10 accurate, fell 0/10; seed 7 1.97, 10/10, fell 4/10; seed 2 (40) 1.83, 35/40, fell 11/40 (the shipped kick_thesis_pd: seed 7 1.55, 10/10, 8/10; seed 2 1.52, 39/40, 27/40; kick_thesis_pd_steady: seed 7 1.37, 10/10, 6/10): falls 15 in 60 instead of about 40, faster, 55/60 accurate, but rougher (leg |da| 0.16 per step against 0.08-0.09); not shipped: falls over 2/10 and smoothness above the 0.10 line"
+  note: "2 M frames, 25.0 min beside one training (AMD EPYC, 1 thread each): eval seed 1000 1.88 m/s, 10/10 accurate, fell 0/10; seed 7 1.97, 10/10, fell 4/10; seed 2 (40) 1.83, 35/40, fell 11/40 (the shipped kick_thesis_pd: seed 7 1.55, 10/10, 8/10; seed 2 1.52, 39/40, 27/40; kick_thesis_pd_steady: seed 7 1.37, 10/10, 6/10): falls 15 in 60 instead of about 40, faster, 55/60 accurate, but rougher (leg |da| 0.16 per step against 0.08-0.09); not shipped: falls over 2/10 and smoothness above the 0.10 line"
   claim: ""
   changes: [task.critic_observations]
 init_from: policy:kick_thesis_pd
