@@ -56,7 +56,8 @@ class RewardTermsSum(RewardSum):
                 value = self._term_spec(in_key).zero()
             else:
                 reset = tensordict.get(reset_key, None)  # no "_reset" entry: every robot resets
-                reset = torch.ones(value.shape[:1], dtype=torch.bool) if reset is None else reset.reshape(-1)
+                reset = (torch.ones(value.shape[:1], dtype=torch.bool, device=value.device) if reset is None
+                         else reset.reshape(-1))
                 value = torch.where(expand_as_right(~reset, value), value, 0.0)
             tensordict_reset.set(out_key, value)
         return tensordict_reset
