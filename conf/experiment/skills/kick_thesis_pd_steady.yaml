@@ -13,12 +13,12 @@ defaults:
 experiment:
   name: skills/kick_thesis_pd_steady
   parent: skills/kick_thesis_pd
-  init_from_parent: false
-  change: "from the shipped thesis-physics kick: ball speed paid up to 1.5 m/s (1.8), fall -600 (-300), 4 s episodes (3 s)"
+  init_from_parent: true
+  change: "from kick_thesis_pd's result (the policy shipped until 2026-12-18): ball speed paid up to 1.5 m/s (1.8), fall -600 (-300), 4 s episodes (3 s)"
   note: "2 M frames, 20.8 min beside one or two trainings and a helper: eval seed 1000 1.26 m/s, 8/10 accurate, fell 3/10; seed 7 1.37 m/s, 10/10, fell 6/10 (the shipped kick_thesis_pd: seed 1000 1.60, 10/10, 5/10; seed 7 1.55, 10/10, 8/10): two falls fewer in 10 for 0.2-0.3 m/s; not shipped (falls still over 2/10)"
   claim: ""
   changes: [frames, init_from, task.episode_length_s, task.rewards]
-init_from: policy:kick_thesis_pd
+init_from: null  # the parent's result (init_from_parent): policy:kick_thesis_pd was it until 2026-12-18
 algo:
   critic_warmup: 10
 frames: 2_000_000
