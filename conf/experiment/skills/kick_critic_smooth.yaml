@@ -14,7 +14,7 @@ experiment:
   parent: skills/kick_steady_critic
   init_from_parent: true
   change: "from kick_steady_critic's result: action rate -0.01 -> -0.04, 1 M frames"
-  note: ""
+  note: "1 M frames, 3.9 min alone on both cores (AMD EPYC), from kick_steady_critic's run: eval seed 1000 1.57 m/s, 10/10 accurate, fell 1/10 (the target met); seed 7 1.52, 9/10, fell 2/10; seed 2 (40) 1.55, 39/40, fell 3/40; leg |da| 0.16-0.17, 1.3-1.6 % saturated (the shipped kick: seed 1000 1.60, 10/10, 0/10; seed 7 1.66, 10/10, 4/10; seed 2 1.60, 40/40, 4/40; |da| 0.13): falls 6 in 60 against 14 in 100, within the noise of so few attempts, for a slower, rougher kick; not shipped"
   claim: ""
   changes: [frames, init_from, task.rewards.action_rate.weight]
 init_from: null  # the parent's result (init_from_parent)
