@@ -16,14 +16,14 @@ robot draws its next interval uniformly from `interval_s`. Like terms, an event 
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import math
+from dataclasses import dataclass
 
 import torch
 
 from bezlab.envs.state import quat_rotate, quat_rotate_inverse
 from bezlab.envs.terms.registry import Registry, config_number
+from bezlab.robot.rotations import quat_multiply
 
 EVENTS = Registry("event", keyword_only=True)  # params after `*`
 event = EVENTS.register
@@ -163,11 +163,3 @@ class reference_state:
         ang_body = quat_rotate_inverse(quat, quat_rotate(turn, t["root_ang_vel"][f]))
         start.qvel[rows, d + torch.arange(6, device=f.device)] = torch.cat([lin_world, ang_body], -1).to(dt)
         start.qvel[rows, sim.idx.joint_dof] = t["joint_vel"][f].to(dt)
-
-
-def quat_multiply(a: torch.Tensor, b: torch.Tensor) -> torch.Tensor:
-    """Hamilton products [n, 4] of (w, x, y, z) quaternions [n, 4]."""
-    w1, x1, y1, z1 = a.unbind(-1)
-    w2, x2, y2, z2 = b.unbind(-1)
-    return torch.stack([w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2, w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
-                        w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2, w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2], -1)

@@ -19,7 +19,7 @@ import numpy as np
 
 from bezlab.robot import constants as C
 from bezlab.robot.mjcf import bez_mjcf
-from bezlab.robot.rotations import quat_to_mat
+from bezlab.robot.rotations import quat_multiply, quat_to_mat
 
 # Key points of the AMP observation: feet (the ankle-roll frame origin, which moves with the
 # sole) and hands (the tip of the forearm box, so that the elbow angle shows). Each entry is
@@ -46,12 +46,7 @@ def quat_normalize(q: np.ndarray) -> np.ndarray:
 
 
 def quat_mul(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    aw, ax, ay, az = np.moveaxis(a, -1, 0)
-    bw, bx, by, bz = np.moveaxis(b, -1, 0)
-    return np.stack([aw * bw - ax * bx - ay * by - az * bz,
-                     aw * bx + ax * bw + ay * bz - az * by,
-                     aw * by - ax * bz + ay * bw + az * bx,
-                     aw * bz + ax * by - ay * bx + az * bw], axis=-1)
+    return quat_multiply(np.asarray(a), np.asarray(b))
 
 
 def quat_conj(q: np.ndarray) -> np.ndarray:

@@ -30,6 +30,15 @@ def quat_to_mat(q):
     ], -2)
 
 
+def quat_multiply(a, b):
+    """Hamilton products a * b [..., 4] of quaternions [..., 4] (numpy arrays or torch tensors)."""
+    lib = _lib(a)
+    w1, x1, y1, z1 = a[..., 0], a[..., 1], a[..., 2], a[..., 3]
+    w2, x2, y2, z2 = b[..., 0], b[..., 1], b[..., 2], b[..., 3]
+    return lib.stack([w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2, w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+                      w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2, w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2], -1)
+
+
 def yaw_of(q):
     """Heading about the world z axis of the body x axis, for unit quaternions [..., 4]."""
     lib = _lib(q)
