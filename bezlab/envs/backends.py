@@ -23,9 +23,9 @@ def sim_device(sim: Mapping) -> torch.device:
     """Where the backend `sim.backend` keeps its state: the CPU (c), warp's default device (warp)."""
     if _backend(sim) == "c":
         return torch.device("cpu")
-    from bezlab.envs.sim_warp import default_device
+    from bezlab.envs.sim_warp import torch_device
 
-    return resolved(default_device())
+    return torch_device()
 
 
 def resolved(device) -> torch.device:

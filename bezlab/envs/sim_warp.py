@@ -40,6 +40,11 @@ def default_device() -> str:
     return "cuda" if wp.is_cuda_available() else "cpu"
 
 
+def torch_device(device: str | None = None) -> torch.device:
+    """The torch device of warp's `device` (default: `default_device()`), e.g. cuda:0."""
+    return torch.device(wp.device_to_torch(wp.get_device(device or default_device())))
+
+
 class HostArray:
     """A data field as numpy: warp's memory itself on the CPU, a downloaded copy on a GPU."""
 
@@ -60,7 +65,7 @@ class WarpSim(RobotLayout):
     def __init__(self, model: mujoco.MjModel, num_envs: int, substeps: int, device: str | None = None):
         wp.config.quiet = True  # no line per compiled module
         self.wp_device = wp.get_device(device or default_device())
-        super().__init__(model, num_envs, substeps, wp.device_to_torch(self.wp_device))
+        super().__init__(model, num_envs, substeps, torch_device(device))
         # start every world standing: MuJoCo's qpos0 has the robot inside the floor, which
         # overflows the contact buffers on the first step
         start = mujoco.MjData(model)
