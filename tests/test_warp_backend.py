@@ -186,3 +186,17 @@ def test_a_warp_rollout_records_like_the_c_engine(walk_pair, tmp_path):
     assert "world/bez/com" in read_entities(runs[1]["path"]) and runs[1]["fell"] is False
     # the centre of mass the recorder reads is the engine's, within the backends' agreement
     assert abs(w_env.sim.subtree_com[0, w_env.sim.torso_body] - c_env.sim.subtree_com[0, c_env.sim.torso_body]).max() < 1e-3
+
+
+def test_a_warp_runs_checkpoint_is_evaluated_on_the_c_engine_unless_told():
+    """bezlab-eval/play/export of a checkpoint run on the C engine (the same model; the recorder
+    and evaluation read CPU tensors); an explicit override keeps warp."""
+    from omegaconf import OmegaConf
+
+    from bezlab.envs.factory import compose_config
+    from bezlab.evaluation.policy import checkpoint_config
+
+    ckpt = {"config": OmegaConf.to_container(compose_config("train", WARP), resolve=True)}
+    assert ckpt["config"]["sim"]["backend"] == "warp"
+    assert checkpoint_config(ckpt, 2).sim.backend == "c"
+    assert checkpoint_config(ckpt, 2, WARP).sim.backend == "warp"
