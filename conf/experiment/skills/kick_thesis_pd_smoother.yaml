@@ -1,0 +1,42 @@
+# @package _global_
+# Skill recipe: skills/kick_thesis_pd_smooth (shipped as policy:kick_thesis_pd: 2.02-2.18 m/s,
+# 60/60 accurate, 7 falls in 60, but its legs' actions change 0.11-0.13 per control step against
+# issue 12's 0.10 line) trained on with the action-rate penalty doubled again (-0.2 -> -0.4):
+# the step before (-0.05 -> -0.2) made it smoother and steadier without losing speed.
+# Target (issue 12): >= 1.3 m/s, >= 9/10 accurate, fell <= 2/10, leg |da| <= 0.10.
+defaults:
+  - override /task: kick
+  - override /robot: thesis_pd
+  - override /sim: thesis
+  - _self_
+
+experiment:
+  name: skills/kick_thesis_pd_smoother
+  parent: skills/kick_thesis_pd_smooth
+  init_from_parent: true
+  change: "from kick_thesis_pd_smooth's result: action rate -0.2 -> -0.4, 1 M frames"
+  note: ""
+  claim: ""
+  changes: [task.rewards.action_rate.weight]
+init_from: null  # the parent's result (init_from_parent)
+algo:
+  critic_warmup: 10
+frames: 1_000_000
+task:
+  episode_length_s: 4.0
+  critic_observations:
+    lin_vel: {}
+    foot_contacts: {}
+  rewards:
+    velocity_to_ball: {weight: 1.0, max_speed: 0.5, until_kicked: 0.05}
+    ball_velocity_forward: {weight: 3.0, min_speed: 0.0, max_speed: 1.5}
+    win: {weight: 0.2, bonus: 100.0, time_scaled: false}
+    velocity_after_kick: {weight: -0.5, distance: 0.1}
+    height_after_kick: {weight: -5.0, target: 0.32, distance: 0.1}
+    alive: {weight: 0.3}
+    upright: {weight: 0.2}
+    fall: {weight: -600.0}
+    action_rate: {weight: -0.4}
+  terminations:
+    ball_in_goal: null
+    too_far: null
