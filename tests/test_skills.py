@@ -140,6 +140,23 @@ def test_a_termination_set_to_null_is_off():
     assert "ball_in_goal" not in [t.name for t in env.term_terms] and "fall" in [t.name for t in env.term_terms]
 
 
+def test_a_time_out_termination_truncates_instead_of_terminating():
+    """goal_reached with time_out: true ends the episode as the time limit does (GAE bootstraps
+    past it); without it the goal is a terminal state."""
+    def done_at_the_goal(overrides):
+        env = bezlab.make_env("walk", 2, overrides)
+        td = env.reset()
+        env.goal_xy[0] = env.state.torso_pos[0, :2]  # robot 0 stands on its goal, robot 1 does not
+        td["action"] = torch.zeros(2, 18)
+        nxt = env.step(td)["next"]
+        return nxt["terminated"].squeeze(-1).tolist(), nxt["truncated"].squeeze(-1).tolist()
+
+    assert done_at_the_goal([]) == ([True, False], [False, False])
+    assert done_at_the_goal(["+task.terminations.goal_reached.time_out=true"]) == ([False, False], [True, False])
+    with pytest.raises(ValueError, match="task.terminations.goal_reached.time_out must be true or false"):
+        bezlab.make_env("walk", 2, ["+task.terminations.goal_reached.time_out=1"])
+
+
 def test_mixed_goals_are_straight_or_in_the_box():
     env = bezlab.make_env("walk", 400, ["task.params.goal_mode=mixed", "task.params.fixed_share=0.25"], seed=1)
     straight = (env.goal_xy - torch.tensor([2.0, 0.0])).norm(dim=-1) < 1e-6

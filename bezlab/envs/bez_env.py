@@ -182,9 +182,20 @@ class BezEnv(EnvBase):
                 self.reward_terms.append(term)
                 self.reward_weights.append(weight)
         self._reward_w = torch.tensor(self.reward_weights, device=self.device)  # [terms], multiplies the stacked values
-        self.term_terms = [TERMINATIONS.bind(name, _params(p, f"task.terminations.{name}"), "task.terminations")
-                           for name, p in (task_cfg.get("terminations") or {}).items()
-                           if p is not None]  # `task.terminations.<term>=null` switches it off
+        # a termination with `time_out: true` ends the episode as the time limit does (truncated:
+        # the value is bootstrapped past it), Isaac Lab's convention: reaching a goal ends the
+        # attempt without costing the robot the rewards it would have gone on earning
+        self.term_terms, time_out = [], []
+        for name, p in (task_cfg.get("terminations") or {}).items():
+            if p is None:  # `task.terminations.<term>=null` switches it off
+                continue
+            p = _params(p, f"task.terminations.{name}")
+            flag = p.pop("time_out", False)
+            if not isinstance(flag, bool):
+                raise ValueError(f"task.terminations.{name}.time_out must be true or false, got {flag!r}")
+            self.term_terms.append(TERMINATIONS.bind(name, p, "task.terminations"))
+            time_out.append(flag)
+        self._term_time_out = torch.tensor(time_out, dtype=torch.bool, device=self.device)
         self._reward_names = [t.name for t in self.reward_terms]
         self._term_names = [t.name for t in self.term_terms]
 
@@ -244,6 +255,8 @@ class BezEnv(EnvBase):
                 self._reward_w = torch.tensor(self.reward_weights, device=self.device)
             else:
                 registry = REWARDS if parts[1] == "rewards" else TERMINATIONS
+                if parts[3] == "time_out":
+                    raise ValueError(f"{path}: whether a termination is a time-out is fixed when the env is built")
                 terms[i] = registry.bind(parts[2], {**terms[i].params, parts[3]: value}, f"task.{parts[1]}")
         elif path == "task.action_scale":
             self.action_scale = config_number(value, path)
@@ -404,7 +417,8 @@ class BezEnv(EnvBase):
             values = values.masked_fill(unstable[:, None], 0.0)
             fired = fired & ~unstable[:, None]
             truncated = truncated | unstable[:, None]
-        terminated = fired.any(-1, keepdim=True)
+        terminated = (fired & ~self._term_time_out).any(-1, keepdim=True)
+        truncated = truncated | (fired & self._term_time_out).any(-1, keepdim=True)
         return self._output(s, unstable, values=values, fired=fired, reward=values.sum(-1, keepdim=True),
                             terminated=terminated, truncated=truncated, done=terminated | truncated)
 

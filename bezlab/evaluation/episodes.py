@@ -99,9 +99,10 @@ def run_episodes(env, policy=None, follow_through_s: float | None = None,
                 moved = (s.ball_pos[:, :2] - ball_start[:, :2]).norm(dim=-1) > BALL_MOVED
                 kick_step = torch.where(live & moved & (kick_step < 0), step, kick_step)
             done = nxt["done"].squeeze(-1)
-            if kept is not None:  # done only by what is not ignored: the time limit, unstable, other terms
+            if kept is not None:  # done only by what is not ignored: unstable, the other terms (the
+                # loop's range is the time limit; a time-out term may be an ignored one)
                 fired = torch.stack([nxt["termination_terms", t.name].squeeze(-1) for t in env.term_terms], -1)
-                done = nxt["truncated"].squeeze(-1) | (fired & kept).any(-1)
+                done = nxt["unstable"].squeeze(-1) | (fired & kept).any(-1)
             if follow_steps is not None:
                 done = done | ((kick_step >= 0) & (step - kick_step >= follow_steps))
             active &= ~done
