@@ -15,7 +15,7 @@ experiment:
   parent: skills/kick_thesis_pd_critic
   init_from_parent: true
   change: "from kick_thesis_pd_critic's result: action rate -0.05 -> -0.2, 1 M frames"
-  note: "1 M frames, 7.5 min alone on both cores (AMD EPYC), from kick_thesis_pd_critic's run: eval seed 1000 2.02 m/s, 10/10 accurate, fell 2/10; seed 7 2.18, 10/10, fell 3/10; seed 2 (40) 2.15, 40/40, fell 2/40; leg |da| 0.11-0.13 per step, 8.7-9.9 % saturated (kick_thesis_pd_critic: 1.83-1.97, 55/60, 15/60 falls, |da| 0.16; the kick shipped before: seed 7 1.55, 10/10, 8/10; seed 2 1.52, 39/40, 27/40, |da| 0.08-0.09): shipped as policy:kick_thesis_pd (2026-12-18); falls 7 in 60, one over the target on seed 7"
+  note: "1 M frames, 7.5 min alone on both cores (AMD EPYC), from kick_thesis_pd_critic's run: eval seed 1000 2.02 m/s, 10/10 accurate, fell 2/10; seed 7 2.18, 10/10, fell 3/10; seed 2 (40) 2.15, 40/40, fell 2/40; leg |da| 0.11-0.13 per step, 8.7-9.9 % saturated (kick_thesis_pd_critic: 1.83-1.97, 55/60, 15/60 falls, |da| 0.16; the kick shipped before: seed 7 1.55, 10/10, 8/10; seed 2 1.52, 39/40, 27/40, |da| 0.08-0.09): shipped as policy:kick_thesis_pd on 2026-12-18 (falls 7 in 60, one over the target on seed 7), replaced on 2026-12-19 by skills/kick_thesis_pd_smoother's result"
   claim: ""
   changes: [frames, task.rewards.action_rate.weight]
 init_from: null  # the parent's result (init_from_parent)

@@ -15,7 +15,7 @@ experiment:
   parent: skills/kick_thesis_pd_smooth
   init_from_parent: true
   change: "from kick_thesis_pd_smooth's result: action rate -0.2 -> -0.4, 1 M frames"
-  note: ""
+  note: "1 M frames, 13.7 min beside one training (AMD EPYC, one thread each), from kick_thesis_pd_smooth's result (init_from=policy:kick_thesis_pd: its actor, a fresh privileged critic): eval seed 1000 2.21 m/s, 10/10 accurate, fell 2/10; seed 7 2.15, 10/10, fell 0/10; seed 2 (40) 2.17, 36/40, fell 1/40; leg |da| 0.070-0.073 per step, 10.8-12.3 % saturated (kick_thesis_pd_smooth: 2.02-2.18, 60/60, 7 falls in 60, |da| 0.11-0.13): every target met on the three seeds; shipped as policy:kick_thesis_pd (2026-12-19). Held out, seed 7: low_friction 1.86 m/s, 7/10, fell 8/10; soft_contacts 1.99, 6/10, fell 5/10"
   claim: ""
   changes: [task.rewards.action_rate.weight]
 init_from: null  # the parent's result (init_from_parent)
