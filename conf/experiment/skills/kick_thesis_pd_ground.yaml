@@ -1,0 +1,43 @@
+# @package _global_
+# Skill recipe: skills/kick_thesis_pd_smoother (shipped as policy:kick_thesis_pd: 2.15-2.21 m/s,
+# 56/60 accurate, 3 falls in 60 in its training physics, but on a floor of half the friction it
+# fell 8/10 and on soft contacts 5/10) trained on with the ground randomised (randomization=
+# ground: friction 0.45-1.1 of nominal, contact time constants 0.8-3x).
+# Target (issue 12, item 4): >= 80 % of the speed and at most one extra fall in 10 held out.
+defaults:
+  - override /task: kick
+  - override /robot: thesis_pd
+  - override /sim: thesis
+  - override /randomization: ground
+  - _self_
+
+experiment:
+  name: skills/kick_thesis_pd_ground
+  parent: skills/kick_thesis_pd_smoother
+  init_from_parent: true
+  change: "from kick_thesis_pd_smoother's result: randomization=ground (floor friction and contact softness), 1.5 M frames"
+  note: ""
+  claim: ""
+  changes: [algo.critic_warmup, frames, randomization]
+init_from: null  # the parent's result (init_from_parent)
+algo:
+  critic_warmup: 0
+frames: 1_500_000
+task:
+  episode_length_s: 4.0
+  critic_observations:
+    lin_vel: {}
+    foot_contacts: {}
+  rewards:
+    velocity_to_ball: {weight: 1.0, max_speed: 0.5, until_kicked: 0.05}
+    ball_velocity_forward: {weight: 3.0, min_speed: 0.0, max_speed: 1.5}
+    win: {weight: 0.2, bonus: 100.0, time_scaled: false}
+    velocity_after_kick: {weight: -0.5, distance: 0.1}
+    height_after_kick: {weight: -5.0, target: 0.32, distance: 0.1}
+    alive: {weight: 0.3}
+    upright: {weight: 0.2}
+    fall: {weight: -600.0}
+    action_rate: {weight: -0.4}
+  terminations:
+    ball_in_goal: null
+    too_far: null
