@@ -12,7 +12,7 @@ experiment:
   parent: skills/walk
   init_from_parent: true
   change: "from the shipped walk: goal_reached a time-out (bootstrapped), half the episodes random goals from the start, 3 M frames"
-  note: ""
+  note: "3 M frames, 19.3 min beside one training (AMD EPYC, one thread each), from the shipped walk (init_from=policy:walk: its actor, a fresh critic): eval seed 1000 0.661 m/s straight, 0.433 toward random goals, fell 0/10 and 0/10; seed 7 0.666 / 0.300, fell 0/10 and 3/10 (40 attempts on seed 7: 0.423, fell 4/40, no stall; the shipped walk on the same 40 goals: 0.366, fell 3/40, one 10 s stall); seed 2 (40) 0.664 / 0.437, fell 0/40 and 4/40; leg |da| 0.13, 4.5 % saturated (the shipped walk: 0.15, 0.4 %). Every random-goal fall came turning toward a goal 100-160 degrees off the heading"
   claim: ""
   changes: [algo.critic_warmup, curriculum.stages, frames, task.params.goal_mode, task.terminations.goal_reached.time_out]
 init_from: null  # the parent's result (init_from_parent)
