@@ -26,7 +26,8 @@ def _activation(name: str) -> type[nn.Module]:
     return ACTIVATIONS[name]
 
 
-def _mlp(obs_dim: int, out: int, algo: Mapping) -> MLP:
+def mlp(obs_dim: int, out: int, algo: Mapping) -> MLP:
+    """The MLP of `algo.hidden` and `algo.activation` that the actor and the critic are made of."""
     return MLP(in_features=obs_dim, out_features=out, num_cells=list(algo["hidden"]),
                activation_class=_activation(algo["activation"]))
 
@@ -45,7 +46,7 @@ def make_actor_critic(obs_dim: int, action_spec, algo: Mapping, privileged_dim: 
     if algo.get("lstm_hidden"):
         lstm = LSTMModule(input_size=obs_dim, hidden_size=int(algo["lstm_hidden"]),
                           in_key="observation_norm", out_key="observation_memory")
-    body = _mlp(int(algo["lstm_hidden"]) if lstm else obs_dim, act_dim, algo)
+    body = mlp(int(algo["lstm_hidden"]) if lstm else obs_dim, act_dim, algo)
     with torch.no_grad():  # small first actions: the policy starts near the ready pose
         last = [m for m in body.modules() if isinstance(m, nn.Linear)][-1]
         last.weight.mul_(float(algo.get("init_action_gain", 0.01)))
@@ -65,11 +66,11 @@ def make_actor_critic(obs_dim: int, action_spec, algo: Mapping, privileged_dim: 
         privileged = RunningNorm(privileged_dim)
         critic = TensorDictSequential(
             norm_module, TensorDictModule(privileged, in_keys=["critic_observation"], out_keys=["critic_observation_norm"]),
-            ValueOperator(_mlp(obs_dim + privileged_dim, 1, algo), in_keys=["observation_norm", "critic_observation_norm"]))
+            ValueOperator(mlp(obs_dim + privileged_dim, 1, algo), in_keys=["observation_norm", "critic_observation_norm"]))
         critic.extra_norms = {"critic_observation": privileged}
     else:
         critic = TensorDictSequential(
-            norm_module, ValueOperator(_mlp(obs_dim, 1, algo), in_keys=["observation_norm"]))
+            norm_module, ValueOperator(mlp(obs_dim, 1, algo), in_keys=["observation_norm"]))
     return actor, critic, norm
 
 

@@ -9,7 +9,10 @@ In one process, at the same number of robots N and the walk task as configured (
       forward pass and sampling, no updates);
   (b) training: `bezlab.train.train` with the default algo config (collection, GAE, PPO epochs,
       checkpoints, CSV logs), for `--frames` frames, with the PPO update on all cores
-      (`update_threads=0`, the default) and, as the baseline, on one (`update_threads=1`).
+      (`update_threads=0`, the default) and, as the baseline, on one (`update_threads=1`);
+  (c) the update's floor: the actor's and the critic's MLPs alone (plain torch, no TorchRL, no
+      loss), forward and backward and an Adam step on random inputs, as many minibatches as one
+      PPO update takes, on all cores: how much of an update is the networks' arithmetic.
 Frames are robot control steps. The ratio training / env-with-actor is the share of the time
 left to collection once PPO's updates are added; 1 - ratio is what the updates cost.
 """
@@ -18,6 +21,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import tempfile
 import time
 from pathlib import Path
@@ -27,8 +31,8 @@ from torchrl.collectors import Collector
 from torchrl.envs.utils import RandomPolicy
 
 from bezlab.envs.factory import compose_config, env_from_config
-from bezlab.nn.models import make_actor_critic
-from bezlab.train import train
+from bezlab.nn.models import make_actor_critic, mlp
+from bezlab.train import torch_threads, train
 
 
 def collector_frames_per_s(cfg, policy_kind: str, frames: int) -> float:
@@ -52,6 +56,27 @@ def collector_frames_per_s(cfg, policy_kind: str, frames: int) -> float:
     elapsed = time.perf_counter() - start
     collector.shutdown()
     return timed / elapsed
+
+
+def network_floor_s(cfg, obs_dim: int, act_dim: int, repeats: int = 5) -> float:
+    """Seconds of one PPO update's arithmetic alone: epochs x minibatches of forward, backward
+    and a fused Adam step of the actor's and the critic's MLPs on random inputs (best of `repeats`)."""
+    actor, critic = mlp(obs_dim, act_dim, cfg.algo), mlp(obs_dim, 1, cfg.algo)
+    optim = torch.optim.Adam([*actor.parameters(), *critic.parameters()], fused=True)
+    per_batch = cfg.num_envs * cfg.algo.horizon
+    steps = cfg.algo.epochs * max(1, per_batch // cfg.algo.minibatch)
+    x = torch.randn(min(cfg.algo.minibatch, per_batch), obs_dim)
+    best = float("inf")
+    with torch_threads(os.cpu_count() or 1):
+        for _ in range(repeats + 1):  # the first is a warm-up
+            start = time.perf_counter()
+            for _ in range(steps):
+                loss = actor(x).square().mean() + critic(x).square().mean()
+                optim.zero_grad()
+                loss.backward()
+                optim.step()
+            best = min(best, time.perf_counter() - start)
+    return best
 
 
 def train_frames_per_s(cfg, frames: int) -> dict:
@@ -105,6 +130,11 @@ def main() -> None:
     print(f"ratio training / env with actor: {ratio:.2f} (update on 1 thread: "
           f"{runs[1]['frames_per_s'] / actor_fps:.2f}); training / random policy: {trained['frames_per_s'] / random_fps:.2f}")
     print(f"speed-up of the all-core update over one thread: {trained['frames_per_s'] / runs[1]['frames_per_s']:.2f}x")
+    env = env_from_config(cfg)
+    floor = network_floor_s(cfg, env.obs_dim, env.action_spec.shape[-1])
+    print(f"(c) one PPO update {trained['last_update_s']:.3f} s; the networks' forward, backward and Adam alone "
+          f"{floor:.3f} s ({100 * floor / trained['last_update_s']:.0f} %); collecting its "
+          f"{per_batch} frames with the actor: {per_batch / actor_fps:.3f} s")
 
     if args.json:
         with open(args.json, "w") as f:
@@ -113,6 +143,7 @@ def main() -> None:
                        | {"hidden": list(cfg.algo.hidden)},
                        "env_random_frames_per_s": random_fps, "env_actor_frames_per_s": actor_fps,
                        "train": trained, "train_update_1_thread": runs[1], "ratio_train_to_env_actor": ratio,
+                       "update_networks_alone_s": floor,
                        "ratio_train_to_env_random": trained["frames_per_s"] / random_fps}, f, indent=2)
 
 
