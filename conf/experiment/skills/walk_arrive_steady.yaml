@@ -9,7 +9,7 @@ experiment:
   parent: skills/walk_arrive
   init_from_parent: true
   change: "from walk_arrive's result: fall -30 -> -60, random-goal share 0.5 -> 0.7, 2 M frames"
-  note: ""
+  note: "2 M frames, 24.0 min beside two or three trainings (AMD EPYC, one thread each), from walk_arrive's run: eval seed 1000 0.661 m/s straight, 0.429 toward random goals, fell 0/10 and 0/10; seed 7 0.667 / 0.398, fell 0/10 and 0/10 (40 random goals on seed 7: 0.455, fell 0/40); seed 2 (40) 0.662 / 0.475, fell 0/40 and 0/40; leg |da| 0.15, 7.7 % saturated, pitch 11.5 deg (walk_arrive: 8 random-goal falls in 90): shipped as policy:walk (2026-12-19). Held out (seed 7): strict_servo 0.573 / 0.344, fell 10/10 and 2/10; low_friction 0.713 / 0.391, fell 0 and 1; soft_contacts 0.665 / 0.322, fell 10/10 and 4/10"
   claim: ""
   changes: [algo.critic_warmup, frames, task.params.fixed_share, task.rewards.fall.weight]
 init_from: null  # the parent's result (init_from_parent)
