@@ -16,7 +16,7 @@ experiment:
   parent: skills/walk_thesis_pd_fast
   init_from_parent: true
   change: "from the shipped thesis-physics walk: goal_reached a time-out, no goal bonus, alive 0.1 -> 0.5, 2 M frames"
-  note: ""
+  note: "2 M frames, 34.2 min beside two or three trainings (AMD EPYC, one thread each), from the shipped thesis-physics walk (init_from=policy:walk_thesis_pd, a fresh critic): eval seed 1000 0.827 m/s straight, 0.457 toward random goals, fell 0/10 and 0/10; seed 7 0.842 / 0.416, fell 0 and 0; seed 2 (40) 0.835 / 0.522, fell 0/40 and 1/40; leg |da| 0.36, 3.4 % saturated (the walk it started from, seed 7: 0.505 / 0.290, fell 1 and 1, |da| 0.36): shipped as policy:walk_thesis_pd (2026-12-19). Held out (seed 7): low_friction 0.825 / 0.386, fell 0 and 1; soft_contacts 0.772 / 0.242, fell 7/10 and 6/10"
   claim: ""
   changes: [frames, init_from, task.rewards.alive.weight, task.rewards.goal_reached.weight, task.terminations.goal_reached.time_out]
 init_from: null  # the parent's result (init_from_parent)

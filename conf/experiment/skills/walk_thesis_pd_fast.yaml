@@ -17,7 +17,7 @@ experiment:
   parent: skills/walk_thesis_pd
   init_from_parent: false
   change: "from the shipped thesis-physics walk: goal bonus 20, alive 0.5 -> 0.1, velocity cap 1.5 m/s, half random goals"
-  note: "1.5 M frames, 13.4 min beside one training; shipped as policy:walk_thesis_pd: eval seed 1000 0.53 m/s straight, 0.29 random, fell 0/10 and 1/10, pitch 10.3 deg; seed 7 0.51 / 0.29, fell 1/10 and 1/10; the walk_thesis_pd it started from: 0.38 / 0.25 (seed 7), fell 0 / 0, pitch 5.2 deg"
+  note: "1.5 M frames, 13.4 min beside one training; shipped as policy:walk_thesis_pd until 2026-12-19 (replaced by skills/walk_thesis_pd_arrive's result): eval seed 1000 0.53 m/s straight, 0.29 random, fell 0/10 and 1/10, pitch 10.3 deg; seed 7 0.51 / 0.29, fell 1/10 and 1/10; the walk_thesis_pd it started from: 0.38 / 0.25 (seed 7), fell 0 / 0, pitch 5.2 deg"
   claim: ""
   changes: [algo.critic_warmup, curriculum.stages, init_from, frames, task.params.goal_mode, task.rewards]
 init_from: policy:walk_thesis_pd
