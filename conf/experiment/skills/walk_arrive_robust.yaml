@@ -15,7 +15,7 @@ experiment:
   parent: skills/walk_arrive_steady
   init_from_parent: true
   change: "from walk_arrive_steady's result: randomization=ground_and_servos, 2 M frames"
-  note: "2 M frames, 13.6 min beside one or two trainings (AMD EPYC, one thread each), from walk_arrive_steady's run: training physics, eval seed 1000 0.567 m/s straight, 0.381 toward random goals, fell 0/10 and 1/10; seed 7 0.576 / 0.339, fell 0 and 2 (walk_arrive_steady: 0.661-0.667 / 0.398-0.429, no falls): the randomisation costs 13 % of the straight speed. Held out (seed 7, in-distribution): strict_servo 0.433 / 0.272, fell 3/10 and 4/10; low_friction 0.618 / 0.318, fell 0 and 1; soft_contacts 0.554 / 0.283, fell 8/10 and 5/10 (walk_arrive_steady: 10/10 straight falls on strict_servo and on soft_contacts): fewer straight falls on tired servos, not enough anywhere for item 4; not kept"
+  note: "2 M frames, 12.7 min beside one or two trainings (AMD EPYC, one thread each), from walk_arrive_steady's run: training physics, eval seed 1000 0.567 m/s straight, 0.381 toward random goals, fell 0/10 and 1/10; seed 7 0.576 / 0.339, fell 0 and 2 (walk_arrive_steady: 0.661-0.667 / 0.398-0.429, no falls): the randomisation costs 13 % of the straight speed. Held out (seed 7, in-distribution): strict_servo 0.433 / 0.272, fell 3/10 and 4/10; low_friction 0.618 / 0.318, fell 0 and 1; soft_contacts 0.554 / 0.283, fell 8/10 and 5/10 (walk_arrive_steady: 10/10 straight falls on strict_servo and on soft_contacts): fewer straight falls on tired servos, not enough anywhere for item 4; not kept"
   claim: ""
   changes: [randomization]
 init_from: null  # the parent's result (init_from_parent)
