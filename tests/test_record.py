@@ -79,6 +79,7 @@ def test_bezlab_record_refuses_an_attempt_without_the_flights_asked_for(tmp_path
 
     from bezlab.cli import record_main
 
-    with pytest.raises(SystemExit, match="does not hold up when played back"):  # a walk never flies
-        record_main(["policy=walk", f"out={tmp_path / 'w.npz'}", "robots=2", "seconds=0.5", "min_flights=1"])
+    # 60 control steps cannot hold 100 flight phases (the shipped walk has a few brief ones)
+    with pytest.raises(SystemExit, match="does not hold up when played back"):
+        record_main(["policy=walk", f"out={tmp_path / 'w.npz'}", "robots=2", "seconds=0.5", "min_flights=100"])
     assert not (tmp_path / "w.npz").exists()

@@ -13,7 +13,7 @@ experiment:
   parent: skills/walk_thesis_pd_arrive
   init_from_parent: true
   change: "walk_thesis_pd_arrive's run trained on for 2 M more frames, the same rewards"
-  note: ""
+  note: "2 M frames, 26.4 min beside one training and the test suite (AMD EPYC, one thread each), from walk_thesis_pd_arrive's run: eval seed 1000 0.851 m/s straight, 0.468 toward random goals, fell 0/10 and 0/10; seed 7 0.856 / 0.425, fell 0 and 1; seed 2 (40) 0.858 / 0.496, fell 0/40 and 6/40; leg |da| 0.33 (walk_thesis_pd_arrive: 0.827-0.842 / 0.416-0.522, 1 random-goal fall in 60): 2 % faster straight, more random-goal falls; not shipped. The speed has flattened: 1.0 / 0.55 m/s need something other than more frames of these rewards"
   claim: ""
   changes: [algo.critic_warmup]
 init_from: null  # the parent's result (init_from_parent)
