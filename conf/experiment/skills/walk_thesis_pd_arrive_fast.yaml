@@ -1,0 +1,34 @@
+# @package _global_
+# Skill recipe: skills/walk_thesis_pd_arrive (shipped as policy:walk_thesis_pd: 0.83-0.84 m/s
+# straight, 0.42-0.52 toward random goals, 1 fall in 60; 2 M more frames of the same rewards
+# gained 2 %) trained on with the velocity reward twice as heavy (2 -> 4): beside the alive bonus,
+# uprightness and posture terms, speed is paid too little to reach the thesis's 1.0 m/s.
+# Target (issue 12): >= 1.0 m/s straight, >= 0.55 m/s toward random goals, fell <= 2/10.
+defaults:
+  - override /robot: thesis_pd
+  - override /sim: thesis
+  - _self_
+
+experiment:
+  name: skills/walk_thesis_pd_arrive_fast
+  parent: skills/walk_thesis_pd_arrive
+  init_from_parent: true
+  change: "from walk_thesis_pd_arrive's result: velocity_forward weight 2 -> 4, 2 M frames"
+  note: ""
+  claim: ""
+  changes: [algo.critic_warmup, task.rewards.velocity_forward.weight]
+init_from: null  # the parent's result (init_from_parent)
+algo:
+  critic_warmup: 0
+frames: 2_000_000
+task:
+  params:
+    goal_mode: mixed
+    fixed_share: 0.5
+  rewards:
+    velocity_forward: {weight: 4.0, max_speed: 1.5}
+    alive: {weight: 0.5}
+    goal_reached: {weight: 0.0}
+    fall: {weight: -30.0}
+  terminations:
+    goal_reached: {time_out: true}
