@@ -102,3 +102,17 @@ def test_contact_time_randomisation_softens_each_robot_s_contacts_by_its_draw():
     z = env.sim.qpos[:, 2]
     soft, hard = int(np.argmax(r)), int(np.argmin(r))
     assert z[soft] < z[hard] - 1e-4
+
+
+def test_the_critic_can_read_each_robots_randomised_physics_and_the_policy_cannot():
+    env = bezlab.make_env("walk", 4, ["randomization=ground_and_servos", "+task.critic_observations.physics={}"],
+                          seed=0)
+    plain = bezlab.make_env("walk", 4, ["randomization=ground_and_servos"], seed=0)
+    assert env.privileged_dim == 4 and env.obs_dim == plain.obs_dim  # friction, contact time, torque, speed
+    out = env.step(env.reset().set("action", torch.zeros(4, 18)))["next"]
+    r = out["randomization"]
+    drawn = torch.cat([r[k] for k in ("friction", "contact_time", "torque", "speed")], dim=-1)
+    torch.testing.assert_close(out["critic_observation"], drawn)
+    assert drawn[:, 1].std() > 0.1  # the robots' grounds differ, so the column tells them apart
+    with pytest.raises(ValueError, match="physics reads the randomised factors, and randomization is off"):
+        bezlab.make_env("walk", 2, ["+task.critic_observations.physics={}"])

@@ -275,6 +275,7 @@ class BezEnv(EnvBase):
                        start_xy=self.start_xy, action=self.action, prev_action=self.prev_action,
                        episode_step=self.episode_step, ball_start_xy=self.ball_start_xy)
         s.extras["ready_pose"] = self.ready_pose
+        s.extras["randomization"] = self.randomizer.values  # what each robot's episode was drawn with
         self._keep(prev_lin_vel=s.lin_vel_world)
         return s
 

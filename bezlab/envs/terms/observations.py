@@ -77,3 +77,14 @@ def foot_contacts(s: BezState) -> torch.Tensor:
 def last_action(s: BezState) -> torch.Tensor:
     """The action just applied (18): the policy choosing the next one sees its last choice."""
     return s.action
+
+
+@observation
+def physics(s: BezState) -> torch.Tensor:
+    """This episode's randomised physics factors (friction, contact time, servo torque...), in the
+    randomisation config's order; privileged, for the critic: the robot cannot measure them."""
+    values = s.extras.get("randomization")
+    if not values:
+        raise ValueError("the observation term physics reads the randomised factors, and randomization is off; "
+                         "choose a randomization (e.g. randomization=ground_and_servos) or drop the term")
+    return torch.cat(list(values.values()), dim=-1)

@@ -1,0 +1,39 @@
+# @package _global_
+# Skill recipe: skills/walk_arrive_robust (the shipped walk fine-tuned under
+# randomization=ground_and_servos: held out it fell less on tired servos, 3/10 instead of 10/10,
+# but still 8/10 on soft contacts, and it lost 13 % of its straight speed) with a privileged
+# critic that reads each robot's drawn physics (task.critic_observations.physics: friction,
+# contact time, stall torque, no-load speed) beside its true velocity and sole contacts. Under a
+# randomised ground the same state is worth different returns; a critic that cannot tell the
+# grounds apart averages them, and the policy's advantages are noise where it matters.
+# Target (issue 12, item 4): >= 80 % of every speed and at most one extra fall in 10 held out,
+# the training-physics targets kept (>= 0.6 m/s straight, >= 0.4 toward random goals, fell <= 1/10).
+defaults:
+  - override /randomization: ground_and_servos
+  - _self_
+
+experiment:
+  name: skills/walk_robust_critic
+  parent: skills/walk_arrive_robust
+  init_from_parent: false
+  change: "walk_arrive_robust with a critic that reads the drawn physics, the true velocity and the sole contacts"
+  note: ""
+  claim: ""
+  changes: [init_from, algo.critic_warmup, task.critic_observations]
+init_from: policy:walk
+algo:
+  critic_warmup: 10
+frames: 2_000_000
+task:
+  params:
+    goal_mode: mixed
+    fixed_share: 0.3
+  critic_observations:
+    lin_vel: {}
+    foot_contacts: {}
+    physics: {}
+  rewards:
+    velocity_forward: {max_speed: 0.7}
+    fall: {weight: -60.0}
+  terminations:
+    goal_reached: {time_out: true}
