@@ -1,0 +1,36 @@
+# @package _global_
+# Skill recipe: skills/walk_arrive_robust (the shipped walk fine-tuned 2 M frames under
+# randomization=ground_and_servos: held out it fell 3/10 straight on tired servos instead of
+# 10/10, still 8/10 on soft contacts, 13 % slower) trained twice as long, with the servos' loop
+# gain drawn too (kp x 0.7-1.1: physics=strict_servo's tired servos have kp 15 of 20, which
+# ground_and_servos never drew). A privileged critic that read the drawn physics
+# (skills/walk_robust_critic) did not help; more practice under the whole range might.
+# Target (issue 12, item 4): >= 80 % of every speed and at most one extra fall in 10 held out,
+# the training-physics targets kept (>= 0.6 m/s straight, >= 0.4 toward random goals, fell <= 1/10).
+defaults:
+  - override /randomization: ground_and_servos
+  - _self_
+
+experiment:
+  name: skills/walk_robust_long
+  parent: skills/walk_arrive_robust
+  init_from_parent: false
+  change: "walk_arrive_robust from policy:walk for 4 M frames instead of 2 M, servo kp drawn x 0.7-1.1"
+  note: ""
+  claim: ""
+  changes: [init_from, algo.critic_warmup, frames, randomization.kp]
+init_from: policy:walk
+algo:
+  critic_warmup: 10
+frames: 4_000_000
+randomization:
+  kp: {dist: uniform, low: 0.7, high: 1.1}
+task:
+  params:
+    goal_mode: mixed
+    fixed_share: 0.3
+  rewards:
+    velocity_forward: {max_speed: 0.7}
+    fall: {weight: -60.0}
+  terminations:
+    goal_reached: {time_out: true}
