@@ -14,7 +14,7 @@ experiment:
   parent: skills/kick_critic_smooth
   init_from_parent: true
   change: "from kick_critic_smooth's result: action rate -0.04 -> -0.1, 1 M frames"
-  note: ""
+  note: "1 M frames, 13.3 min beside three trainings (AMD EPYC, one thread each), from kick_critic_smooth's run (retrained this session: seed 1000 1.57 m/s, 10/10, fell 1/10, as its note): the return rose to about 770, then fell from 650 to 113 over its last 250 k frames (KL 0.17-0.30); eval seed 1000 1.34 m/s, 0/10 accurate, fell 3/10, leg |da| 0.11: the heavier action-rate penalty broke the kick; not kept"
   claim: ""
   changes: [task.rewards.action_rate.weight]
 init_from: null  # the parent's result (init_from_parent)

@@ -12,7 +12,7 @@ experiment:
   parent: skills/kick_critic_smooth
   init_from_parent: true
   change: "from kick_critic_smooth's result: fall -300 -> -600, 1 M frames"
-  note: ""
+  note: "1 M frames, 13.6 min beside three trainings (AMD EPYC, one thread each), from kick_critic_smooth's run: eval seed 1000 1.54 m/s, 10/10 accurate, fell 1/10; seed 7 1.53, 10/10, fell 1/10; seed 2 (40) 1.54, 36/40, fell 6/40; seed 3 (40) 1.52, 36/40, fell 3/40; leg |da| 0.18, 4.4-5.3 % saturated (the shipped kick on the same 100 attempts: 1.60-1.66 m/s, 100/100, 14 falls, |da| 0.13): 11 falls in 100 for 8 misses and a slower, rougher kick; not shipped"
   claim: ""
   changes: [task.rewards.fall.weight]
 init_from: null  # the parent's result (init_from_parent)

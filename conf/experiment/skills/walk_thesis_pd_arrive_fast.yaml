@@ -14,7 +14,7 @@ experiment:
   parent: skills/walk_thesis_pd_arrive
   init_from_parent: true
   change: "from walk_thesis_pd_arrive's result: velocity_forward weight 2 -> 4, 2 M frames"
-  note: ""
+  note: "2 M frames, 36.3 min beside two or three trainings (AMD EPYC, one thread each), from policy:walk_thesis_pd (shipped without its critic: algo.critic_warmup=10 retrained one first): eval seed 1000 0.657 m/s straight, 0.366 toward random goals, fell 0/10 and 1/10, leg |da| 0.29, 13 % saturated (policy:walk_thesis_pd: 0.827 / 0.457, 0 and 0): the heavier velocity reward made the walk slower, not faster; not kept"
   claim: ""
   changes: [algo.critic_warmup, task.rewards.velocity_forward.weight]
 init_from: null  # the parent's result (init_from_parent)
