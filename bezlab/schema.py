@@ -27,6 +27,7 @@ CHOICES = {  # field -> allowed values, for fields that no later layer checks be
     "logger.backend": ("csv", "tensorboard", "wandb"),
     "algo.activation": ACTIVATIONS,
     "algo.loss_critic_type": ("l1", "l2", "smooth_l1"),
+    "algo.clip_grad": ("joint", "per_network"),
     "algo.amp.loss_type": ("lsq", "bce"),
     "robot.feet": ("flat", "cleats"),
     "sim.backend": ("c", "warp"),
@@ -151,6 +152,7 @@ class Algo:
     entropy_coef: float = MISSING
     loss_critic_type: str = MISSING
     max_grad_norm: float = MISSING
+    clip_grad: str = "joint"  # joint: one norm over actor and critic; per_network: each its own
     normalize_advantage: bool = True
     reward_scale: float = 1.0
     amp: Optional[Amp] = None

@@ -70,3 +70,30 @@ def test_a_zero_entropy_weight_computes_no_entropy_term():
     cfg.algo.entropy_coef = 0.0
     PPO(actor, critic, norm, cfg.algo).update(batch.clone())
     assert changed(before, weights(actor))  # and the policy still learns without it
+
+
+def test_per_network_clipping_keeps_a_huge_critic_gradient_from_shrinking_the_actors():
+    grads = {}
+    for mode in ("joint", "per_network"):
+        cfg = compose_config("train", ["num_envs=4", "algo.hidden=[8,8]", f"algo.clip_grad={mode}"])
+        env = env_from_config(cfg, seed=0)
+        actor, critic, norm = make_actor_critic(env.obs_dim, env.action_spec, cfg.algo)
+        ppo = PPO(actor, critic, norm, cfg.algo)
+        critic_ids = {id(p) for p in ppo.loss.critic_network_params.values(True, True)}
+        assert sum(len(g) for g in ppo._clip_groups) == len(list(ppo.loss.parameters()))
+        actor_params = [p for p in ppo.loss.parameters() if id(p) not in critic_ids]
+        for p in ppo.loss.parameters():  # the actor's gradient norm well under 1, the critic's 1e3 per entry
+            p.grad = torch.full_like(p, 1e3 if id(p) in critic_ids else 1e-4)
+        before = torch.cat([p.grad.flatten() for p in actor_params]).norm()
+        assert float(ppo.clip_gradients()) > 1e3
+        grads[mode] = float(torch.cat([p.grad.flatten() for p in actor_params]).norm() / before)
+    assert grads["per_network"] == 1.0 and grads["joint"] < 1e-4  # joint: scaled with the critic's norm
+
+
+def test_clip_grad_names_its_allowed_values():
+    import pytest
+
+    from bezlab.schema import check_train
+
+    with pytest.raises(ValueError, match=r"algo.clip_grad must be one of \['joint', 'per_network'\]"):
+        check_train(compose_config("train", ["algo.clip_grad=each"]))

@@ -72,6 +72,21 @@ class PPO:
         self.advantage = GAE(gamma=algo["gamma"], lmbda=algo["lmbda"], value_network=critic)
         # fused: one kernel over all parameters (3x faster a step on CPU than the per-tensor loop)
         self.optim = torch.optim.Adam(self.loss.parameters(), lr=algo["lr"], fused=True)
+        self._clip_groups = self.clip_groups(algo.get("clip_grad", "joint"))
+
+    def clip_groups(self, mode: str) -> list[list[torch.Tensor]]:
+        """The parameter groups whose gradient norms are clipped one by one. `joint` (rsl_rl's
+        way): actor and critic together. `per_network`: each alone, so that a critic whose loss
+        is huge (a fall costing -1200) neither scales the actor's gradient down to nothing nor,
+        when its loss drops, lets Adam's slow second moment turn the actor's returning
+        gradient into a giant step (skills/kick_critic_steadiest diverged that way, KL 5-30)."""
+        if mode not in ("joint", "per_network"):
+            raise ValueError(f"algo.clip_grad must be one of ['joint', 'per_network'], got {mode!r}")
+        params = list(self.loss.parameters())
+        if mode == "joint":
+            return [params]
+        critic = {id(p) for p in self.loss.critic_network_params.values(True, True)}
+        return [[p for p in params if id(p) not in critic], [p for p in params if id(p) in critic]]
 
     def update(self, batch: TensorDictBase) -> dict[str, float]:
         """Shape rewards, normalise, GAE, then epochs of minibatches; the batch is [N, T]."""
@@ -101,7 +116,7 @@ class PPO:
                 check_finite("loss", loss.detach())
                 self.optim.zero_grad()
                 loss.backward()
-                grad_norm = torch.nn.utils.clip_grad_norm_(self.loss.parameters(), algo["max_grad_norm"])
+                grad_norm = self.clip_gradients()
                 check_finite("gradient norm", grad_norm)
                 self.optim.step()
                 kls.append(float(out["kl_approx"]))
@@ -113,6 +128,10 @@ class PPO:
         return {**metrics, "loss/objective": float(out["loss_objective"].detach()),
                 "loss/critic": float(out["loss_critic"].detach()), "kl": sum(kls) / len(kls), "lr": lr,
                 "grad_norm": float(grad_norm), "policy_std": float(batch["scale"].mean())}
+
+    def clip_gradients(self) -> torch.Tensor:
+        """Clip each group's gradient norm to `algo.max_grad_norm`; the largest norm before."""
+        return max(torch.nn.utils.clip_grad_norm_(group, self.algo["max_grad_norm"]) for group in self._clip_groups)
 
     def state_dict(self) -> dict:
         return {"optim": self.optim.state_dict(), "extensions": [e.state_dict() for e in self.extensions]}

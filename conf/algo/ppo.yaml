@@ -21,5 +21,6 @@ critic_warmup: 0           # first updates that train the critic only (init_from
 entropy_coef: 0.0
 loss_critic_type: l2
 max_grad_norm: 1.0
+clip_grad: joint           # joint: one gradient norm over actor and critic; per_network: each clipped alone
 normalize_advantage: true
 reward_scale: 1.0         # rewards are multiplied by this before the value estimate

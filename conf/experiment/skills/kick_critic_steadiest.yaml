@@ -13,7 +13,7 @@ experiment:
   parent: skills/kick_critic_steadier
   init_from_parent: true
   change: "from kick_critic_steadier's result: fall -600 -> -1200, 1 M frames"
-  note: ""
+  note: "1 M frames, 7.5 min beside two trainings (AMD EPYC, one thread each), from kick_critic_steadier's run: diverged: the critic's loss rose to 1e4 and its gradient norm to 1e3-5e4, which (clipped together with the actor's, algo.clip_grad=joint) scaled the actor's gradient down and then, as it fell again, let Adam take giant actor steps: KL 5-30 from 140 k frames on; eval seed 1000 1.59 m/s, 10/10, fell 6/10; not kept (skills/kick_critic_steadiest_clipped clips the two networks apart)"
   claim: ""
   changes: [task.rewards.fall.weight]
 init_from: null  # the parent's result (init_from_parent)
