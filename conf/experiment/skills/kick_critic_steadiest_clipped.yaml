@@ -13,7 +13,7 @@ experiment:
   parent: skills/kick_critic_steadier
   init_from_parent: true
   change: "from kick_critic_steadier's result: fall -600 -> -1200 (as skills/kick_critic_steadiest) with actor and critic gradients clipped apart (algo.clip_grad=per_network), 1 M frames"
-  note: ""
+  note: "1 M frames, 9 min beside two trainings (AMD EPYC, one thread each), from kick_critic_steadier's run: stable (KL 0.015-0.035, return 500-780, where kick_critic_steadiest diverged); eval seed 1000 1.30 m/s, 10/10 accurate, fell 0/10; seed 7 1.28, 10/10, fell 0/10; seed 2 (40) 1.30, 36/40, fell 3/40; leg |da| 0.19, 3.3-3.9 % saturated: 3 falls in 60, the fewest of the default-servo kicks, for a ball 20 % slower than the shipped kick's (1.5 m/s not met); not shipped"
   claim: ""
   changes: [algo.clip_grad, task.rewards.fall.weight]
 init_from: null  # the parent's result (init_from_parent)
