@@ -13,7 +13,7 @@ experiment:
   parent: skills/kick_critic_steadiest_clipped
   init_from_parent: true
   change: "from kick_critic_steadiest_clipped's result: ball_velocity_forward weight 3 -> 6, 1 M frames"
-  note: ""
+  note: "1 M frames, 7.4 min beside two trainings (AMD EPYC, one thread each), from kick_critic_steadiest_clipped's run: eval seed 1000 1.27 m/s, 9/10 accurate, fell 1/10; seed 7 1.36, 10/10, fell 0/10; leg |da| 0.14 (its parent: 1.28-1.30, 10/10, 0/10, |da| 0.19): smoother, no faster; not shipped"
   claim: ""
   changes: [task.rewards.ball_velocity_forward.weight]
 init_from: null  # the parent's result (init_from_parent)
