@@ -1,0 +1,36 @@
+# @package _global_
+# Skill recipe: skills/walk_thesis_pd_arrive_more (2 M more frames of the shipped thesis-physics
+# walk's own rewards, from its run: 2 % faster) started from the shipped policy instead
+# (init_from=policy:walk_thesis_pd: its actor and normaliser, a fresh critic and a fresh Adam).
+# Two fine-tunes from the shipped policy with changed rewards (walk_thesis_pd_arrive_fast,
+# walk_thesis_pd_stride) both walked slower than it (0.63-0.66 m/s instead of 0.83): this recipe
+# tells whether the start, not the rewards, costs the speed.
+# Target (issue 12): >= 1.0 m/s straight, >= 0.55 m/s toward random goals, fell <= 2/10.
+defaults:
+  - override /robot: thesis_pd
+  - override /sim: thesis
+  - _self_
+
+experiment:
+  name: skills/walk_thesis_pd_refine
+  parent: skills/walk_thesis_pd_arrive_more
+  init_from_parent: false
+  change: "walk_thesis_pd_arrive_more from the shipped policy (fresh critic, critic_warmup 10) instead of its run"
+  note: ""
+  claim: ""
+  changes: [init_from, algo.critic_warmup]
+init_from: policy:walk_thesis_pd
+algo:
+  critic_warmup: 10
+frames: 2_000_000
+task:
+  params:
+    goal_mode: mixed
+    fixed_share: 0.5
+  rewards:
+    velocity_forward: {max_speed: 1.5}
+    alive: {weight: 0.5}
+    goal_reached: {weight: 0.0}
+    fall: {weight: -30.0}
+  terminations:
+    goal_reached: {time_out: true}
