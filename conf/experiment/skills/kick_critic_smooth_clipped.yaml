@@ -15,7 +15,7 @@ experiment:
   parent: skills/kick_critic_smooth
   init_from_parent: false
   change: "kick_critic_smooth with actor and critic gradients clipped apart (algo.clip_grad=per_network)"
-  note: ""
+  note: "1 M frames, 6.4 min beside one training (AMD EPYC, one thread each), from kick_steady_critic's run (the one kick_critic_smooth started from this session): eval seed 1000 1.33 m/s, 9/10 accurate, fell 2/10; seed 7 1.32, 8/10, fell 3/10; leg |da| 0.18 (kick_critic_smooth, clipped jointly: 1.57, 10/10, 1/10 and 1.52, 9/10, 2/10): clipping per network made this recipe slower and less accurate, so it stays an option for huge penalties and joint stays the default; not kept"
   claim: ""
   changes: [algo.clip_grad]
 init_from: null  # a run of skills/kick_steady_critic, on the command line
