@@ -15,7 +15,7 @@ experiment:
   parent: skills/walk_thesis_pd_refine
   init_from_parent: false
   change: "walk_thesis_pd_refine with the fresh critic trained alone for 60 updates (240 k frames) instead of 10"
-  note: ""
+  note: "2 M frames, 22.7 min beside one training (AMD EPYC, one thread each), from policy:walk_thesis_pd: eval seed 1000 0.764 m/s straight, 0.449 toward random goals, fell 0/10 and 0/10; seed 7 0.773 / 0.383, fell 0 and 0; leg |da| 0.38 (0.689 / 0.337, fell 2 and 2, at 0.75 M frames; walk_thesis_pd_refine with 10 critic-only updates: 0.680 / 0.429; policy:walk_thesis_pd: 0.827-0.842 / 0.416-0.457): the longer warm-up wins back part of what the fresh critic costs, not all of it; not kept"
   claim: ""
   changes: [algo.critic_warmup]
 init_from: policy:walk_thesis_pd
