@@ -97,3 +97,7 @@ def test_clip_grad_names_its_allowed_values():
 
     with pytest.raises(ValueError, match=r"algo.clip_grad must be one of \['joint', 'per_network'\]"):
         check_train(compose_config("train", ["algo.clip_grad=each"]))
+    cfg = compose_config("train", ["num_envs=2", "algo.hidden=[8,8]", "algo.clip_grad=each"])  # unchecked
+    env = env_from_config(cfg, seed=0)
+    with pytest.raises(ValueError, match=r"algo.clip_grad must be one of \['joint', 'per_network'\]"):
+        PPO(*make_actor_critic(env.obs_dim, env.action_spec, cfg.algo), cfg.algo)

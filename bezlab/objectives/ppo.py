@@ -29,6 +29,8 @@ from torchrl.modules import set_recurrent_mode
 from torchrl.objectives import ClipPPOLoss
 from torchrl.objectives.value import GAE
 
+from bezlab.schema import CHOICES
+
 
 def adapt_lr(optim: torch.optim.Optimizer, kl: float, algo: Mapping) -> float:
     """rl_games' adaptive rule: shrink lr when KL overshoots 2x the target, grow it below half."""
@@ -80,8 +82,8 @@ class PPO:
         is huge (a fall costing -1200) neither scales the actor's gradient down to nothing nor,
         when its loss drops, lets Adam's slow second moment turn the actor's returning
         gradient into a giant step (skills/kick_critic_steadiest diverged that way, KL 5-30)."""
-        if mode not in ("joint", "per_network"):
-            raise ValueError(f"algo.clip_grad must be one of ['joint', 'per_network'], got {mode!r}")
+        if mode not in CHOICES["algo.clip_grad"]:  # PPO is built from unchecked configs too
+            raise ValueError(f"algo.clip_grad must be one of {list(CHOICES['algo.clip_grad'])}, got {mode!r}")
         params = list(self.loss.parameters())
         if mode == "joint":
             return [params]
