@@ -136,6 +136,7 @@ class Algo:
     lstm_hidden: Optional[int] = None
     activation: str = MISSING
     init_std: float = MISSING
+    init_from_std: Optional[float] = None  # with init_from: the std to explore with (null: the saved one)
     init_action_gain: float = MISSING
     horizon: int = MISSING
     epochs: int = MISSING
@@ -224,6 +225,7 @@ RANGES = [
     ("algo.hidden", lambda v: len(v) >= 1 and min(v) >= 1, "a non-empty list of positive layer sizes"),
     ("algo.lstm_hidden", lambda v: v >= 1, "a positive integer, or null for no LSTM"),
     ("algo.init_std", lambda v: v > 0, "positive"),
+    ("algo.init_from_std", lambda v: v > 0, "positive, or null to keep the std init_from saved"),
     ("algo.horizon", lambda v: v >= 1, "an integer >= 1 (control steps per robot per batch)"),
     ("algo.epochs", lambda v: v >= 1, "an integer >= 1"),
     ("algo.minibatch", lambda v: v >= 1, "an integer >= 1"),

@@ -31,7 +31,7 @@ from tqdm import tqdm
 from bezlab.curricula import Curriculum
 from bezlab.curricula.curriculum import rewards_it_sets
 from bezlab.envs.factory import compose_config, config_dir, env_from_config
-from bezlab.nn.models import lstm_of, make_actor_critic, recurrent_env
+from bezlab.nn.models import lstm_of, make_actor_critic, recurrent_env, set_policy_std
 from bezlab.objectives.amp.extension import AMPStyle
 from bezlab.objectives.ppo import PPO
 from bezlab.schema import check_train
@@ -166,8 +166,11 @@ def _train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None) -> dict:
         load_weights(actor, start["actor"], f"init_from={cfg.init_from}")
         if "critic" in start:
             load_weights(critic, start["critic"], f"init_from={cfg.init_from}")
-        else:  # a shipped policy keeps its actor only
-            log.info("init_from=%s has no critic: the critic starts fresh", cfg.init_from)
+        else:  # policies shipped before 2026-12-21 kept their actor only
+            log.info("init_from=%s has no critic: the critic starts fresh (algo.critic_warmup trains it "
+                     "alone first)", cfg.init_from)
+        if cfg.algo.get("init_from_std") is not None:  # explore less around the policy it starts from
+            set_policy_std(actor, cfg.algo.init_from_std)
     amp = None
     if amp_cfg is not None:  # a discriminator to start from is read here, where the run dirs are
         judge = checkpoint.load(amp_cfg.discriminator_from) if amp_cfg.get("discriminator_from") else None

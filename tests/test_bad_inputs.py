@@ -221,6 +221,7 @@ def test_a_non_finite_loss_stops_training_and_keeps_the_last_good_checkpoint(tmp
     ("algo.horizon=0", "algo.horizon must be an integer >= 1"),
     ("checkpoint_every=0", "checkpoint_every must be an integer >= 1"),
     ("algo.gamma=1.5", r"algo.gamma must be in \[0, 1\]"),
+    ("algo.init_from_std=-1", "algo.init_from_std must be positive, or null"),
     ("algo.reward_scale=nan", "algo.reward_scale must be a finite number"),
     ("collector.kind=fast", r"collector.kind must be one of \['sync', 'multisync'\]"),
     ("sim.solver=magic", "sim.solver must be one of"),

@@ -54,6 +54,24 @@ def test_init_from_a_shipped_policy_keeps_its_actor_under_a_fresh_critic(tmp_pat
     assert linear and all(torch.equal(actor[k], shipped["actor"][k]) for k in linear)
 
 
+def test_init_from_std_resets_the_exploration_of_the_policy_it_starts_from(tmp_path):
+    shipped = checkpoint.load(policies.path("walk"))
+    saved = [v for k, v in shipped["actor"].items() if k.endswith("state_independent_scale")]
+    assert len(saved) == 1 and saved[0].exp().min() > 0.15  # the shipped walk explores with std ~0.25
+    cfg = compose_config("train", [*shipped["overrides"], "num_envs=8", "algo.horizon=8", "frames=128",
+                                   "init_from=policy:walk", "algo.init_from_std=0.05", "algo.critic_warmup=100",
+                                   "eval.episodes=0", "record.steps=0"])
+    train(cfg, tmp_path)
+    env = env_from_config(cfg, seed=0)
+    actor, _, _ = make_actor_critic(env.obs_dim, env.action_spec, cfg.algo)
+    actor.load_state_dict(checkpoint.load(tmp_path)["actor"])
+    with torch.no_grad():
+        out = actor(env.reset())
+    assert torch.allclose(out["scale"], torch.full_like(out["scale"], 0.05))  # every action, every robot
+    linear = [k for k in shipped["actor"] if k.endswith("weight")]
+    assert all(torch.equal(checkpoint.load(tmp_path)["actor"][k], shipped["actor"][k]) for k in linear)
+
+
 def test_a_zero_entropy_weight_computes_no_entropy_term():
     cfg = compose_config("train", ["num_envs=8", "algo.horizon=8", "algo.minibatch=64", "algo.hidden=[16,16]"])
     env = env_from_config(cfg, seed=0)

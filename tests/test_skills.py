@@ -17,6 +17,7 @@ from bezlab.envs.factory import compose_config, config_dir, env_from_config
 from bezlab.evaluation.episodes import run_episodes
 from bezlab.evaluation.policy import load_policy, profile_of
 from bezlab.robot.mjcf import links
+from bezlab.training import checkpoint
 
 THESIS = ["robot=thesis_pd", "sim=thesis", "~task.terminations.fall"]
 
@@ -112,18 +113,30 @@ def test_an_unknown_policy_names_the_shipped_ones():
         eval_main(["policy=no_such_skill"])
 
 
-def test_ship_keeps_the_policy_only(tmp_path):
+def test_ship_keeps_the_policy_and_a_half_precision_critic_to_fine_tune_under(tmp_path):
     from bezlab.train import train
 
+    tiny = ["num_envs=4", "algo.horizon=8", "algo.minibatch=32", "algo.hidden=[8,8]", "frames=64",
+            "eval.episodes=0", "record.steps=0"]
     run = tmp_path / "run"
-    train(compose_config("train", ["num_envs=4", "algo.horizon=8", "algo.minibatch=32", "algo.hidden=[8,8]",
-                                   "frames=64", "eval.episodes=0", "record.steps=0"]), run)
+    train(compose_config("train", tiny), run)
     path = policies.ship(run, "tiny", tmp_path)
     shipped = torch.load(path, weights_only=True)
-    assert "critic" not in shipped and "optim" not in shipped and "actor" in shipped
+    assert "optim" not in shipped and "actor" in shipped
+    trained = checkpoint.load(run)["critic"]
+    layers = [k for k in trained if k.endswith((".weight", ".bias"))]
+    assert layers and all(shipped["critic"][k].dtype == torch.float16 for k in layers)
+    stats = [k for k in trained if k not in layers]  # the normaliser's statistics stay exact
+    assert stats and all(torch.equal(shipped["critic"][k], trained[k]) for k in stats)
     env, actor, _ = load_policy(str(path), 2)
     out = env.step(actor(env.reset()))
     assert torch.isfinite(out["next", "observation"]).all()
+    # a fine-tune from it starts under that critic: with the actor frozen by a warm-up and lr 0,
+    # the critic it saves is the shipped one (to half precision), not a fresh one
+    train(compose_config("train", [*tiny, f"init_from={path}", "algo.lr=0", "algo.critic_warmup=100"]),
+          tmp_path / "fine")
+    fine = checkpoint.load(tmp_path / "fine")["critic"]
+    assert all(torch.allclose(fine[k], trained[k], atol=1e-3, rtol=1e-3) for k in layers)
 
 
 @pytest.mark.parametrize("name", policies.available())

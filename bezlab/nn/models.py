@@ -32,6 +32,16 @@ def mlp(obs_dim: int, out: int, algo: Mapping) -> MLP:
                activation_class=_activation(algo["activation"]))
 
 
+def set_policy_std(actor: nn.Module, std: float) -> None:
+    """Set the std of a policy from `make_actor_critic` (its state-independent scale) to `std`
+    on every action, e.g. to fine-tune a pretrained policy near its deterministic behaviour."""
+    scales = [m for m in actor.modules() if isinstance(m, AddStateIndependentNormalScale)]
+    if len(scales) != 1:
+        raise ValueError(f"expected one state-independent std in the policy, found {len(scales)}")
+    with torch.no_grad():  # exp(parameter) is the std (the module's default "exp" mapping)
+        scales[0].state_independent_scale.fill_(math.log(float(std)))
+
+
 def make_actor_critic(obs_dim: int, action_spec, algo: Mapping, privileged_dim: int = 0):
     """(actor, critic, norm): a tanh-squashed Gaussian policy whose std is a learned,
     state-independent parameter (rl_games' fixed_sigma) starting at `algo.init_std`, a value

@@ -1,9 +1,11 @@
 """Pretrained skills that install with bezlab: `bezlab-eval policy=walk`, `bezlab-play
 policy=kick`, `bezlab-export policy=walk` run them on a fresh install, with no training.
 
-Each `<name>.pt` holds a trained actor with its observation normaliser (no critic, no optimiser
-state), the config that made it, and where it came from: `python -m bezlab.policies <run dir>
-<name>` writes one from a training run's checkpoint. They load like checkpoints, with
+Each `<name>.pt` holds a trained actor with its observation normaliser, the config that made it,
+and where it came from: `python -m bezlab.policies <run dir> <name>` writes one from a training
+run's checkpoint. Policies shipped since 2026-12-21 also keep their critic, its layers in half
+precision (no optimiser state; under 1 MB in all), so `init_from=policy:<name>` fine-tunes under
+the critic that trained it instead of a fresh one. They load like checkpoints, with
 `torch.load(weights_only=True)`.
 """
 
@@ -43,9 +45,16 @@ def ship(run: str | Path, name: str, out_dir: str | Path | None = None) -> Path:
     if not ckpt.get("final", False):
         raise ValueError(f"{run} is not a finished run (its checkpoint is not final)")
     policy = {k: ckpt[k] for k in KEPT if k in ckpt}
+    if "critic" in ckpt:  # half precision: half the bytes, and a critic to fine-tune under
+        policy["critic"] = {k: half_layer(k, v) for k, v in ckpt["critic"].items()}
     policy["final"] = True
     policy["source"] = str(checkpoint.resolve(run))
     return checkpoint.save_atomic(policy, Path(out_dir or folder()) / f"{name}.pt")
+
+
+def half_layer(key: str, value):
+    """A layer's weight or bias in float16; anything else (the normaliser's statistics) as it is."""
+    return value.half() if key.endswith((".weight", ".bias")) and value.is_floating_point() else value
 
 
 def main(argv: list[str] | None = None) -> None:
