@@ -1,0 +1,39 @@
+# @package _global_
+# Skill recipe: skills/kick_steady (the shipped kick's recipe) with the policy's std reset to 0.1
+# at the start (the shipped kick explores with std ~0.27 before the tanh, 0.27 rad of joint target
+# at action scale 1, drawn anew each 1/120 s step). bezlab-eval runs the policy deterministically
+# (its mean) and the kick falls after 14 of 100 attempts: with less noise in training, the fall
+# penalty acts on attempts closer to the ones measured.
+# Target (issue 12): >= 1.5 m/s, 10/10 accurate, fell <= 1/10.
+defaults:
+  - override /task: kick
+  - _self_
+
+experiment:
+  name: skills/kick_calm
+  parent: skills/kick_steady
+  init_from_parent: false
+  change: "kick_steady with the policy's std reset to 0.1 (algo.init_from_std)"
+  note: ""
+  claim: ""
+  changes: [algo.init_from_std]
+init_from: policy:kick
+algo:
+  critic_warmup: 10
+  init_from_std: 0.1
+frames: 1_500_000
+task:
+  episode_length_s: 3.0
+  rewards:
+    velocity_to_ball: {weight: 1.0, max_speed: 0.5, until_kicked: 0.05}
+    ball_velocity_forward: {weight: 3.0, min_speed: 0.0, max_speed: 1.8}
+    win: {weight: 0.2, bonus: 100.0, time_scaled: false}
+    velocity_after_kick: {weight: -0.5, distance: 0.1}
+    height_after_kick: {weight: -5.0, target: 0.32, distance: 0.1}
+    alive: {weight: 0.3}
+    upright: {weight: 0.2}
+    fall: {weight: -300.0}
+    action_rate: {weight: -0.01}
+  terminations:
+    ball_in_goal: null
+    too_far: null
