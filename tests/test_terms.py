@@ -133,3 +133,19 @@ def test_one_fall_height_moves_every_fall_term_of_a_task():
     heights = {t.name: t.params["height"] for t in [*env.reward_terms, *env.term_terms] if "height" in t.params}
     assert heights == {"fall": 0.25}  # the reward and the termination of the same name
     assert [t.params["height"] for t in env.reward_terms if t.name == "fall"] == [0.25]
+
+
+def test_binding_leaves_zero_weight_rewards_out_but_still_checks_their_params():
+    from bezlab.envs.terms import binding
+
+    task = {"rewards": {"alive": {"weight": 0.5}, "upright": {"weight": 0.0}, "torque": {"weight": 0.0}},
+            "keep_rewards": ["torque"]}
+    terms, weights = binding.rewards(task)
+    assert [t.name for t in terms] == ["alive", "torque"] and weights == [0.5, 0.0]
+    with pytest.raises(ValueError, match="task.rewards.upright"):  # off, yet a typo in it is an error
+        binding.rewards({"rewards": {"upright": {"weight": 0.0, "no_such_param": 1}}})
+    with pytest.raises(ValueError, match=r"task.keep_rewards names \['nope'\]"):
+        binding.rewards({**task, "keep_rewards": ["nope"]})
+    terms, time_out = binding.terminations({"terminations": {"fall": {"height": 0.2}, "goal_reached": {
+        "distance": 0.1, "time_out": True}, "too_far": None}})
+    assert [t.name for t in terms] == ["fall", "goal_reached"] and time_out == [False, True]

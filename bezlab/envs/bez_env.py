@@ -25,19 +25,13 @@ from bezlab.envs.backends import make_sim, resolved, sim_device
 from bezlab.envs.sim import build_model
 from bezlab.envs.state import BezState, read_state
 from bezlab.envs.tasks import TASKS
-from bezlab.envs.terms import OBSERVATIONS, REWARDS, TERMINATIONS
+from bezlab.envs.terms import REWARDS, TERMINATIONS, binding
 from bezlab.envs.terms.registry import config_number
 from bezlab.motion.features import AMP_OBS_DIM, amp_observation_from_sim
 from bezlab.robot import constants as C
 
 # A robot whose speed exceeds this is numerically exploding: reset it rather than go on.
 MAX_SPEED = 1e3
-
-
-def _params(cfg: Mapping | None, field: str) -> dict:
-    if cfg is not None and not isinstance(cfg, Mapping):
-        raise ValueError(f"{field} must be a mapping of parameters, got {cfg!r}")
-    return {} if cfg is None else dict(cfg)
 
 
 class BezEnv(EnvBase):
@@ -76,7 +70,7 @@ class BezEnv(EnvBase):
         if not 0 < self.action_scale <= math.pi:
             raise ValueError(f"task.action_scale must lie in (0, pi], got {self.action_scale}")
         self.contact_height = config_number(task_cfg["contact_height"], "task.contact_height")
-        self.reset_cfg = _params(task_cfg["reset"], "task.reset")
+        self.reset_cfg = binding.params(task_cfg["reset"], "task.reset")
         self.joint_noise, self.yaw_range = (config_number(self.reset_cfg.get(k, 0.0), f"task.reset.{k}")
                                             for k in ("joint_noise", "yaw_range"))
         self.sim = sim = make_sim(build_model(robot_cfg, sim_cfg, with_ball=self.task.uses_ball), sim_cfg, num_envs)
@@ -150,51 +144,11 @@ class BezEnv(EnvBase):
         self._action_gain = self._action_scale * self._free
 
     def _configure_terms(self, task_cfg: Mapping) -> None:
-        obs_cfg = task_cfg.get("observations") or {}
-        if not obs_cfg:
-            raise ValueError(f"task.observations is empty; available terms: {sorted(OBSERVATIONS)}")
-        self.obs_terms, self._noise_per_term = [], []
-        for name, p in obs_cfg.items():
-            if p is None:  # `task.observations.<term>=null` switches a term off (ablations)
-                continue
-            p = _params(p, f"task.observations.{name}")
-            self._noise_per_term.append(config_number(p.pop("noise", 0.0), f"task.observations.{name}.noise"))
-            self.obs_terms.append(OBSERVATIONS.bind(name, p, "task.observations"))
-        if not self.obs_terms:
-            raise ValueError(f"task.observations switches every term off; available terms: {sorted(OBSERVATIONS)}")
-        # the critic's group: privileged terms (true velocity, contacts...) it reads beside the
-        # policy's observation, noiseless; the policy never sees them
-        self.critic_terms = [OBSERVATIONS.bind(name, _params(p, f"task.critic_observations.{name}"),
-                                               "task.critic_observations")
-                             for name, p in (task_cfg.get("critic_observations") or {}).items() if p is not None]
-        self.reward_terms, self.reward_weights = [], []
-        keep = set(task_cfg.get("keep_rewards") or [])  # computed at weight 0: a curriculum switches them on
-        unknown = keep - set(task_cfg.get("rewards") or {})
-        if unknown:
-            raise ValueError(f"task.keep_rewards names {sorted(unknown)}, not in task.rewards")
-        for name, p in (task_cfg.get("rewards") or {}).items():
-            p = _params(p, f"task.rewards.{name}")
-            if "weight" not in p:
-                raise ValueError(f"task.rewards.{name} needs a weight")
-            weight = config_number(p.pop("weight"), f"task.rewards.{name}.weight")
-            term = REWARDS.bind(name, p, "task.rewards")
-            if weight != 0.0 or name in keep:  # a zero weight costs nothing
-                self.reward_terms.append(term)
-                self.reward_weights.append(weight)
+        self.obs_terms, self._noise_per_term = binding.observations(task_cfg)
+        self.critic_terms = binding.critic_observations(task_cfg)
+        self.reward_terms, self.reward_weights = binding.rewards(task_cfg)
         self._reward_w = torch.tensor(self.reward_weights, device=self.device)  # [terms], multiplies the stacked values
-        # a termination with `time_out: true` ends the episode as the time limit does (truncated:
-        # the value is bootstrapped past it), Isaac Lab's convention: reaching a goal ends the
-        # attempt without costing the robot the rewards it would have gone on earning
-        self.term_terms, time_out = [], []
-        for name, p in (task_cfg.get("terminations") or {}).items():
-            if p is None:  # `task.terminations.<term>=null` switches it off
-                continue
-            p = _params(p, f"task.terminations.{name}")
-            flag = p.pop("time_out", False)
-            if not isinstance(flag, bool):
-                raise ValueError(f"task.terminations.{name}.time_out must be true or false, got {flag!r}")
-            self.term_terms.append(TERMINATIONS.bind(name, p, "task.terminations"))
-            time_out.append(flag)
+        self.term_terms, time_out = binding.terminations(task_cfg)
         self._term_time_out = torch.tensor(time_out, dtype=torch.bool, device=self.device)
         self._reward_names = [t.name for t in self.reward_terms]
         self._term_names = [t.name for t in self.term_terms]
