@@ -34,13 +34,14 @@ def test_critic_warmup_trains_the_critic_only_then_both():
     actor, critic, norm = make_actor_critic(env.obs_dim, env.action_spec, cfg.algo)
     ppo = PPO(actor, critic, norm, cfg.algo)
     lr = ppo.optim.param_groups[0]["lr"]
-    a0, c0 = weights(actor), weights(critic)
+    a0, c0, n0 = weights(actor), weights(critic), {k: v.clone() for k, v in norm.state_dict().items()}
     ppo.update(rollout(env, actor))
     a1, c1 = weights(actor), weights(critic)
     assert not changed(a0, a1) and changed(c0, c1)
+    assert not changed(n0, norm.state_dict())  # the policy's normaliser too: the policy acts as before
     assert ppo.optim.param_groups[0]["lr"] == lr  # no KL to adapt to while the actor stands still
     ppo.update(rollout(env, actor))
-    assert changed(a1, weights(actor))
+    assert changed(a1, weights(actor)) and changed(n0, norm.state_dict())
 
 
 def test_init_from_a_shipped_policy_keeps_its_actor_under_a_fresh_critic(tmp_path):
@@ -49,9 +50,9 @@ def test_init_from_a_shipped_policy_keeps_its_actor_under_a_fresh_critic(tmp_pat
                                    "init_from=policy:walk", "algo.critic_warmup=100", "eval.episodes=0",
                                    "record.steps=0"])
     train(cfg, tmp_path)
-    actor = checkpoint.load(tmp_path)["actor"]
-    linear = [k for k in shipped["actor"] if k.endswith("weight")]
-    assert linear and all(torch.equal(actor[k], shipped["actor"][k]) for k in linear)
+    actor = checkpoint.load(tmp_path)["actor"]  # weights and normaliser: the policy acts as shipped
+    assert actor.keys() == shipped["actor"].keys()
+    assert all(torch.equal(actor[k], shipped["actor"][k]) for k in actor)
 
 
 def test_init_from_std_resets_the_exploration_of_the_policy_it_starts_from(tmp_path):

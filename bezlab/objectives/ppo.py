@@ -96,7 +96,9 @@ class PPO:
         metrics: dict[str, float] = {}
         for ext in self.extensions:
             metrics |= ext.shape_reward(batch)
-        self.norm.update(batch["observation"])
+        warming = self.updates < self.critic_warmup
+        if not warming:  # a warm-up leaves the policy as it was, its observation normaliser included
+            self.norm.update(batch["observation"])
         for key, norm in getattr(self.critic, "extra_norms", {}).items():  # the critic's privileged group
             norm.update(batch[key])
         batch["next", "reward"] = batch["next", "reward"] * algo["reward_scale"]
@@ -113,7 +115,6 @@ class PPO:
             for idx in torch.randperm(data.shape[0], device=data.device).split(rows):
                 with set_recurrent_mode(self.recurrent):
                     out = self.loss(data[idx])
-                warming = self.updates < self.critic_warmup
                 loss = sum(v for k, v in out.items() if k.startswith("loss_") and (k == "loss_critic" or not warming))
                 check_finite("loss", loss.detach())
                 self.optim.zero_grad()
