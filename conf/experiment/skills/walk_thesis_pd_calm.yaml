@@ -15,7 +15,7 @@ experiment:
   parent: skills/walk_thesis_pd_refine_warm
   init_from_parent: false
   change: "walk_thesis_pd_refine_warm with the policy's std reset to 0.1 (algo.init_from_std)"
-  note: ""
+  note: "2 M frames, 23.6 min beside one or two trainings (AMD EPYC, one thread each), from policy:walk_thesis_pd: eval seed 7 0.827 m/s straight, 0.433 toward random goals, fell 0/10 and 0/10; seed 1000 0.822 / 0.468, fell 0 and 0; seed 2 (40) 0.808 / 0.522, fell 1/40 and 1/40; leg |da| 0.37, 5.0 % saturated (walk_thesis_pd_refine_warm, the same with the saved std ~0.30: seed 7 0.773 / 0.383, seed 1000 0.764 / 0.449; policy:walk_thesis_pd: 0.842 / 0.416, 0.827 / 0.457, seed 2 0.835 / 0.522): the calmer fine-tune wins back what the fresh critic cost, no faster than the walk it started from; not kept"
   claim: ""
   changes: [algo.init_from_std]
 init_from: policy:walk_thesis_pd
