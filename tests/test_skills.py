@@ -139,6 +139,27 @@ def test_ship_keeps_the_policy_and_a_half_precision_critic_to_fine_tune_under(tm
     assert all(torch.allclose(fine[k], trained[k], atol=1e-3, rtol=1e-3) for k in layers)
 
 
+def test_a_critic_fitted_to_a_shipped_policy_is_attached_and_a_changed_actor_refused(tmp_path):
+    from bezlab.train import train
+
+    tiny = ["num_envs=4", "algo.horizon=8", "algo.minibatch=32", "algo.hidden=[8,8]", "frames=64",
+            "eval.episodes=0", "record.steps=0"]
+    train(compose_config("train", tiny), tmp_path / "run")
+    shipped = policies.ship(tmp_path / "run", "tiny", tmp_path / "v1")
+    # the actor frozen (the warm-up outlasts the run): only the critic learns
+    train(compose_config("train", [*tiny, f"init_from={shipped}", "algo.critic_warmup=1000", "seed=1"]),
+          tmp_path / "fit")
+    out = policies.attach_critic(tmp_path / "fit", "tiny", tmp_path / "v2", policy_file=shipped)
+    before, after, fit = (torch.load(p, weights_only=True) for p in (shipped, out, tmp_path / "fit" / "checkpoint.pt"))
+    assert all(torch.equal(after["actor"][k], before["actor"][k]) for k in before["actor"])
+    assert after["config"] == before["config"] and after["frames"] == before["frames"]
+    assert all(torch.equal(after["critic"][k], policies.half_layer(k, v)) for k, v in fit["critic"].items())
+    assert not all(torch.equal(after["critic"][k], before["critic"][k]) for k in before["critic"])
+    train(compose_config("train", [*tiny, f"init_from={shipped}", "seed=1"]), tmp_path / "moved")
+    with pytest.raises(ValueError, match="changed policy 'tiny'.s actor"):  # a run that trained the actor
+        policies.attach_critic(tmp_path / "moved", "tiny", tmp_path / "v3", policy_file=shipped)
+
+
 @pytest.mark.parametrize("name", policies.available())
 def test_each_shipped_policy_loads_takes_a_step_and_is_small(name):
     path = policies.path(name)

@@ -52,6 +52,30 @@ def ship(run: str | Path, name: str, out_dir: str | Path | None = None) -> Path:
     return checkpoint.save_atomic(policy, Path(out_dir or folder()) / f"{name}.pt")
 
 
+def attach_critic(run: str | Path, name: str, out_dir: str | Path | None = None,
+                  policy_file: str | Path | None = None) -> Path:
+    """Give the shipped policy `name` the critic of `run`, a run that fitted one to it with its
+    actor frozen (`init_from=policy:<name> algo.critic_warmup=<more updates than the run has>`):
+    the actor, its normaliser, config and provenance stay as shipped, so every result measured
+    of the policy still holds; a fine-tune from it then starts under a critic that knows it.
+    `policy_file`: the policy to read instead of the shipped `name`."""
+    import torch
+
+    from bezlab.training import checkpoint
+
+    shipped, fit = checkpoint.load(policy_file or path(name)), checkpoint.load(run)
+    if not fit.get("final", False):
+        raise ValueError(f"{run} is not a finished run (its checkpoint is not final)")
+    same = shipped["actor"].keys() == fit["actor"].keys() and all(
+        torch.equal(shipped["actor"][k], fit["actor"][k]) for k in shipped["actor"])
+    if not same:
+        raise ValueError(f"{run} changed policy {name!r}'s actor: fit its critic with init_from=policy:{name} and "
+                         "algo.critic_warmup larger than the run's updates")
+    policy = {**shipped, "critic": {k: half_layer(k, v) for k, v in fit["critic"].items()},
+              "critic_source": str(checkpoint.resolve(run)), "critic_frames": fit["frames"]}
+    return checkpoint.save_atomic(policy, Path(out_dir or folder()) / f"{name}.pt")
+
+
 def half_layer(key: str, value):
     """A layer's weight or bias in float16; anything else (the normaliser's statistics) as it is."""
     return value.half() if key.endswith((".weight", ".bias")) and value.is_floating_point() else value
@@ -62,6 +86,8 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("run", help="a finished run dir or checkpoint.pt")
     parser.add_argument("name", help="the policy's name, e.g. walk")
     parser.add_argument("--out-dir", default=None, help="where to write (default: the package)")
+    parser.add_argument("--critic-only", action="store_true",
+                        help="keep the shipped <name> as it is and add the run's critic (see attach_critic)")
     args = parser.parse_args(argv)
-    out = ship(args.run, args.name, args.out_dir)
+    out = (attach_critic if args.critic_only else ship)(args.run, args.name, args.out_dir)
     print(f"wrote {out} ({out.stat().st_size / 1024:.0f} KiB)")
