@@ -14,7 +14,7 @@ experiment:
   parent: skills/kick_critic_steadier
   init_from_parent: true
   change: "from kick_critic_steadier's result: the policy's std reset to 0.1 (algo.init_from_std), 1 M frames"
-  note: ""
+  note: "1 M frames, 9.7 min beside two trainings (AMD EPYC, one thread each), from kick_critic_steadier's run (its critic included): eval seed 1000 1.44 m/s, 8/10 accurate, fell 2/10, leg |da| 0.15 (kick_critic_steadier there: 1.54, 10/10, fell 1/10): slower, less accurate, no steadier; not kept. A calmer fine-tune does not help the kick, under a fresh critic or its own"
   claim: ""
   changes: [algo.init_from_std]
 init_from: null  # the parent's result (init_from_parent)
