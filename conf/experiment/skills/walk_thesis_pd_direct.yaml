@@ -17,7 +17,7 @@ experiment:
   parent: skills/walk_thesis_pd
   init_from_parent: false
   change: "walk_thesis_pd from scratch with walk_thesis_pd_arrive's rewards (goal a time-out, cap 1.5 m/s, fall -30), straight then mixed goals, 4.5 M frames"
-  note: ""
+  note: "4.5 M frames, 74.6 min beside two or three trainings (AMD EPYC, one thread each), from scratch; the curriculum switched to mixed goals at about 0.6 M frames: eval seed 7 0.872 m/s straight, 0.452 toward random goals, fell 0/10 and 0/10; seed 1000 0.866 / 0.468, fell 0 and 0; seed 2 (40) 0.878 / 0.553, fell 0/40 and 0/40; leg |da| 0.39, 7.3 % saturated. Held out (seed 7): low_friction 0.840 / 0.391, fell 0 and 1; soft_contacts 0.573 / 0.254, fell 9/10 and 6/10 (the chain it replaces, walk_thesis_pd + _fast + _arrive, 6.5 M frames, 84 min: seed 7 0.842 / 0.416, seed 1000 0.827 / 0.457, seed 2 0.835 / 0.522, 1 fall in 60 random-goal attempts): faster on every seed, in one command; shipped as policy:walk_thesis_pd (2026-12-21). 1.0 / 0.55 m/s still not reached"
   claim: ""
   changes: [curriculum.stages, frames, task.rewards.fall.weight, task.rewards.velocity_forward.max_speed, task.terminations.goal_reached.time_out]
 frames: 4_500_000
