@@ -15,7 +15,7 @@ experiment:
   parent: skills/walk_thesis_pd_arrive
   init_from_parent: false
   change: "from policy:walk_thesis_pd (walk_thesis_pd_arrive's result): posture -0.05 -> 0, 2 M frames"
-  note: "2 M frames, 28.3 min beside one or two trainings (AMD EPYC, one thread each), from policy:walk_thesis_pd: eval seed 1000 0.626 m/s straight, 0.398 toward random goals, fell 0/10 and 0/10, leg |da| 0.30 (policy:walk_thesis_pd: 0.827 / 0.457): slower, like walk_thesis_pd_arrive_fast; not kept (skills/walk_thesis_pd_refine asks whether starting from the shipped policy is what costs the speed)"
+  note: "2 M frames, 28.3 min beside one or two trainings (AMD EPYC, one thread each), from policy:walk_thesis_pd: eval seed 1000 0.626 m/s straight, 0.398 toward random goals, fell 0/10 and 0/10, leg |da| 0.30 (policy:walk_thesis_pd: 0.827 / 0.457): slower, like walk_thesis_pd_arrive_fast; not kept (skills/walk_thesis_pd_refine asks whether starting from the shipped policy is what costs the speed). Run again 2026-12-21 from policy:walk_thesis_pd of 2026-12-19 with the critic fitted to it (2 M frames, 33.3 min beside two trainings): eval seed 1000 0.788 / 0.473, fell 1/10 and 0/10, leg |da| 0.31 (skills/walk_thesis_pd_refine, the posture penalty kept, from the same start: 0.844 / 0.483): without the posture penalty the walk is slower under its own critic too; not kept"
   claim: ""
   changes: [init_from, task.rewards.posture.weight]
 init_from: policy:walk_thesis_pd
