@@ -55,6 +55,20 @@ def test_init_from_a_shipped_policy_keeps_its_actor_under_a_fresh_critic(tmp_pat
     assert all(torch.equal(actor[k], shipped["actor"][k]) for k in actor)
 
 
+def test_init_from_a_policy_whose_critic_does_not_fit_keeps_the_actor_under_a_fresh_critic(tmp_path):
+    # policy:kick ships with a critic of the policy's observation; a privileged group changes its input
+    shipped = checkpoint.load(policies.path("kick"))
+    assert "critic" in shipped
+    cfg = compose_config("train", [*shipped["overrides"], "num_envs=8", "algo.horizon=8", "frames=128",
+                                   "init_from=policy:kick", "+task.critic_observations.lin_vel={}",
+                                   "algo.critic_warmup=100", "eval.episodes=0", "record.steps=0"])
+    train(cfg, tmp_path)
+    saved = checkpoint.load(tmp_path)
+    assert all(torch.equal(saved["actor"][k], shipped["actor"][k]) for k in shipped["actor"])
+    assert saved["critic"].keys() != shipped["critic"].keys() or any(
+        saved["critic"][k].shape != shipped["critic"][k].shape for k in shipped["critic"])
+
+
 def test_init_from_std_resets_the_exploration_of_the_policy_it_starts_from(tmp_path):
     shipped = checkpoint.load(policies.path("walk"))
     saved = [v for k, v in shipped["actor"].items() if k.endswith("state_independent_scale")]
