@@ -15,7 +15,7 @@ experiment:
   parent: skills/walk
   init_from_parent: false
   change: "walk from scratch with walk_arrive_steady's rewards (goal a time-out, fall -60, 70 % random goals after the straight stage), 4.5 M frames"
-  note: ""
+  note: "4.5 M frames, 25.8 min beside one training (AMD EPYC, one thread each), from scratch: eval seed 7 0.597 m/s straight, 0.400 toward random goals, fell 0/10 and 0/10; seed 1000 0.586 / 0.436, fell 0 and 0; seed 2 (40) 0.580 / 0.470, fell 0/40 and 4/40; leg |da| 0.14, 0.8 % saturated (policy:walk, the 71-min chain: 0.661-0.667 / 0.398-0.475, no falls): in a third of the time, 10 % slower straight, just under the 0.6 target; not shipped"
   claim: ""
   changes: [frames, task.params.fixed_share, task.rewards.fall.weight, task.terminations.goal_reached.time_out]
 frames: 4_500_000

@@ -14,7 +14,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct
   init_from_parent: false
   change: "from policy:walk_thesis_pd (walk_thesis_pd_direct's result, its critic included): velocity_forward weight 2 -> 4, half random goals, 2 M frames"
-  note: ""
+  note: "2 M frames, 23.4 min beside one training (AMD EPYC, one thread each), from policy:walk_thesis_pd (walk_thesis_pd_direct's result, its critic included): eval seed 7 0.922 m/s straight, 0.490 toward random goals, fell 0/10 and 0/10; seed 1000 0.927 / 0.497, fell 0 and 1; seed 2 (40) 0.924 / 0.598, fell 0/40 and 1/40; leg |da| 0.36, 14.5-15.5 % saturated (walk_thesis_pd_direct: 0.866-0.878 / 0.452-0.553, no falls, 7 % saturated). Held out (seed 7): low_friction 0.895 / 0.434, fell 0 and 0; soft_contacts 0.462 / 0.244, fell 10/10 and 7/10: 6 % faster straight and 8-10 % toward random goals than the walk it started from; shipped as policy:walk_thesis_pd (2026-12-21)"
   claim: ""
   changes: [curriculum.stages, frames, init_from, task.params.goal_mode, task.rewards.velocity_forward.weight]
 init_from: policy:walk_thesis_pd
