@@ -130,6 +130,12 @@ def load_weights(module: torch.nn.Module, state: dict, source: str) -> None:
                          "keep algo.hidden, algo.lstm_hidden and task.observations as they were") from None
 
 
+def fits(module: torch.nn.Module, state: dict) -> bool:
+    """Whether `state` has exactly `module`'s tensors, each of its shape (load_state_dict would take it)."""
+    own = module.state_dict()
+    return own.keys() == state.keys() and all(own[k].shape == state[k].shape for k in own)
+
+
 @contextlib.contextmanager
 def torch_threads(n: int):
     """torch's intra-op thread count set to `n` inside the block, restored after it."""
@@ -162,17 +168,13 @@ def _train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None) -> dict:
     env = recurrent_env(base_env, actor)  # adds the LSTM's state to the env for an LSTM policy
     recurrent = lstm_of(actor) is not None
     if cfg.init_from and not resume:  # warm start: an earlier stage's policy and normalisation
-        fresh_critic = {k: v.clone() for k, v in critic.state_dict().items()}
         start = checkpoint.load(init_source(cfg.init_from))
         load_weights(actor, start["actor"], f"init_from={cfg.init_from}")
-        if "critic" in start:
-            try:
-                load_weights(critic, start["critic"], f"init_from={cfg.init_from}")
-            except ValueError:  # e.g. a privileged critic group added: the critic's input changed
-                critic.load_state_dict(fresh_critic)  # undo what loaded before the mismatch, then
-                load_weights(actor, start["actor"], f"init_from={cfg.init_from}")  # the shared normaliser
-                log.warning("init_from=%s: its critic does not fit this config (task.critic_observations "
-                            "changed?): the critic starts fresh", cfg.init_from)
+        if "critic" in start and fits(critic, start["critic"]):
+            load_weights(critic, start["critic"], f"init_from={cfg.init_from}")
+        elif "critic" in start:  # e.g. a privileged critic group added: the critic's input changed
+            log.warning("init_from=%s: its critic does not fit this config (task.critic_observations "
+                        "changed?): the critic starts fresh", cfg.init_from)
         else:  # policies shipped before 2026-12-21 kept their actor only
             log.info("init_from=%s has no critic: the critic starts fresh (algo.critic_warmup trains it "
                      "alone first)", cfg.init_from)

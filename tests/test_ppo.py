@@ -77,14 +77,15 @@ def test_init_from_std_resets_the_exploration_of_the_policy_it_starts_from(tmp_p
                                    "init_from=policy:walk", "algo.init_from_std=0.05", "algo.critic_warmup=100",
                                    "eval.episodes=0", "record.steps=0"])
     train(cfg, tmp_path)
+    saved = checkpoint.load(tmp_path)["actor"]
     env = env_from_config(cfg, seed=0)
     actor, _, _ = make_actor_critic(env.obs_dim, env.action_spec, cfg.algo)
-    actor.load_state_dict(checkpoint.load(tmp_path)["actor"])
+    actor.load_state_dict(saved)
     with torch.no_grad():
         out = actor(env.reset())
     assert torch.allclose(out["scale"], torch.full_like(out["scale"], 0.05))  # every action, every robot
     linear = [k for k in shipped["actor"] if k.endswith("weight")]
-    assert all(torch.equal(checkpoint.load(tmp_path)["actor"][k], shipped["actor"][k]) for k in linear)
+    assert all(torch.equal(saved[k], shipped["actor"][k]) for k in linear)
 
 
 def test_a_zero_entropy_weight_computes_no_entropy_term():

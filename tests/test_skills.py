@@ -113,13 +113,15 @@ def test_an_unknown_policy_names_the_shipped_ones():
         eval_main(["policy=no_such_skill"])
 
 
+TINY_RUN = ["num_envs=4", "algo.horizon=8", "algo.minibatch=32", "algo.hidden=[8,8]", "frames=64",
+            "eval.episodes=0", "record.steps=0"]
+
+
 def test_ship_keeps_the_policy_and_a_half_precision_critic_to_fine_tune_under(tmp_path):
     from bezlab.train import train
 
-    tiny = ["num_envs=4", "algo.horizon=8", "algo.minibatch=32", "algo.hidden=[8,8]", "frames=64",
-            "eval.episodes=0", "record.steps=0"]
     run = tmp_path / "run"
-    train(compose_config("train", tiny), run)
+    train(compose_config("train", TINY_RUN), run)
     path = policies.ship(run, "tiny", tmp_path)
     shipped = torch.load(path, weights_only=True)
     assert "optim" not in shipped and "actor" in shipped
@@ -133,7 +135,7 @@ def test_ship_keeps_the_policy_and_a_half_precision_critic_to_fine_tune_under(tm
     assert torch.isfinite(out["next", "observation"]).all()
     # a fine-tune from it starts under that critic: with the actor frozen by a warm-up and lr 0,
     # the critic it saves is the shipped one (to half precision), not a fresh one
-    train(compose_config("train", [*tiny, f"init_from={path}", "algo.lr=0", "algo.critic_warmup=100"]),
+    train(compose_config("train", [*TINY_RUN, f"init_from={path}", "algo.lr=0", "algo.critic_warmup=100"]),
           tmp_path / "fine")
     fine = checkpoint.load(tmp_path / "fine")["critic"]
     assert all(torch.allclose(fine[k], trained[k], atol=1e-3, rtol=1e-3) for k in layers)
@@ -142,20 +144,18 @@ def test_ship_keeps_the_policy_and_a_half_precision_critic_to_fine_tune_under(tm
 def test_a_critic_fitted_to_a_shipped_policy_is_attached_and_a_changed_actor_refused(tmp_path):
     from bezlab.train import train
 
-    tiny = ["num_envs=4", "algo.horizon=8", "algo.minibatch=32", "algo.hidden=[8,8]", "frames=64",
-            "eval.episodes=0", "record.steps=0"]
-    train(compose_config("train", tiny), tmp_path / "run")
+    train(compose_config("train", TINY_RUN), tmp_path / "run")
     shipped = policies.ship(tmp_path / "run", "tiny", tmp_path / "v1")
     # the actor frozen (the warm-up outlasts the run): only the critic learns
-    train(compose_config("train", [*tiny, f"init_from={shipped}", "algo.critic_warmup=1000", "seed=1"]),
+    train(compose_config("train", [*TINY_RUN, f"init_from={shipped}", "algo.critic_warmup=1000", "seed=1"]),
           tmp_path / "fit")
     out = policies.attach_critic(tmp_path / "fit", "tiny", tmp_path / "v2", policy_file=shipped)
     before, after, fit = (torch.load(p, weights_only=True) for p in (shipped, out, tmp_path / "fit" / "checkpoint.pt"))
     assert all(torch.equal(after["actor"][k], before["actor"][k]) for k in before["actor"])
     assert after["config"] == before["config"] and after["frames"] == before["frames"]
-    assert all(torch.equal(after["critic"][k], policies.half_layer(k, v)) for k, v in fit["critic"].items())
+    assert all(torch.equal(after["critic"][k], v) for k, v in policies.half_layers(fit["critic"]).items())
     assert not all(torch.equal(after["critic"][k], before["critic"][k]) for k in before["critic"])
-    train(compose_config("train", [*tiny, f"init_from={shipped}", "seed=1"]), tmp_path / "moved")
+    train(compose_config("train", [*TINY_RUN, f"init_from={shipped}", "seed=1"]), tmp_path / "moved")
     with pytest.raises(ValueError, match="changed policy 'tiny'.s actor"):  # a run that trained the actor
         policies.attach_critic(tmp_path / "moved", "tiny", tmp_path / "v3", policy_file=shipped)
 

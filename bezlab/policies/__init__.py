@@ -41,12 +41,10 @@ def ship(run: str | Path, name: str, out_dir: str | Path | None = None) -> Path:
     from bezlab.training import checkpoint
 
     name = checked_name(name, "name")
-    ckpt = checkpoint.load(run)
-    if not ckpt.get("final", False):
-        raise ValueError(f"{run} is not a finished run (its checkpoint is not final)")
+    ckpt = finished(run)
     policy = {k: ckpt[k] for k in KEPT if k in ckpt}
-    if "critic" in ckpt:  # half precision: half the bytes, and a critic to fine-tune under
-        policy["critic"] = {k: half_layer(k, v) for k, v in ckpt["critic"].items()}
+    if "critic" in ckpt:  # a critic to fine-tune under
+        policy["critic"] = half_layers(ckpt["critic"])
     policy["final"] = True
     policy["source"] = str(checkpoint.resolve(run))
     return checkpoint.save_atomic(policy, Path(out_dir or folder()) / f"{name}.pt")
@@ -63,22 +61,32 @@ def attach_critic(run: str | Path, name: str, out_dir: str | Path | None = None,
 
     from bezlab.training import checkpoint
 
-    shipped, fit = checkpoint.load(policy_file or path(name)), checkpoint.load(run)
-    if not fit.get("final", False):
-        raise ValueError(f"{run} is not a finished run (its checkpoint is not final)")
+    shipped, fit = checkpoint.load(policy_file or path(name)), finished(run)
     same = shipped["actor"].keys() == fit["actor"].keys() and all(
         torch.equal(shipped["actor"][k], fit["actor"][k]) for k in shipped["actor"])
     if not same:
         raise ValueError(f"{run} changed policy {name!r}'s actor: fit its critic with init_from=policy:{name} and "
                          "algo.critic_warmup larger than the run's updates")
-    policy = {**shipped, "critic": {k: half_layer(k, v) for k, v in fit["critic"].items()},
+    policy = {**shipped, "critic": half_layers(fit["critic"]),
               "critic_source": str(checkpoint.resolve(run)), "critic_frames": fit["frames"]}
     return checkpoint.save_atomic(policy, Path(out_dir or folder()) / f"{name}.pt")
 
 
-def half_layer(key: str, value):
-    """A layer's weight or bias in float16; anything else (the normaliser's statistics) as it is."""
-    return value.half() if key.endswith((".weight", ".bias")) and value.is_floating_point() else value
+def finished(run: str | Path) -> dict:
+    """The checkpoint of a finished run; an error for one still running or stopped early."""
+    from bezlab.training import checkpoint
+
+    ckpt = checkpoint.load(run)
+    if not ckpt.get("final", False):
+        raise ValueError(f"{run} is not a finished run (its checkpoint is not final)")
+    return ckpt
+
+
+def half_layers(state: dict) -> dict:
+    """A network's layer weights and biases in float16 (half the bytes); anything else (the
+    normaliser's statistics) as it is."""
+    return {k: v.half() if k.endswith((".weight", ".bias")) and v.is_floating_point() else v
+            for k, v in state.items()}
 
 
 def main(argv: list[str] | None = None) -> None:
