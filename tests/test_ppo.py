@@ -135,3 +135,20 @@ def test_clip_grad_names_its_allowed_values():
     env = env_from_config(cfg, seed=0)
     with pytest.raises(ValueError, match=r"algo.clip_grad must be one of \['joint', 'per_network'\]"):
         PPO(*make_actor_critic(env.obs_dim, env.action_spec, cfg.algo), cfg.algo)
+
+
+def test_the_one_pass_values_give_torchrls_two_pass_advantages_across_resets():
+    from torchrl.objectives.value import GAE
+
+    torch.manual_seed(0)
+    cfg = compose_config("train", ["num_envs=8", "task.episode_length_s=0.2", "algo.hidden=[16,16]"])
+    env = env_from_config(cfg, seed=0)
+    actor, critic, norm = make_actor_critic(env.obs_dim, env.action_spec, cfg.algo)
+    with torch.no_grad():
+        batch = env.rollout(30, actor, break_when_any_done=False)  # episodes end inside the batch
+    assert batch["next", "done"][:, :-1].any()
+    ours, theirs = batch.clone(), batch.clone()
+    PPO(actor, critic, norm, cfg.algo).advantage(ours)
+    GAE(gamma=cfg.algo.gamma, lmbda=cfg.algo.lmbda, value_network=critic)(theirs)  # s_t and s_t+1 apart
+    for key in ("advantage", "value_target"):
+        assert torch.allclose(ours[key], theirs[key], atol=1e-5)

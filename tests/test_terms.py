@@ -47,6 +47,27 @@ def test_airborne_only_when_no_corner_touches():
     assert REWARDS["airborne"](s).tolist() == [1.0, 0.0, 0.0]
 
 
+
+def test_foot_clearance_pays_the_swing_foot_in_single_support_only():
+    # left foot lifted 1.5 cm / 4 cm (its lowest corner counts), right down; both down; both up
+    left_up = lambda z: [z, z + 0.01, z, z + 0.02] + [0.0] * 4  # noqa: E731
+    heights = torch.tensor([left_up(0.015), left_up(0.04), [0.0] * 8, [0.05] * 8])
+    contact = torch.where(heights < 0.004, 1.0, -1.0)
+    s = state(n=4, sole_height=heights, foot_contact=contact)
+    assert REWARDS["foot_clearance"](s, height=0.03).tolist() == pytest.approx([0.5, 1.0, 0.0, 0.0])
+    right_up = state(n=1, sole_height=heights[:1, [4, 5, 6, 7, 0, 1, 2, 3]], foot_contact=contact[:1, [4, 5, 6, 7, 0, 1, 2, 3]])
+    assert REWARDS["foot_clearance"](right_up, height=0.03).tolist() == pytest.approx([0.5])
+
+
+def test_sole_height_is_the_corners_height_in_the_env():
+    import bezlab
+
+    env = bezlab.make_env("walk", 2, overrides=["task.rewards.foot_clearance.weight=1.0"])
+    env.reset()
+    s = env.state
+    assert s.sole_height.shape == (2, 8) and s.sole_height.abs().max() < 0.01  # standing: soles on the floor
+    assert torch.equal(s.foot_contact, torch.where(s.sole_height < 0.004, 1.0, -1.0))  # task.contact_height
+
 def test_feet_air_time_pays_each_landing_its_air_time_and_forgets_on_reset():
     """A class term with state: robot 0 lifts its left foot for 30 steps (0.25 s) and lands;
     robot 1 does the same but is reset in the middle, so its landing counts only what followed."""

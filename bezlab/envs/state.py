@@ -168,10 +168,15 @@ class BezState:
         return -self.torso_rot[:, 2]
 
     @lazy
+    def sole_height(self) -> torch.Tensor:
+        """Height above the floor (m) of the 8 sole corners, left foot's 4 then right's; below 0 where
+        a soft floor gives."""
+        return self._derived("sole_height", lambda t, sim: t.site_xpos[:, sim.idx.corner_sites, 2])
+
+    @lazy
     def foot_contact(self) -> torch.Tensor:
         """+1 touching, -1 not, for the 8 sole corners."""
-        corner_z = self._derived("foot_contact", lambda t, sim: t.site_xpos[:, sim.idx.corner_sites, 2])
-        return torch.where(corner_z < self._contact_height, 1.0, -1.0)
+        return torch.where(self.sole_height < self._contact_height, 1.0, -1.0)
 
     @lazy
     def joint_target(self) -> torch.Tensor:

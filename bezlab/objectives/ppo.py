@@ -51,6 +51,14 @@ def check_finite(what: str, value: torch.Tensor) -> None:
         raise FloatingPointError(f"non-finite {what} ({float(value):.3g})")
 
 
+def minibatches(data: TensorDictBase, rows: int):
+    """Shuffled minibatches of `rows` rows; a minibatch that holds the whole batch is the batch
+    itself (a shallow copy for the loss to write into: shuffling a mean's terms changes nothing)."""
+    if rows >= data.shape[0]:
+        return [data.clone(False)]
+    return (data[idx] for idx in torch.randperm(data.shape[0], device=data.device).split(rows))
+
+
 LOG_GROUPS = ("reward_terms", "termination_terms", "randomization")  # the env's per-term logs
 
 
@@ -71,10 +79,31 @@ class PPO:
                                 entropy_coeff=algo["entropy_coef"], critic_coeff=algo["critic_coef"],
                                 loss_critic_type=algo["loss_critic_type"],
                                 normalize_advantage=algo["normalize_advantage"])
-        self.advantage = GAE(gamma=algo["gamma"], lmbda=algo["lmbda"], value_network=critic)
+        # GAE reads the values `values()` writes: the critic runs once over the batch's T steps,
+        # not twice over T (TorchRL's default evaluates s_t and s_t+1 apart)
+        self.gae = GAE(gamma=algo["gamma"], lmbda=algo["lmbda"], value_network=None)
         # fused: one kernel over all parameters (3x faster a step on CPU than the per-tensor loop)
         self.optim = torch.optim.Adam(self.loss.parameters(), lr=algo["lr"], fused=True)
         self._clip_groups = self.clip_groups(algo.get("clip_grad", "joint"))
+
+    @torch.no_grad()
+    def values(self, batch: TensorDictBase) -> None:
+        """Write V(s_t) and V(s_t+1) into a batch [N, T]. Within an episode s_t+1 is the next
+        step's s_t, so the critic reads the root observations once and the "next" ones only where
+        an episode ended (a reset follows) and at the batch's last step."""
+        keys = self.critic.in_keys
+        value = self.critic(batch.select(*keys))["state_value"]
+        next_value = torch.cat([value[:, 1:], torch.zeros_like(value[:, :1])], dim=1)
+        ended = batch["next", "done"].squeeze(-1).clone()
+        ended[:, -1] = True
+        next_value[ended] = self.critic(batch["next"].select(*keys)[ended])["state_value"]
+        batch["state_value"], batch["next", "state_value"] = value, next_value
+
+    def advantage(self, batch: TensorDictBase) -> None:
+        """Write the GAE advantage and value target into a batch [N, T]."""
+        self.values(batch)
+        with torch.no_grad():
+            self.gae(batch)
 
     def clip_groups(self, mode: str) -> list[list[torch.Tensor]]:
         """The parameter groups whose gradient norms are clipped one by one. `joint` (rsl_rl's
@@ -102,8 +131,7 @@ class PPO:
         for key, norm in getattr(self.critic, "extra_norms", {}).items():  # the critic's privileged group
             norm.update(batch[key])
         batch["next", "reward"] = batch["next", "reward"] * algo["reward_scale"]
-        with torch.no_grad():
-            self.advantage(batch)
+        self.advantage(batch)
         # minibatches of single steps, or of whole robot rows [b, T] for a recurrent policy
         data = batch.reshape(-1, batch.shape[-1]) if self.recurrent else batch.reshape(-1)
         # the loss reads the step, its advantage and value target: not the next step nor the
@@ -112,9 +140,9 @@ class PPO:
         rows = max(1, algo["minibatch"] // data.shape[-1]) if self.recurrent else algo["minibatch"]
         kls = []
         for _ in range(algo["epochs"]):
-            for idx in torch.randperm(data.shape[0], device=data.device).split(rows):
+            for minibatch in minibatches(data, rows):
                 with set_recurrent_mode(self.recurrent):
-                    out = self.loss(data[idx])
+                    out = self.loss(minibatch)
                 loss = sum(v for k, v in out.items() if k.startswith("loss_") and (k == "loss_critic" or not warming))
                 check_finite("loss", loss.detach())
                 self.optim.zero_grad()

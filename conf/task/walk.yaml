@@ -42,6 +42,7 @@ rewards:
   action_rate: {weight: -0.01}
   torque: {weight: 0.0}
   feet_air_time: {weight: 0.0, threshold: 0.25}   # per landing foot: seconds in the air - threshold (stateful)
+  foot_clearance: {weight: 0.0, height: 0.03}   # single support: the swing foot's lowest corner up to 3 cm, over 3 cm
 terminations:
   fall: {height: '${task.fall_height}'}
   goal_reached: {distance: 0.1}

@@ -37,6 +37,7 @@ rewards:
   goal_reached: {weight: 0.0, distance: 0.1}   # win bonus at the goal
   action_rate: {weight: 0.0}
   torque: {weight: 0.0}
+  foot_clearance: {weight: 0.0, height: 0.03}   # single support: the swing foot's lowest corner up to 3 cm, over 3 cm
 terminations:
   fall: {height: '${task.fall_height}'}
   goal_reached: {distance: 0.1}

@@ -83,6 +83,14 @@ def airborne(s: BezState) -> torch.Tensor:
 
 
 @reward
+def foot_clearance(s: BezState, height: float = 0.03) -> torch.Tensor:
+    """In single support, the swing foot's lowest sole corner above the floor, up to `height` (m), over `height`."""
+    down = (s.foot_contact.view(-1, 2, 4) > 0).any(-1)  # [N, 2]: any corner of the foot touches
+    lift = s.sole_height.view(-1, 2, 4).amin(-1).clamp(0.0, height) / height
+    return (lift * ~down * down.flip(-1)).sum(-1)  # the foot in the air while the other stands
+
+
+@reward
 class feet_air_time:
     """Per landing foot, seconds it spent in the air minus `threshold` (legged_gym's stepping
     reward); stateful: each robot's air times start at 0 when it is reset."""

@@ -1,0 +1,33 @@
+# @package _global_
+# Skill recipe: the shipped thesis-physics walk (policy:walk_thesis_pd, skills/walk_thesis_pd_direct_fast's
+# result, its critic included) trained on with the swing foot paid for lifting: `foot_clearance`
+# (in single support, the swing foot's lowest sole corner up to 3 cm). Held out on soft ground
+# (physics=soft_contacts) it falls 10/10 straight: its swing foot's lowest corner travels 9 mm
+# above the floor on average while a soft floor lets the stance foot sink 9 mm.
+# Target (issue 12, item 4): >= 80 % of every speed and at most one extra fall in 10 held out,
+# the training-physics targets kept (>= 1.0 m/s straight, >= 0.55 toward random goals, fell <= 2/10).
+defaults:
+  - override /robot: thesis_pd
+  - override /sim: thesis
+  - _self_
+
+experiment:
+  name: skills/walk_thesis_pd_clearance
+  parent: skills/walk_thesis_pd_direct_fast
+  init_from_parent: false
+  change: "from policy:walk_thesis_pd (its critic included): foot_clearance 1.0 (swing foot up to 3 cm), 2 M frames"
+  note: ""
+  claim: ""
+  changes: [task.rewards.foot_clearance.weight]
+init_from: policy:walk_thesis_pd
+frames: 2_000_000
+task:
+  params:
+    goal_mode: mixed
+    fixed_share: 0.5
+  rewards:
+    velocity_forward: {weight: 4.0, max_speed: 1.5}
+    fall: {weight: -30.0}
+    foot_clearance: {weight: 1.0, height: 0.03}
+  terminations:
+    goal_reached: {time_out: true}
