@@ -147,8 +147,11 @@ def test_the_one_pass_values_give_torchrls_two_pass_advantages_across_resets():
     with torch.no_grad():
         batch = env.rollout(30, actor, break_when_any_done=False)  # episodes end inside the batch
     assert batch["next", "done"][:, :-1].any()
-    ours, theirs = batch.clone(), batch.clone()
-    PPO(actor, critic, norm, cfg.algo).advantage(ours)
+    ours, workers, theirs = batch.clone(), batch.clone().reshape(2, 4, -1), batch.clone()
+    ppo = PPO(actor, critic, norm, cfg.algo)
+    ppo.advantage(ours)
+    ppo.advantage(workers)  # [workers, robots, T], as a multisync collector's batch
     GAE(gamma=cfg.algo.gamma, lmbda=cfg.algo.lmbda, value_network=critic)(theirs)  # s_t and s_t+1 apart
     for key in ("advantage", "value_target"):
         assert torch.allclose(ours[key], theirs[key], atol=1e-5)
+        assert torch.allclose(workers[key].reshape(8, -1, 1), theirs[key], atol=1e-5)

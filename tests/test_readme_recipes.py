@@ -14,17 +14,17 @@ from bezlab.envs.terms.rewards import reward
 
 def test_a_reward_term_is_one_function_and_one_config_line():
     @reward
-    def foot_clearance(s: BezState, height: float = 0.03) -> torch.Tensor:
-        """Reward sole corners higher than `height` (m): how many of the 8 are off the floor."""
-        return (s.foot_contact < 0).float().sum(-1) * (height > 0)
+    def soles_above(s: BezState, height: float = 0.03) -> torch.Tensor:
+        """How many of the 8 sole corners are higher than `height` (m)."""
+        return (s.sole_height > height).float().sum(-1)
 
     try:
-        env = bezlab.make_env("walk", 2, ["+task.rewards.foot_clearance={weight: 0.1, height: 0.03}"])
+        env = bezlab.make_env("walk", 2, ["+task.rewards.soles_above={weight: 0.1, height: 0.0}"])
         out = env.step(env.reset().set("action", torch.zeros(2, 18)))["next"]
-        value = out["reward_terms", "foot_clearance"]
-        assert torch.allclose(value, 0.1 * (env.state.foot_contact < 0).float().sum(-1, keepdim=True))
+        value = out["reward_terms", "soles_above"]
+        assert torch.allclose(value, 0.1 * (env.state.sole_height > 0.0).float().sum(-1, keepdim=True))
     finally:
-        REWARDS.pop("foot_clearance")
+        REWARDS.pop("soles_above")
 
 
 def test_a_task_is_one_class_and_one_config():

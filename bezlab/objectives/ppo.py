@@ -1,8 +1,8 @@
 """PPO as an object (rsl_rl's shape, TorchRL's parts): `PPO(actor, critic, norm, algo).update(batch)`.
 
 One update on a collected batch [N, T]: each extension shapes the reward (AMP's style reward,
-RND's curiosity...), the observation normaliser takes the batch's statistics, TorchRL's `GAE`
-writes advantages and value targets, then `epochs` of shuffled minibatches of `ClipPPOLoss`
+RND's curiosity...), the observation normaliser takes the batch's statistics, the critic values
+every step in one pass and TorchRL's `GAE` writes advantages and value targets from them, then `epochs` of shuffled minibatches of `ClipPPOLoss`
 (its `loss_*` entries summed), gradient clipping, one `Adam` step each, and after each epoch
 rl_games' KL-adaptive learning rate. An extension is any object with
 
@@ -93,9 +93,9 @@ class PPO:
         an episode ended (a reset follows) and at the batch's last step."""
         keys = self.critic.in_keys
         value = self.critic(batch.select(*keys))["state_value"]
-        next_value = torch.cat([value[:, 1:], torch.zeros_like(value[:, :1])], dim=1)
+        next_value = torch.cat([value[..., 1:, :], torch.zeros_like(value[..., :1, :])], dim=-2)  # time: the batch's last dim
         ended = batch["next", "done"].squeeze(-1).clone()
-        ended[:, -1] = True
+        ended[..., -1] = True
         next_value[ended] = self.critic(batch["next"].select(*keys)[ended])["state_value"]
         batch["state_value"], batch["next", "state_value"] = value, next_value
 

@@ -1,0 +1,34 @@
+# @package _global_
+# Skill recipe: skills/walk_clearance (the shipped walk paid for lifting its swing foot: held out
+# on soft ground it fell 2/10 straight instead of 10/10, but 9/10 on tired servos,
+# physics=strict_servo) trained on with the ground and the servos randomised
+# (randomization=ground_and_servos: friction 0.45-1.1, contact time constants 0.8-3x, stall
+# torque and no-load speed 0.75-1.05; the held-out profiles lie inside).
+# Target (issue 12, item 4): >= 80 % of every speed and at most one extra fall in 10 held out,
+# the training-physics targets kept (>= 0.6 m/s straight, >= 0.4 toward random goals, fell <= 1/10).
+defaults:
+  - override /randomization: ground_and_servos
+  - _self_
+
+experiment:
+  name: skills/walk_clearance_robust
+  parent: skills/walk_clearance
+  init_from_parent: true
+  change: "from walk_clearance's result: randomization=ground_and_servos, 2 M frames"
+  note: ""
+  claim: ""
+  changes: [init_from, randomization]
+init_from: null  # the parent's result (init_from_parent)
+algo:
+  critic_warmup: 0
+frames: 2_000_000
+task:
+  params:
+    goal_mode: mixed
+    fixed_share: 0.3
+  rewards:
+    velocity_forward: {max_speed: 0.7}
+    fall: {weight: -60.0}
+    foot_clearance: {weight: 0.5, height: 0.03}
+  terminations:
+    goal_reached: {time_out: true}
