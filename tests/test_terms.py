@@ -48,6 +48,11 @@ def test_airborne_only_when_no_corner_touches():
 
 
 
+
+def test_action_l2_is_the_squared_action():
+    s = state(n=2, action=torch.tensor([[0.0] * 18, [1.0, -0.5] + [0.0] * 16]))
+    assert REWARDS["action_l2"](s).tolist() == pytest.approx([0.0, 1.25])
+
 def test_foot_clearance_pays_the_swing_foot_in_single_support_only():
     # left foot lifted 1.5 cm / 4 cm (its lowest corner counts), right down; both down; both up
     left_up = lambda z: [z, z + 0.01, z, z + 0.02] + [0.0] * 4  # noqa: E731

@@ -36,6 +36,7 @@ rewards:
   fall: {weight: 0.0, height: '${task.fall_height}'}
   goal_reached: {weight: 0.0, distance: 0.1}   # win bonus at the goal
   action_rate: {weight: 0.0}
+  action_l2: {weight: 0.0}     # squared action: keeps joint targets off their bounds
   torque: {weight: 0.0}
   foot_clearance: {weight: 0.0, height: 0.03}   # single support: the swing foot's lowest corner up to 3 cm, over 3 cm
 terminations:

@@ -65,6 +65,12 @@ def action_rate(s: BezState) -> torch.Tensor:
 
 
 @reward
+def action_l2(s: BezState) -> torch.Tensor:
+    """Squared action (0 at the ready pose, 1 per joint at its bound); weight it negative."""
+    return (s.action * s.action).sum(-1)
+
+
+@reward
 def torque(s: BezState) -> torch.Tensor:
     """Sum of squared servo torques (N^2 m^2); weight it negative."""
     return (s.joint_torque**2).sum(-1)

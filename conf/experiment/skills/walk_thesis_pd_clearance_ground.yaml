@@ -1,0 +1,35 @@
+# @package _global_
+# Skill recipe: skills/walk_thesis_pd_clearance (the shipped thesis-physics walk paid for lifting
+# its swing foot: 0.96 m/s straight, 0.52-0.55 toward random goals) trained on with the ground
+# randomised (randomization=ground: floor friction 0.45-1.1, contact time constants 0.8-3x).
+# Held out on soft ground (physics=soft_contacts, inside that range) it falls 10/10 straight
+# 0.4-1.0 s after the start: the stiff PD drives push off a soft floor and the robot bounces
+# (torso up from 0.326 to 0.340 m in 0.25 s), then tips over.
+# Target (issue 12, item 4): >= 80 % of every speed and at most one extra fall in 10 held out,
+# the training-physics targets kept (>= 1.0 m/s straight, >= 0.55 toward random goals, fell <= 2/10).
+defaults:
+  - override /robot: thesis_pd
+  - override /sim: thesis
+  - override /randomization: ground
+  - _self_
+
+experiment:
+  name: skills/walk_thesis_pd_clearance_ground
+  parent: skills/walk_thesis_pd_clearance
+  init_from_parent: true
+  change: "from walk_thesis_pd_clearance's result: randomization=ground, 2 M frames"
+  note: ""
+  claim: ""
+  changes: [init_from, randomization]
+init_from: null  # the parent's result (init_from_parent)
+frames: 2_000_000
+task:
+  params:
+    goal_mode: mixed
+    fixed_share: 0.5
+  rewards:
+    velocity_forward: {weight: 4.0, max_speed: 1.5}
+    fall: {weight: -30.0}
+    foot_clearance: {weight: 1.0, height: 0.03}
+  terminations:
+    goal_reached: {time_out: true}
