@@ -11,7 +11,7 @@ experiment:
   parent: skills/walk_arrive_steady
   init_from_parent: false
   change: "from policy:walk (its critic included): foot_clearance 0.5 (swing foot up to 3 cm), 2 M frames"
-  note: ""
+  note: "2 M frames, 16.3 min beside one to three trainings (AMD EPYC, one thread each), from policy:walk (its critic included): eval seed 1000 0.610 m/s straight, 0.387 toward random goals, fell 0/10 and 0/10; seed 7 0.616 / 0.373, fell 0 and 0; leg |da| 0.15, 17.3 % saturated (policy:walk: 0.661-0.667 / 0.398-0.429, 7.7 %). Held out (seed 7): soft_contacts 0.617 / 0.277, fell 2/10 and 3/10 (policy:walk: 10/10 and 4/10); low_friction 0.663 / 0.355, fell 0 and 0; strict_servo 0.428 / 0.274, fell 9/10 and 5/10: lifting the swing foot takes most of the straight falls on soft ground away, not the tired servos' falls, and costs 7-8 % of the speed; not shipped"
   claim: ""
   changes: [init_from, task.rewards.foot_clearance.weight]
 init_from: policy:walk
