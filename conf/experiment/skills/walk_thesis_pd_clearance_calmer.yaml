@@ -14,7 +14,7 @@ experiment:
   parent: skills/walk_thesis_pd_clearance_calm
   init_from_parent: true
   change: "from walk_thesis_pd_clearance_calm's result: action_l2 -0.1 -> -0.3, 1.5 M frames"
-  note: ""
+  note: "1.5 M frames, 12.4 min alone on one thread (AMD EPYC), from walk_thesis_pd_clearance_calm's run: eval seed 1000 0.982 m/s straight, 0.462 toward random goals, fell 0/10 and 1/10; seed 7 0.972 / 0.496, fell 0 and 0; leg |da| 0.32, 18-18.5 % saturated (walk_thesis_pd_clearance_calm: 0.989-0.991 / 0.533-0.553, 23 %): a third fewer saturated actions for 1 % of the straight speed and 7-16 % toward random goals; still over the 14 % reference; not shipped"
   claim: ""
   changes: [task.rewards.action_l2.weight]
 init_from: null  # the parent's result (init_from_parent)
