@@ -2,9 +2,9 @@
 
 One update on a collected batch [N, T]: each extension shapes the reward (AMP's style reward,
 RND's curiosity...), the observation normaliser takes the batch's statistics, the critic values
-every step in one pass and TorchRL's `GAE` writes advantages and value targets from them, then `epochs` of shuffled minibatches of `ClipPPOLoss`
-(its `loss_*` entries summed), gradient clipping, one `Adam` step each, and after each epoch
-rl_games' KL-adaptive learning rate. An extension is any object with
+every step in one pass and TorchRL's `GAE` writes advantages and value targets from them, then
+`epochs` of shuffled minibatches of `ClipPPOLoss` (its `loss_*` entries summed), gradient
+clipping, one `Adam` step each, and after each epoch rl_games' KL-adaptive learning rate. An extension is any object with
 
     shape_reward(batch) -> dict of metrics   # before GAE: may rewrite ("next", "reward")
     update() -> dict of metrics              # after each PPO minibatch (e.g. a discriminator step)
@@ -93,7 +93,8 @@ class PPO:
         an episode ended (a reset follows) and at the batch's last step."""
         keys = self.critic.in_keys
         value = self.critic(batch.select(*keys))["state_value"]
-        next_value = torch.cat([value[..., 1:, :], torch.zeros_like(value[..., :1, :])], dim=-2)  # time: the batch's last dim
+        # time is the batch's last dim ([robots, T] or [workers, robots, T])
+        next_value = torch.cat([value[..., 1:, :], torch.zeros_like(value[..., :1, :])], dim=-2)
         ended = batch["next", "done"].squeeze(-1).clone()
         ended[..., -1] = True
         next_value[ended] = self.critic(batch["next"].select(*keys)[ended])["state_value"]
