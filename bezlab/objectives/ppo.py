@@ -4,7 +4,8 @@ One update on a collected batch [N, T]: each extension shapes the reward (AMP's 
 RND's curiosity...), the observation normaliser takes the batch's statistics, the critic values
 every step in one pass and TorchRL's `GAE` writes advantages and value targets from them, then
 `epochs` of shuffled minibatches of `ClipPPOLoss` (its `loss_*` entries summed), gradient
-clipping, one `Adam` step each, and after each epoch rl_games' KL-adaptive learning rate. An extension is any object with
+clipping, one `Adam` step each, and after each epoch rl_games' KL-adaptive learning rate. An
+extension is any object with
 
     shape_reward(batch) -> dict of metrics   # before GAE: may rewrite ("next", "reward")
     update() -> dict of metrics              # after each PPO minibatch (e.g. a discriminator step)
