@@ -33,7 +33,8 @@ CHEAP = ["num_envs=16", "algo.horizon=16", "algo.minibatch=256", "algo.hidden=[3
 PER_BATCH = 16 * 16
 
 
-def run_bezlab_train(args: list[str], cwd: Path, timeout: float = 120) -> subprocess.CompletedProcess:
+# the timeout guards against a hang, not a speed: machines here differ up to 5x, and CI may share one
+def run_bezlab_train(args: list[str], cwd: Path, timeout: float = 300) -> subprocess.CompletedProcess:
     proc = bezlab_train(args, cwd, timeout)
     assert proc.returncode == 0, f"bezlab-train failed ({proc.returncode}):\n{proc.stdout}\n{proc.stderr[-4000:]}"
     return proc
@@ -96,7 +97,7 @@ def test_resume_after_kill_continues_from_saved_frames(tmp_path):
     cmd, kw = bezlab_train_cmd([*args, f"hydra.run.dir={run}"], tmp_path, stdout=log, stderr=subprocess.STDOUT)
     first = subprocess.Popen(cmd, **kw)
     try:
-        deadline = time.monotonic() + 90
+        deadline = time.monotonic() + 240
         while time.monotonic() < deadline and first.poll() is None:
             if (run / "checkpoint.pt").exists() and checkpoint.load(run)["iteration"] >= 5:
                 break

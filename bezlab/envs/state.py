@@ -176,6 +176,9 @@ class BezState:
     @lazy
     def foot_contact(self) -> torch.Tensor:
         """+1 touching, -1 not, for the 8 sole corners."""
+        if self._sim is None and "sole_height" not in self.__dict__:  # name the field the caller asked for
+            raise AttributeError("BezState.foot_contact: this state was not read from a batch; pass "
+                                 "foot_contact=... when building it by hand (or sole_height=...)")
         return torch.where(self.sole_height < self._contact_height, 1.0, -1.0)
 
     @lazy
