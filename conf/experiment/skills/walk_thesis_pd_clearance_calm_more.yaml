@@ -13,7 +13,7 @@ experiment:
   parent: skills/walk_thesis_pd_clearance_calm
   init_from_parent: true
   change: "walk_thesis_pd_clearance_calm once more, from its own result, 1.5 M frames"
-  note: ""
+  note: "1.5 M frames, 8.7 min alone (AMD EPYC, 2 vCPU), in one sweep that trained its parents again (walk_thesis_pd_clearance, 2 M, 28.4 min beside the test suite: seed 1000 0.924 / 0.536, 25 % saturated, against 0.962 / 0.554 in its first run; walk_thesis_pd_clearance_calm, 1.5 M, 9.8 min: seed 1000 0.986 / 0.574, seed 7 0.976 / 0.530, seed 2 (40) 0.966 / 0.636, 21 % saturated): eval seed 1000 0.967 m/s straight, 0.576 toward random goals, fell 0/10 and 0/10; seed 7 0.987 / 0.542, fell 0 and 0; seed 2 (40) 0.968 / 0.650, fell 0/40 and 0/40; leg |da| 0.30, 21 % saturated. Held out (seed 7): low_friction 0.927 / 0.474, fell 0 and 0; soft_contacts 0.321 / 0.197, fell 10/10 and 7/10: the speed stopped rising (0.97-0.99 m/s straight, as its parent), toward random goals 2-6 % faster; still over the 14 % saturated reference and not held on soft ground; not shipped"
   claim: ""
   changes: []
 init_from: null  # the parent's result (init_from_parent)
