@@ -1,0 +1,33 @@
+# @package _global_
+# Skill recipe: skills/walk_thesis_pd_clearance_calm_more (0.967-0.987 m/s straight, 0.54-0.65
+# toward random goals, 21 % of its leg actions at the bound) trained on straight goals only: can a
+# thesis-physics walk average 1.0 m/s over the 2-m attempt at all, its 0.75 s start included
+# (docs/physics.md)? A probe of the straight-goal target, not a candidate for shipping (the
+# random-goal walk is not trained).
+# Target (issue 12): >= 1.0 m/s straight, fell <= 2/10.
+defaults:
+  - override /robot: thesis_pd
+  - override /sim: thesis
+  - _self_
+
+experiment:
+  name: skills/walk_thesis_pd_clearance_straight
+  parent: skills/walk_thesis_pd_clearance_calm_more
+  init_from_parent: true
+  change: "from walk_thesis_pd_clearance_calm_more's result: straight goals only (goal_mode fixed), 1.5 M frames"
+  note: ""
+  claim: ""
+  changes: [task.params.goal_mode]
+init_from: null  # the parent's result (init_from_parent)
+frames: 1_500_000
+task:
+  params:
+    goal_mode: fixed
+    fixed_share: 0.5
+  rewards:
+    velocity_forward: {weight: 4.0, max_speed: 1.5}
+    fall: {weight: -30.0}
+    foot_clearance: {weight: 1.0, height: 0.03}
+    action_l2: {weight: -0.1}
+  terminations:
+    goal_reached: {time_out: true}
