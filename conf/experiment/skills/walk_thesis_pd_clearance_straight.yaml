@@ -15,7 +15,7 @@ experiment:
   parent: skills/walk_thesis_pd_clearance_calm_more
   init_from_parent: true
   change: "from walk_thesis_pd_clearance_calm_more's result: straight goals only (goal_mode fixed), 1.5 M frames"
-  note: ""
+  note: "1.5 M frames, 8.7 min alone (AMD EPYC, 2 vCPU), from walk_thesis_pd_clearance_calm_more's run (init_from=its checkpoint): eval seed 1000 0.929 m/s straight, 0.455 toward random goals, fell 0/10 and 2/10; seed 7 0.930 / 0.478, fell 0 and 2; leg |da| 0.25, 23 % saturated: trained on straight goals only it walked them 4-6 % slower than its parent (0.967-0.987), not faster. A guess, not measured: every episode now ends at the goal as a time-out, so the critic bootstraps from states past the goal that it has never seen walked through; not kept"
   claim: ""
   changes: [task.params.goal_mode]
 init_from: null  # the parent's result (init_from_parent)
