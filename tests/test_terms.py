@@ -47,11 +47,10 @@ def test_airborne_only_when_no_corner_touches():
     assert REWARDS["airborne"](s).tolist() == [1.0, 0.0, 0.0]
 
 
-
-
 def test_action_l2_is_the_squared_action():
     s = state(n=2, action=torch.tensor([[0.0] * 18, [1.0, -0.5] + [0.0] * 16]))
     assert REWARDS["action_l2"](s).tolist() == pytest.approx([0.0, 1.25])
+
 
 def test_foot_clearance_pays_the_swing_foot_in_single_support_only():
     # left foot lifted 1.5 cm / 4 cm (its lowest corner counts), right down; both down; both up
@@ -60,7 +59,8 @@ def test_foot_clearance_pays_the_swing_foot_in_single_support_only():
     contact = torch.where(heights < 0.004, 1.0, -1.0)
     s = state(n=4, sole_height=heights, foot_contact=contact)
     assert REWARDS["foot_clearance"](s, height=0.03).tolist() == pytest.approx([0.5, 1.0, 0.0, 0.0])
-    right_up = state(n=1, sole_height=heights[:1, [4, 5, 6, 7, 0, 1, 2, 3]], foot_contact=contact[:1, [4, 5, 6, 7, 0, 1, 2, 3]])
+    swap = [4, 5, 6, 7, 0, 1, 2, 3]  # the same, right foot lifted
+    right_up = state(n=1, sole_height=heights[:1, swap], foot_contact=contact[:1, swap])
     assert REWARDS["foot_clearance"](right_up, height=0.03).tolist() == pytest.approx([0.5])
 
 
@@ -71,7 +71,8 @@ def test_sole_height_is_the_corners_height_in_the_env():
     env.reset()
     s = env.state
     assert s.sole_height.shape == (2, 8) and s.sole_height.abs().max() < 0.01  # standing: soles on the floor
-    assert torch.equal(s.foot_contact, torch.where(s.sole_height < 0.004, 1.0, -1.0))  # task.contact_height
+    assert torch.equal(s.foot_contact, torch.where(s.sole_height < env.contact_height, 1.0, -1.0))
+
 
 def test_feet_air_time_pays_each_landing_its_air_time_and_forgets_on_reset():
     """A class term with state: robot 0 lifts its left foot for 30 steps (0.25 s) and lands;
