@@ -155,3 +155,20 @@ def test_the_one_pass_values_give_torchrls_two_pass_advantages_across_resets():
     for key in ("advantage", "value_target"):
         assert torch.allclose(ours[key], theirs[key], atol=1e-5)
         assert torch.allclose(workers[key].reshape(8, -1, 1), theirs[key], atol=1e-5)
+
+
+def test_minibatches_cover_every_row_once_and_a_whole_batch_minibatch_is_the_batch():
+    from tensordict import TensorDict
+
+    from bezlab.objectives.ppo import minibatches
+
+    data = TensorDict({"x": torch.arange(10.0)}, batch_size=[10])
+    torch.manual_seed(0)
+    parts = list(minibatches(data, 4))
+    assert [len(p) for p in parts] == [4, 4, 2]
+    assert sorted(torch.cat([p["x"] for p in parts]).tolist()) == list(range(10))
+    for rows in (10, 20):
+        (whole,) = minibatches(data, rows)
+        assert torch.equal(whole["x"], data["x"])  # in order: no gather
+        whole["advantage"] = torch.zeros(10)  # the loss writes into its minibatch...
+        assert "advantage" not in data.keys()  # ...not into the batch
