@@ -1,0 +1,36 @@
+# @package _global_
+# Skill recipe: skills/walk_thesis_pd_clearance_calm_more (0.967-0.987 m/s straight, 0.54-0.65
+# toward random goals, no fall in 120 attempts) trained on with the policy's std reset from 0.24
+# to 0.12 (algo.init_from_std), its critic kept. bezlab-eval runs the policy's mean; a std of
+# 0.24 rad of joint target (at action_scale 0.5), drawn anew every 1/60 s, keeps the trained gait
+# one that survives that much noise. With less of it the fall penalty acts on gaits closer to
+# the one measured, which may afford a quicker start (docs/physics.md: 0.75 s to cruise).
+# Target (issue 12): >= 1.0 m/s straight, >= 0.55 m/s toward random goals, fell <= 2/10.
+defaults:
+  - override /robot: thesis_pd
+  - override /sim: thesis
+  - _self_
+
+experiment:
+  name: skills/walk_thesis_pd_clearance_narrow
+  parent: skills/walk_thesis_pd_clearance_calm_more
+  init_from_parent: true
+  change: "from walk_thesis_pd_clearance_calm_more's result: the policy's std reset to 0.12 (algo.init_from_std), 1.5 M frames"
+  note: ""
+  claim: ""
+  changes: [algo.init_from_std]
+init_from: null  # the parent's result (init_from_parent)
+algo:
+  init_from_std: 0.12
+frames: 1_500_000
+task:
+  params:
+    goal_mode: mixed
+    fixed_share: 0.5
+  rewards:
+    velocity_forward: {weight: 4.0, max_speed: 1.5}
+    fall: {weight: -30.0}
+    foot_clearance: {weight: 1.0, height: 0.03}
+    action_l2: {weight: -0.1}
+  terminations:
+    goal_reached: {time_out: true}
