@@ -17,7 +17,7 @@ experiment:
   change: "from walk_thesis_pd_clearance's result: action_l2 -0.1, 1.5 M frames"
   note: "1.5 M frames, 24.9 min beside two trainings (AMD EPYC, one thread each), from walk_thesis_pd_clearance's run: eval seed 7 0.991 m/s straight, 0.533 toward random goals, fell 0/10 and 0/10; seed 1000 0.989 / 0.553, fell 0 and 0; seed 2 (40) 0.986 / 0.638, fell 0/40 and 0/40; leg |da| 0.32, 23 % saturated (walk_thesis_pd_clearance: 0.954-0.962 / 0.515-0.643, 23.5 %). Held out (seed 7): low_friction 0.955 / 0.446, fell 0 and 1; soft_contacts 0.209 / 0.180, fell 10/10 and 7/10: 3 % faster, the fastest thesis-physics walk yet (1 % under 1.0 m/s straight), but the penalty did not move the saturation (23 % against the 14 % reference) and soft ground still fells it; not shipped"
   claim: ""
-  changes: [frames, init_from, task.rewards.action_l2.weight]
+  changes: [frames, task.rewards.action_l2.weight]
 init_from: null  # the parent's result (init_from_parent)
 frames: 1_500_000
 task:

@@ -16,7 +16,7 @@ experiment:
   parent: skills/walk_thesis_pd_clearance_calm_more
   init_from_parent: true
   change: "from walk_thesis_pd_clearance_calm_more's result: the policy's std reset to 0.12 (algo.init_from_std), 1.5 M frames"
-  note: ""
+  note: "1.5 M frames, 23.1 min beside one training (both on two threads; AMD EPYC, 2 vCPU), from walk_thesis_pd_clearance_calm_more's run (the chain's second training, 2026-12-21; init_from=its checkpoint): eval seed 1000 0.982 m/s straight, 0.563 toward random goals, fell 0/10 and 1/10; seed 7 0.983 / 0.551, fell 0 and 0; seed 2 (40) 0.981 / 0.657, fell 0/40 and 1/40; leg |da| 0.29, 20.4 % saturated; the std stayed at 0.12 all run (walk_thesis_pd_clearance_calm_more: 0.967-0.987 / 0.542-0.650, 21 %). Held out (seed 7): low_friction 0.937 / 0.507, fell 0 and 0; soft_contacts 0.411 / 0.368, fell 9/10 and 5/10. From rest toward a goal 5 m ahead (10 robots, seed 7): 0.50 m/s over the first 0.5 s, 1.17-1.20 from 1 s on, 2 m after 2.02 s. Shipped as policy:walk_thesis_pd (2026-12-21): the random-goal target met on all three seeds, 1-2 % short of 1.0 m/s straight, more saturated than the 14 % reference"
   claim: ""
   changes: [algo.init_from_std]
 init_from: null  # the parent's result (init_from_parent)
