@@ -14,7 +14,9 @@ In one process, at the same number of robots N and the walk task as configured (
       loss), forward and backward and an Adam step on random inputs, as many minibatches as one
       PPO update takes, on all cores: how much of an update is the networks' arithmetic.
 Frames are robot control steps. The ratio training / env-with-actor is the share of the time
-left to collection once PPO's updates are added; 1 - ratio is what the updates cost.
+left to collection once PPO's updates are added; 1 - ratio is what the updates cost. The env with
+the actor is measured before and after the trainings, and the ratio taken against the mean of
+the two: on a shared machine whose speed drifts, one figure taken before would bias it.
 """
 
 from __future__ import annotations
@@ -125,9 +127,15 @@ def main() -> None:
         print(f"(b) training, update on {label}: {trained['frames_per_s']:7.0f} frames/s "
               f"({trained['frames']} frames in {trained['loop_s']:.1f} s; last update {trained['last_update_s']:.2f} s; "
               f"episode return then {trained['return']:.1f})")
+    # this machine's speed drifts (shared VMs: up to 1.5x within minutes), so the env-only figure is
+    # measured again after the trainings and the ratio taken against the mean of both
+    actor_fps_after = collector_frames_per_s(cfg, "actor", args.frames)
+    print(f"(a) env only, untrained actor, after the trainings: {actor_fps_after:9.0f} frames/s")
+    actor_fps_before, actor_fps = actor_fps, (actor_fps + actor_fps_after) / 2
     trained = runs[0]
     ratio = trained["frames_per_s"] / actor_fps
-    print(f"ratio training / env with actor: {ratio:.2f} (update on 1 thread: "
+    print(f"ratio training / env with actor: {ratio:.2f} (against the env before / after alone: "
+          f"{trained['frames_per_s'] / actor_fps_before:.2f} / {trained['frames_per_s'] / actor_fps_after:.2f}; update on 1 thread: "
           f"{runs[1]['frames_per_s'] / actor_fps:.2f}); training / random policy: {trained['frames_per_s'] / random_fps:.2f}")
     print(f"speed-up of the all-core update over one thread: {trained['frames_per_s'] / runs[1]['frames_per_s']:.2f}x")
     env = env_from_config(cfg)
@@ -142,6 +150,7 @@ def main() -> None:
                        "algo": {k: cfg.algo[k] for k in ("name", "epochs", "minibatch", "horizon")}
                        | {"hidden": list(cfg.algo.hidden)},
                        "env_random_frames_per_s": random_fps, "env_actor_frames_per_s": actor_fps,
+                       "env_actor_frames_per_s_before": actor_fps_before, "env_actor_frames_per_s_after": actor_fps_after,
                        "train": trained, "train_update_1_thread": runs[1], "ratio_train_to_env_actor": ratio,
                        "update_networks_alone_s": floor,
                        "ratio_train_to_env_random": trained["frames_per_s"] / random_fps}, f, indent=2)

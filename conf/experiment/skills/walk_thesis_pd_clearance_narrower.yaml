@@ -14,7 +14,7 @@ experiment:
   parent: skills/walk_thesis_pd_clearance_narrow
   init_from_parent: true
   change: "from walk_thesis_pd_clearance_narrow's result: the policy's std reset to 0.06 (algo.init_from_std), 1.5 M frames"
-  note: ""
+  note: "1.5 M frames, 10.3 min alone (AMD EPYC, 2 vCPU), from walk_thesis_pd_clearance_narrow's run (policy:walk_thesis_pd; init_from=its checkpoint): eval seed 1000 0.972 m/s straight, 0.549 toward random goals, fell 0/10 and 0/10; seed 7 0.984 / 0.552, fell 0 and 0; seed 2 (40) 0.992 / 0.667, fell 0/40 and 0/40; leg |da| 0.29, 20.5 % saturated (walk_thesis_pd_clearance_narrow: 0.981-0.983 / 0.551-0.657): the same walk within a per cent, no nearer 1.0 m/s; not kept"
   claim: ""
   changes: [algo.init_from_std]
 init_from: null  # the parent's result (init_from_parent)
