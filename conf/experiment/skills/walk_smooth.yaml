@@ -11,7 +11,7 @@ experiment:
   parent: skills/walk_arrive_steady
   init_from_parent: false
   change: "from policy:walk (walk_arrive_steady's result, its fitted critic included): action_rate -0.01 -> -0.04, 1.5 M frames"
-  note: ""
+  note: "1.5 M frames, 8.6 min beside the test suite (one thread, sim.nthread=1; AMD EPYC, 2 vCPU), from policy:walk (its fitted critic included): eval seed 1000 0.598 m/s straight, 0.353 toward random goals, fell 0/10 and 1/10; leg |da| 0.146, 10.6 % saturated (policy:walk there: 0.661 / 0.429, |da| 0.15, 7.7 %): the penalty cost 13.5 of an episode's ~400 return (the squared change summed over 18 actions is ~1.2 a step), too little to smooth the legs, enough to slow the walk; not kept"
   claim: ""
   changes: [frames, init_from, task.rewards.action_rate.weight]
 init_from: policy:walk

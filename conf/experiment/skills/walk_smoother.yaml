@@ -1,0 +1,31 @@
+# @package _global_
+# Skill recipe: the shipped default-servo walk (policy:walk, skills/walk_arrive_steady's result,
+# with the critic fitted to it: 0.66-0.67 m/s straight, 0.40-0.48 toward random goals, no fall in
+# 160 attempts) trained on with the action-rate penalty twenty times heavier (-0.01 -> -0.2):
+# at -0.04 (skills/walk_smooth) it cost 3 % of the return and did not smooth the legs. Its
+# legs' actions change 0.15 a control step on average, against issue 12's 0.10 reference (the
+# main job's walk); the speed targets have 10 % to spare straight, little toward random goals.
+# Target (issue 12): leg |da| <= 0.10 and <= 14 % saturated, >= 0.6 m/s straight, >= 0.4 m/s
+# toward random goals, fell <= 1/10.
+experiment:
+  name: skills/walk_smoother
+  parent: skills/walk_arrive_steady
+  init_from_parent: false
+  change: "from policy:walk (walk_arrive_steady's result, its fitted critic included): action_rate -0.01 -> -0.2, 1.5 M frames"
+  note: ""
+  claim: ""
+  changes: [frames, init_from, task.rewards.action_rate.weight]
+init_from: policy:walk
+algo:
+  critic_warmup: 0
+frames: 1_500_000
+task:
+  params:
+    goal_mode: mixed
+    fixed_share: 0.3
+  rewards:
+    velocity_forward: {max_speed: 0.7}
+    fall: {weight: -60.0}
+    action_rate: {weight: -0.2}
+  terminations:
+    goal_reached: {time_out: true}
