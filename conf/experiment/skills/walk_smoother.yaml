@@ -12,7 +12,7 @@ experiment:
   parent: skills/walk_arrive_steady
   init_from_parent: false
   change: "from policy:walk (walk_arrive_steady's result, its fitted critic included): action_rate -0.01 -> -0.2, 1.5 M frames"
-  note: ""
+  note: "1.5 M frames, 8.4 min beside a few evaluations (one thread, sim.nthread=1; AMD EPYC, 2 vCPU), from policy:walk (its fitted critic included): eval seed 1000 0.678 m/s straight, 0.425 toward random goals, fell 0/10 and 0/10; seed 7 0.678 / 0.397, fell 0 and 0; seed 2 (40) 0.677 / 0.445, fell 0/40 and 3/40; leg |da| 0.130, 5.3-5.5 % saturated (policy:walk: 0.661-0.667 / 0.398-0.475, no fall in 60 and 60, |da| 0.15, 7.7 %). Held out (seed 7): strict_servo 0.578 / 0.332, fell 10/10 and 2/10; low_friction 0.694 / 0.371, fell 0 and 1; soft_contacts 0.625 / 0.369, fell 10/10 and 1/10: 2 % faster straight and a seventh smoother, but 3 turning falls in 40 and still over the 0.10 reference; held-out falls as before; not shipped"
   claim: ""
   changes: [frames, init_from, task.rewards.action_rate.weight]
 init_from: policy:walk
