@@ -1,7 +1,7 @@
 # @package _global_
-# Skill recipe: the shipped default-servo walk (policy:walk, skills/walk_arrive_steady's result,
-# with the critic fitted to it: 0.66-0.67 m/s straight, 0.40-0.48 toward random goals, no fall in
-# 160 attempts) trained on with the action-rate penalty four times heavier (-0.01 -> -0.04). Its
+# Skill recipe: the default-servo walk of skills/walk_arrive_steady (its result: init_from_parent;
+# policy:walk until 2026-12-21, run from it with the critic fitted to it: 0.66-0.67 m/s straight,
+# 0.40-0.48 toward random goals, no fall in 160 attempts) trained on with the action-rate penalty four times heavier (-0.01 -> -0.04). Its
 # legs' actions change 0.15 a control step on average, against issue 12's 0.10 reference (the
 # main job's walk); the speed targets have 10 % to spare straight, little toward random goals.
 # Target (issue 12): leg |da| <= 0.10 and <= 14 % saturated, >= 0.6 m/s straight, >= 0.4 m/s
@@ -9,12 +9,12 @@
 experiment:
   name: skills/walk_smooth
   parent: skills/walk_arrive_steady
-  init_from_parent: false
-  change: "from policy:walk (walk_arrive_steady's result, its fitted critic included): action_rate -0.01 -> -0.04, 1.5 M frames"
+  init_from_parent: true
+  change: "from walk_arrive_steady's result (policy:walk until 2026-12-21, run with its fitted critic): action_rate -0.01 -> -0.04, 1.5 M frames"
   note: "1.5 M frames, 8.6 min beside the test suite (one thread, sim.nthread=1; AMD EPYC, 2 vCPU), from policy:walk (its fitted critic included): eval seed 1000 0.598 m/s straight, 0.353 toward random goals, fell 0/10 and 1/10; leg |da| 0.146, 10.6 % saturated (policy:walk there: 0.661 / 0.429, |da| 0.15, 7.7 %): the penalty cost 13.5 of an episode's ~400 return (the squared change summed over 18 actions is ~1.2 a step), too little to smooth the legs, enough to slow the walk; not kept"
   claim: ""
-  changes: [frames, init_from, task.rewards.action_rate.weight]
-init_from: policy:walk
+  changes: [frames, task.rewards.action_rate.weight]
+init_from: null  # the parent's result (init_from_parent); its 2026-12-21 run read it as policy:walk, with the critic fitted to it
 algo:
   critic_warmup: 0
 frames: 1_500_000

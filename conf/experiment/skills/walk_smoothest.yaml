@@ -11,7 +11,7 @@ experiment:
   change: "from walk_smoother's result: action_rate -0.2 -> -0.5, 1.5 M frames"
   note: "1.5 M frames, 5.7 min alone (AMD EPYC, 2 vCPU), from walk_smoother's run (init_from=its checkpoint): eval seed 1000 0.640 m/s straight, 0.409 toward random goals, fell 0/10 and 0/10; seed 7 0.644 / 0.340, fell 0 and 2; seed 2 (40) 0.640 / 0.429, fell 0/40 and 5/40; leg |da| 0.097-0.098, 8.4-8.5 % saturated: the first default-servo walk within issue 12's smoothness reference (0.10, 14 %), straight still over 0.6 m/s, but the random-goal walk slower (0.34 on seed 7) and falling turning (7 in 60); not shipped"
   claim: ""
-  changes: [init_from, task.rewards.action_rate.weight]
+  changes: [task.rewards.action_rate.weight]
 init_from: null  # the parent's result (init_from_parent)
 algo:
   critic_warmup: 0
