@@ -72,7 +72,7 @@ def test_init_from_a_policy_whose_critic_does_not_fit_keeps_the_actor_under_a_fr
 def test_init_from_std_resets_the_exploration_of_the_policy_it_starts_from(tmp_path):
     shipped = checkpoint.load(policies.path("walk"))
     saved = [v for k, v in shipped["actor"].items() if k.endswith("state_independent_scale")]
-    assert len(saved) == 1 and saved[0].exp().min() > 0.15  # the shipped walk explores with std ~0.25
+    assert len(saved) == 1 and saved[0].exp().min() > 0.1  # the shipped walk explores with std 0.14-0.27, well over 0.05
     cfg = compose_config("train", [*shipped["overrides"], "num_envs=8", "algo.horizon=8", "frames=128",
                                    "init_from=policy:walk", "algo.init_from_std=0.05", "algo.critic_warmup=100",
                                    "eval.episodes=0", "record.steps=0"])
