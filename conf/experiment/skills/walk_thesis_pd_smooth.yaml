@@ -16,7 +16,7 @@ experiment:
   parent: skills/walk_thesis_pd_clearance_narrow
   init_from_parent: true
   change: "from walk_thesis_pd_clearance_narrow's result (policy:walk_thesis_pd): action_rate 0 -> -0.2, 1.5 M frames"
-  note: ""
+  note: "1.5 M frames, 15.0 min beside the test suite (one thread, sim.nthread=1; AMD EPYC, 2 vCPU), from walk_thesis_pd_clearance_narrow's run (policy:walk_thesis_pd; init_from=its checkpoint): eval seed 1000 0.985 m/s straight, 0.568 toward random goals, fell 0/10 and 0/10; seed 7 0.977 / 0.541, fell 0 and 0; seed 2 (40) 0.985 / 0.648, fell 0/40 and 0/40; leg |da| 0.27, 20.6-21.1 % saturated (narrow: 0.29, 20.4 %): the penalty took 63 of an episode's ~330 of velocity reward and smoothed the legs by a fifteenth; the stiff PD drive's bang-bang actions stay (a fifth at their bound); not kept"
   claim: ""
   changes: [task.rewards.action_rate.weight]
 init_from: null  # the parent's result (init_from_parent)
