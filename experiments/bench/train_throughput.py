@@ -117,8 +117,8 @@ def main() -> None:
 
     random_fps = collector_frames_per_s(cfg, "random", args.frames)
     print(f"(a) env only, random policy:   {random_fps:9.0f} frames/s")
-    actor_fps = collector_frames_per_s(cfg, "actor", args.frames)
-    print(f"(a) env only, untrained actor: {actor_fps:9.0f} frames/s")
+    actor_fps_before = collector_frames_per_s(cfg, "actor", args.frames)
+    print(f"(a) env only, untrained actor: {actor_fps_before:9.0f} frames/s")
     runs = {}
     for threads in (1, 0):  # the baseline (update on one core) first, then the default
         cfg.update_threads = threads
@@ -131,7 +131,7 @@ def main() -> None:
     # measured again after the trainings and the ratio taken against the mean of both
     actor_fps_after = collector_frames_per_s(cfg, "actor", args.frames)
     print(f"(a) env only, untrained actor, after the trainings: {actor_fps_after:9.0f} frames/s")
-    actor_fps_before, actor_fps = actor_fps, (actor_fps + actor_fps_after) / 2
+    actor_fps = (actor_fps_before + actor_fps_after) / 2
     trained = runs[0]
     ratio = trained["frames_per_s"] / actor_fps
     print(f"ratio training / env with actor: {ratio:.2f} (against the env before / after alone: "
