@@ -1,0 +1,38 @@
+# @package _global_
+# Skill recipe: skills/walk_smoothest_steady_more (shipped as policy:walk: 0.65 m/s straight,
+# 0.41-0.49 toward random goals, leg |da| 0.078) trained on with the ground randomised
+# (randomization=ground: floor friction 0.45-1.1, contact time constants 0.8-3x) and half of the
+# goals straight ahead (0.2 before). Held out on soft ground (physics=soft_contacts, 2.5x, inside
+# that range) its straight walk falls 10/10, 1.6 s in, pitched forward (22.7 deg against 16.9 on
+# the training ground) and faster than on it (0.72 m/s): the feet sink and the torso tips over
+# them; toward random goals, slower, it falls 2/10. The servos are left alone (ground_and_servos
+# cost walk_arrive_robust 13 % of its straight speed).
+# Target (issue 12, item 4): >= 80 % of every speed and at most one extra fall in 10 held out,
+# the training-physics targets kept (>= 0.6 m/s straight, >= 0.4 toward random goals, fell <= 1/10,
+# leg |da| <= 0.10, <= 14 % saturated).
+defaults:
+  - override /randomization: ground
+  - _self_
+
+experiment:
+  name: skills/walk_smoothest_ground
+  parent: skills/walk_smoothest_steady_more
+  init_from_parent: true
+  change: "from walk_smoothest_steady_more's result: randomization=ground, straight share 0.2 -> 0.5, 2 M frames"
+  note: ""
+  claim: ""
+  changes: [randomization, task.params.fixed_share, frames]
+init_from: null  # the parent's result (init_from_parent)
+algo:
+  critic_warmup: 0
+frames: 2_000_000
+task:
+  params:
+    goal_mode: mixed
+    fixed_share: 0.5
+  rewards:
+    velocity_forward: {max_speed: 0.7}
+    fall: {weight: -120.0}
+    action_rate: {weight: -0.5}
+  terminations:
+    goal_reached: {time_out: true}
