@@ -19,7 +19,7 @@ experiment:
   parent: skills/walk_smoothest_steady_more
   init_from_parent: true
   change: "from walk_smoothest_steady_more's result: randomization=ground, straight share 0.2 -> 0.5, 2 M frames"
-  note: ""
+  note: "2 M frames, 12.0 min beside one training (one thread each, sim.nthread=1; AMD EPYC, 2 vCPU), from walk_smoothest_steady_more's run (init_from=its checkpoint): eval seed 1000 0.606 m/s straight, 0.287 toward random goals, fell 0/10 and 1/10; seed 7 0.621 / 0.173, fell 0 and 4; seed 2 (40) 0.606 / 0.326, fell 2/40 and 8/40; leg |da| 0.068, 5.5-5.9 % saturated. Held out (seed 7, soft_contacts and low_friction in-distribution): strict_servo 0.446 / 0.152, fell 9/10 and 5/10; low_friction 0.551 / 0.184, fell 0 and 3; soft_contacts 0.548 / 0.139, fell 8/10 and 6/10 (policy:walk: 0.722 / 0.396, 10/10 and 2/10): two fewer straight falls on soft ground for a walk toward random goals that lost 30-60 % of its speed and falls 4/10 on the nominal ground; not kept"
   claim: ""
   changes: [randomization, task.params.fixed_share, frames]
 init_from: null  # the parent's result (init_from_parent)
