@@ -15,7 +15,7 @@ experiment:
   parent: skills/walk_thesis_pd_clearance_narrow
   init_from_parent: true
   change: "from walk_thesis_pd_clearance_narrow's result: fall -30 -> -10, 1.5 M frames"
-  note: ""
+  note: "1.5 M frames, 17.6 min beside one or two trainings (one thread each, sim.nthread=1; AMD EPYC, 2 vCPU), from walk_thesis_pd_clearance_narrow's run (init_from=its checkpoint): eval seed 1000 0.973 m/s straight, 0.572 toward random goals, fell 0/10 and 0/10; seed 7 0.982 / 0.563, fell 0 and 0; leg |da| 0.30, 20.4 % saturated (walk_thesis_pd_clearance_narrow: 0.982-0.983 / 0.551-0.563): the cheaper fall bought no bolder start; not kept"
   claim: ""
   changes: [task.rewards.fall.weight]
 init_from: null  # the parent's result (init_from_parent)

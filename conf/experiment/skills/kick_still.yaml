@@ -1,0 +1,38 @@
+# @package _global_
+# Skill recipe: skills/kick_steady (the shipped kick's recipe) with the torso's turning paid
+# against after the kick too (velocity_after_kick angular: |(v, omega)|, |v| before). The shipped
+# kick's falls come 0.8-1.1 s after its hardest swings (3 of 40 on seed 2, at 1.72-1.81 m/s):
+# the body tips over slowly after the ball has gone, and a fall that slow turns the torso long
+# before it moves it.
+# Target (issue 12): >= 1.5 m/s, 10/10 accurate, fell <= 1/10.
+defaults:
+  - override /task: kick
+  - _self_
+
+experiment:
+  name: skills/kick_still
+  parent: skills/kick_steady
+  init_from_parent: false
+  change: "kick_steady with the torso's angular velocity in the after-kick penalty (velocity_after_kick angular)"
+  note: ""
+  claim: ""
+  changes: [task.rewards.velocity_after_kick.angular]
+init_from: policy:kick
+algo:
+  critic_warmup: 10
+frames: 1_500_000
+task:
+  episode_length_s: 3.0
+  rewards:
+    velocity_to_ball: {weight: 1.0, max_speed: 0.5, until_kicked: 0.05}
+    ball_velocity_forward: {weight: 3.0, min_speed: 0.0, max_speed: 1.8}
+    win: {weight: 0.2, bonus: 100.0, time_scaled: false}
+    velocity_after_kick: {weight: -0.5, distance: 0.1, angular: true}
+    height_after_kick: {weight: -5.0, target: 0.32, distance: 0.1}
+    alive: {weight: 0.3}
+    upright: {weight: 0.2}
+    fall: {weight: -300.0}
+    action_rate: {weight: -0.01}
+  terminations:
+    ball_in_goal: null
+    too_far: null
