@@ -1,0 +1,33 @@
+# @package _global_
+# Skill recipe: skills/walk_thesis_pd_clearance_narrow (shipped as policy:walk_thesis_pd: 0.98 m/s
+# straight, 0.55-0.66 toward random goals) trained on with the same rewards and std for 1.5 M
+# frames more: narrowing the std gained 1-2 % in 1.5 M frames; is the gain still rising?
+# Target (issue 12): >= 1.0 m/s straight, >= 0.55 m/s toward random goals, fell <= 2/10.
+defaults:
+  - override /robot: thesis_pd
+  - override /sim: thesis
+  - _self_
+
+experiment:
+  name: skills/walk_thesis_pd_clearance_narrow_more
+  parent: skills/walk_thesis_pd_clearance_narrow
+  init_from_parent: true
+  change: "walk_thesis_pd_clearance_narrow once more, from its own result, 1.5 M frames"
+  note: ""
+  claim: ""
+  changes: []
+init_from: null  # the parent's result (init_from_parent)
+algo:
+  init_from_std: 0.12
+frames: 1_500_000
+task:
+  params:
+    goal_mode: mixed
+    fixed_share: 0.5
+  rewards:
+    velocity_forward: {weight: 4.0, max_speed: 1.5}
+    fall: {weight: -30.0}
+    foot_clearance: {weight: 1.0, height: 0.03}
+    action_l2: {weight: -0.1}
+  terminations:
+    goal_reached: {time_out: true}
