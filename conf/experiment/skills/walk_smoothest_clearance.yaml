@@ -12,7 +12,7 @@ experiment:
   parent: skills/walk_smoothest_steady_more
   init_from_parent: true
   change: "from walk_smoothest_steady_more's result: foot_clearance 0.5 (swing foot up to 3 cm), 2 M frames"
-  note: ""
+  note: "2 M frames, 12.2 min beside one training (one thread each, sim.nthread=1; AMD EPYC, 2 vCPU), from walk_smoothest_steady_more's run (init_from=its checkpoint): eval seed 1000 0.511 m/s straight, 0.407 toward random goals, fell 0/10 and 0/10; seed 7 0.502 / 0.375, fell 1 and 0; leg |da| 0.070, 7.4-7.7 % saturated. Held out (seed 7): soft_contacts 0.645 / 0.311, fell 7/10 and 4/10; strict_servo 0.437 / 0.289, fell 10/10 and 4/10 (policy:walk: soft 0.722 / 0.396, 10/10 and 2/10): lifting the foot cost a fifth of the straight speed and kept most soft-ground falls; on soft ground this walk, like the shipped one, goes faster than on the training floor (0.645 against 0.502) and falls forward; not kept"
   claim: ""
   changes: [task.rewards.foot_clearance.weight, frames]
 init_from: null  # the parent's result (init_from_parent)

@@ -1,0 +1,77 @@
+"""How hard the shipped skills drive their leg servos, and what a held-out profile leaves them:
+
+    .venv/bin/python experiments/results/servo_load.py --policies walk kick --physics none strict_servo
+
+For each shipped policy (deterministic, `--robots` robots from rest, `--seconds` of its attempt
+or until it ends), the leg joint-steps whose drive torque (the servo's clipped duty, without the
+back-EMF, which MuJoCo applies as joint damping) is at the clip (>= 99 % of the profile's stall
+torque) and above 80 % of the nominal stall torque, the most a tired servo
+(physics=strict_servo) gives. A gait that spends half its leg steps above that cannot be played
+back on tired servos: it must change, and docs/physics.md puts the figures beside the held-out
+speeds.
+"""
+
+from __future__ import annotations
+
+import argparse
+
+import torch
+from torchrl.envs.utils import ExplorationType, set_exploration_type
+
+from bezlab import policies
+from bezlab.evaluation.policy import load_policy
+from bezlab.evaluation.transfer import physics_overrides
+from bezlab.robot import constants as C
+
+LEGS = [C.joint_index(j) for j in C.ACTUATOR_GROUPS["legs"]]
+FREE_DOFS = 6  # the torso's free joint comes first in qvel; the 18 servo joints follow in JOINT_NAMES order
+TIRED = 0.8  # physics=strict_servo's torque_scale
+
+
+@torch.no_grad()
+def leg_drive_torques(env, actor, seconds: float) -> torch.Tensor:
+    """|drive torque| of every leg joint at every control step a robot is still in its attempt [K]."""
+    td = env.reset()
+    alive = torch.ones(env.num_envs, dtype=torch.bool)
+    out_torques = []
+    with set_exploration_type(ExplorationType.DETERMINISTIC):
+        for _ in range(int(round(seconds / env.sim.control_dt))):
+            td = actor(td)
+            out = env.step(td)
+            out_torques.append(env.state.joint_torque[:, LEGS].abs()[alive].flatten())
+            alive &= ~out["next", "done"].squeeze(-1)
+            if not alive.any():
+                break
+            td = env.step_mdp(out)
+    return torch.cat(out_torques)
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--policies", nargs="*", default=["walk", "kick"])
+    parser.add_argument("--physics", nargs="*", default=["none", "strict_servo"], help="none: training physics")
+    parser.add_argument("--robots", type=int, default=20)
+    parser.add_argument("--seconds", type=float, default=2.0)
+    parser.add_argument("--seed", type=int, default=7, help="evaluation seed (training used 0)")
+    args = parser.parse_args(argv)
+    print(f"{args.robots} robots, seed {args.seed}, up to {args.seconds} s each\n")
+    print("| policy | goals | physics | leg steps at the clip | above 80 % of nominal stall | mean torque / stall |")
+    print("|---|---|---|---|---|---|")
+    for name in args.policies:
+        goals = ["fixed", "random"] if name.startswith("walk") else [None]
+        for goal in goals:
+            for profile in args.physics:
+                over = [] if profile == "none" else physics_overrides(profile)
+                over += [] if goal is None else [f"task.params.goal_mode={goal}"]
+                env, actor, cfg = load_policy(str(policies.path(name)), args.robots, over, seed=args.seed)
+                servo = cfg.robot.servo.legs
+                stall = C.SERVOS[servo.model]["stall_torque"]
+                clip = stall * float(servo.get("torque_scale", 1.0))
+                tau = leg_drive_torques(env, actor, args.seconds)
+                print(f"| {name} | {goal or '-'} | {profile if profile != 'none' else 'training'} "
+                      f"| {100 * (tau >= 0.99 * clip).float().mean():.1f} % "
+                      f"| {100 * (tau > TIRED * stall).float().mean():.1f} % | {(tau / stall).mean():.2f} |")
+
+
+if __name__ == "__main__":
+    main()
