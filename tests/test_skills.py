@@ -12,10 +12,12 @@ import torch
 
 import bezlab
 from bezlab import policies
-from bezlab.cli import eval_main, run_scripted_eval
-from bezlab.envs.factory import compose_config, config_dir, env_from_config
+from bezlab.cli import eval_main, run_scripted_eval, scripted_overrides
+from bezlab.envs.factory import compose_config, config_dir, env_config, env_from_config
 from bezlab.evaluation.episodes import run_episodes
+from bezlab.evaluation.metrics import kick_metrics
 from bezlab.evaluation.policy import load_policy, profile_of
+from bezlab.motion.keyframes import KeyframePlayer, load_motion
 from bezlab.robot.mjcf import links
 from bezlab.training import checkpoint
 
@@ -83,6 +85,39 @@ def test_a_kick_attempt_lasts_two_seconds_past_the_first_ball_movement():
     assert r["accuracy_of_2"] == 2 and r["fell_of_2"] == 0 and r["kick_time_s"] > 7
     assert r["episode_s"] == pytest.approx(r["kick_time_s"] + 2.0, abs=2 / 120)
     assert r["profile"] == "robot=bez sim=default" and r["attempts"] == 2
+    assert r["fell_in_5s_of_2"] == 0  # and it still stands 5 s after
+
+
+class ToppleAfterKick(KeyframePlayer):
+    """The team's scripted kick, then every joint target at its bound from `after` s past the
+    ball's first movement (Bez topples within 0.3 s of that)."""
+
+    after = 2.5
+
+    def bind(self, env):
+        self.kicked = torch.full((env.num_envs,), -1)  # the step the ball first moved, per robot
+        return super().bind(env)
+
+    def __call__(self, td):
+        td = super().__call__(td)
+        s, step = self.env.state, self.env.episode_step
+        moved = (s.ball_pos[:, :2] - s.ball_start_xy).norm(dim=-1) > 0.01
+        self.kicked = torch.where(moved & (self.kicked < 0), step, self.kicked)
+        late = (self.kicked >= 0) & ((step - self.kicked) * self.env.sim.control_dt > self.after)
+        td["action"] = torch.where(late[:, None], 1.0, td["action"])
+        return td
+
+
+def test_a_kick_that_falls_after_its_follow_through_is_counted_by_fell_in_5s():
+    # the 2 s attempt ends before the fall; the same attempts run on 5 s past the kick see it
+    base = scripted_overrides("rightkick", "kick")
+    player = ToppleAfterKick(load_motion("rightkick"))
+
+    def make_env(extra):
+        return player.bind(env_from_config(env_config("kick", 2, [*base, *extra]), seed=0)).env
+
+    r = kick_metrics(make_env, player)
+    assert r["accuracy_of_2"] == 2 and r["fell_of_2"] == 0 and r["fell_in_5s_of_2"] == 2
 
 
 @pytest.mark.parametrize("height, fell", [(0.6, True), (0.2, False)])

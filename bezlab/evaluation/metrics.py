@@ -27,6 +27,10 @@ def smoothness(r: dict, scored) -> dict:
 
 
 FOLLOW_THROUGH_S = 2.0  # a kick attempt lasts this long after the ball first moves
+# ...and is run on until this long after it, the episode limit raised to hold that: a robot that
+# stands through the 2 s and falls next has not finished its kick (policy:kick of 2026-12-21 fell
+# in 17 of 40 attempts of its own 3 s episode and 40 of 40 within 5 s, 14 of 100 within the 2 s)
+STAND_S = 5.0
 # terminations that shape kick training but would end an attempt before its outcome is known
 KICK_TRAINING_ONLY = ("ball_in_goal", "ball_out_of_bound", "too_far")
 
@@ -62,11 +66,18 @@ def kick_metrics(make_env: Callable, policy) -> dict[str, float]:
     attempts whose ball came within task.params.goal_radius (0.1 m) of the goal (1, 0) while the
     attempt lasted; pitch; fell. An attempt lasts until FOLLOW_THROUGH_S after the ball first
     moves (or the episode's end): reaching the goal area or leaving the training bounds does not
-    end it, so a fall after contact is a fall. Also the ball's travel and, over the attempts whose
-    ball moved more than 5 cm, the angle between its path (start to end) and the goal direction."""
+    end it, so a fall after contact is a fall. fell_in_5s: the same attempts run on until STAND_S
+    after the ball first moved (the episode limit raised by STAND_S), a fall anywhere in them.
+    Also the ball's travel and, over the attempts whose ball moved more than 5 cm, the angle
+    between its path (start to end) and the goal direction."""
     env = make_env([])
     r = run_episodes(env, policy, follow_through_s=FOLLOW_THROUGH_S, ignore_terminations=KICK_TRAINING_ONLY)
     n = len(r["fell"])
+    limit_s = env.max_steps * env.sim.control_dt
+    # the same robots from the same resets (the same seed), a deterministic policy: the same
+    # attempts until the first run's end, then on
+    on = run_episodes(make_env([f"task.episode_length_s={limit_s + STAND_S:.6g}"]), policy,
+                      follow_through_s=STAND_S, ignore_terminations=KICK_TRAINING_ONLY)
     start, end = r["ball_start"][:, :2], r["ball_end"][:, :2]
     radius = float(env.task.cfg.get("goal_radius", 0.1))
     ok = ~r["unstable"]
@@ -77,6 +88,7 @@ def kick_metrics(make_env: Callable, policy) -> dict[str, float]:
         f"accuracy_of_{n}": count_of(r["ball_goal_min_dist"] <= radius, ok),
         "pitch_deg": mean_of(r["mean_abs_pitch_deg"], ok),
         f"fell_of_{n}": count_of(r["fell"], ok),
+        f"fell_in_{STAND_S:g}s_of_{n}": count_of(on["fell"], ok & ~on["unstable"]),
         "ball_travel_m": mean_of((end - start).norm(dim=-1), ok),
         "ball_angle_error_deg": None if angle is None else angle * 180 / math.pi,
         "episode_s": mean_of(r["duration_s"], ok),
