@@ -13,7 +13,7 @@ experiment:
   parent: skills/walk_thesis_pd_clearance_narrow
   init_from_parent: true
   change: "walk_thesis_pd_clearance_narrow once more, from its own result, 1.5 M frames"
-  note: ""
+  note: "1.5 M frames, 21.1 min beside two trainings (one thread each, sim.nthread=1; AMD EPYC, 2 vCPU), from walk_thesis_pd_clearance_narrow's run (init_from=its checkpoint): eval seed 1000 0.988 m/s straight, 0.562 toward random goals, fell 0/10 and 0/10; seed 7 0.972 / 0.560, fell 0 and 0; seed 2 (40) 0.991 / 0.677, fell 0/40 and 0/40; leg |da| 0.28-0.29, 20.1 % saturated (walk_thesis_pd_clearance_narrow: 0.981-0.983 / 0.551-0.657): within 1 % of where it started; not kept (skills/walk_thesis_pd_clearance_short, the same start with gamma 0.98, reached 1.0)"
   claim: ""
   changes: []
 init_from: null  # the parent's result (init_from_parent)

@@ -15,7 +15,7 @@ experiment:
   parent: skills/walk_thesis_pd_clearance_narrow
   init_from_parent: true
   change: "from walk_thesis_pd_clearance_narrow's result: gamma 0.99 -> 0.98, 1.5 M frames"
-  note: ""
+  note: "1.5 M frames, 21.2 min beside two trainings (one thread each, sim.nthread=1; AMD EPYC, 2 vCPU), from walk_thesis_pd_clearance_narrow's run (init_from=its checkpoint): eval seed 1000 0.995 m/s straight, 0.589 toward random goals, fell 0/10 and 1/10; seed 7 1.003 / 0.563, fell 0 and 1; 40 attempts each: seed 2 1.002 / 0.664, fell 0/40 and 2/40; seed 1000 1.013 / 0.695, 0 and 0; seed 3 1.010 / 0.719, 0 and 0; seed 11 1.004 / 0.692, 0 and 0; leg |da| 0.30-0.31, 18.3-18.5 % saturated (walk_thesis_pd_clearance_narrow: 0.981-0.983 / 0.551-0.657, 20.4 %). From rest toward a goal 5 m ahead (10 robots, seed 7): 0.50 m/s over the first 0.5 s (as before), 1.17 over 0.75-1 s, 1.24-1.27 from 1 s on (1.17-1.20 before): the shorter horizon raised the cruise, not the start; 2 m after 1.96 s. Held out (seed 7): low_friction 0.962 / 0.506, fell 0 and 2; soft_contacts 0.238 / 0.351, fell 10/10 and 3/10. Shipped as policy:walk_thesis_pd (2026-12-21): 1.0 m/s straight reached on five of six evaluation seeds (0.995 on seed 1000's first 10 attempts, 1.013 on its 40)"
   claim: ""
   changes: [algo.gamma]
 init_from: null  # the parent's result (init_from_parent)
