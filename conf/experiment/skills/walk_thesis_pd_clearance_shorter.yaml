@@ -1,0 +1,35 @@
+# @package _global_
+# Skill recipe: skills/walk_thesis_pd_clearance_short (shipped as policy:walk_thesis_pd: gamma
+# 0.98, 0.995-1.013 m/s straight, 0.56-0.72 toward random goals) trained on with a horizon shorter
+# again (gamma 0.98 -> 0.97: 33 control steps, 0.55 s at 60 Hz). Going from 0.99 to 0.98 raised
+# the cruise from 1.17-1.20 to 1.24-1.27 m/s: is there more, and does it last?
+# Target (issue 12): >= 1.0 m/s straight, >= 0.55 m/s toward random goals, fell <= 2/10.
+defaults:
+  - override /robot: thesis_pd
+  - override /sim: thesis
+  - _self_
+
+experiment:
+  name: skills/walk_thesis_pd_clearance_shorter
+  parent: skills/walk_thesis_pd_clearance_short
+  init_from_parent: true
+  change: "from walk_thesis_pd_clearance_short's result: gamma 0.98 -> 0.97, 1.5 M frames"
+  note: ""
+  claim: ""
+  changes: [algo.gamma]
+init_from: null  # the parent's result (init_from_parent)
+algo:
+  init_from_std: 0.12
+  gamma: 0.97
+frames: 1_500_000
+task:
+  params:
+    goal_mode: mixed
+    fixed_share: 0.5
+  rewards:
+    velocity_forward: {weight: 4.0, max_speed: 1.5}
+    fall: {weight: -30.0}
+    foot_clearance: {weight: 1.0, height: 0.03}
+    action_l2: {weight: -0.1}
+  terminations:
+    goal_reached: {time_out: true}
