@@ -14,7 +14,7 @@ experiment:
   parent: skills/walk_thesis_pd_clearance_short
   init_from_parent: true
   change: "from walk_thesis_pd_clearance_short's result: gamma 0.98 -> 0.97, 1.5 M frames"
-  note: ""
+  note: "1.5 M frames, 16.4 min beside one or two trainings (one thread each, sim.nthread=1; AMD EPYC, 2 vCPU), from walk_thesis_pd_clearance_short's run (init_from=its checkpoint): eval seed 1000 1.008 m/s straight, 0.585 toward random goals, fell 0/10 and 0/10; seed 7 1.027 / 0.576, fell 0 and 0; seed 2 (40) 1.015 / 0.691, fell 0/40 and 1/40; leg |da| 0.29, 21.7-22.0 % saturated (walk_thesis_pd_clearance_short: 0.995-1.003 / 0.563-0.664 on the same seeds, 18.3 %): about 1 % faster, every seed over 1.0, and a fifth more saturated actions; not shipped (policy:walk_thesis_pd stays _short, the smoother of the two)"
   claim: ""
   changes: [algo.gamma]
 init_from: null  # the parent's result (init_from_parent)
