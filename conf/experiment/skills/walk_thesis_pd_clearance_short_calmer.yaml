@@ -16,7 +16,7 @@ experiment:
   parent: skills/walk_thesis_pd_clearance_short
   init_from_parent: true
   change: "from walk_thesis_pd_clearance_short's result: action_l2 -0.1 -> -0.3, 1.5 M frames"
-  note: ""
+  note: "1.5 M frames, 10.2 min alone on both cores (AMD EPYC, 2 vCPU), from walk_thesis_pd_clearance_short's run (init_from=its checkpoint): eval seed 1000 1.015 m/s straight, 0.524 toward random goals, fell 0/10 and 2/10; seed 7 0.988 / 0.587, fell 0 and 0; seed 2 (40) 1.001 / 0.674, fell 0/40 and 0/40; leg |da| 0.30, 16.7-17.1 % saturated (walk_thesis_pd_clearance_short: 0.995-1.003 / 0.563-0.664, 18.3 %): a tenth fewer saturated actions, still over 14 %, and the straight speed back under 1.0 on one seed; not kept"
   claim: ""
   changes: [task.rewards.action_l2.weight]
 init_from: null  # the parent's result (init_from_parent)
