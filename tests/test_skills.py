@@ -14,7 +14,7 @@ import bezlab
 from bezlab import policies
 from bezlab.cli import eval_main, run_scripted_eval, scripted_overrides
 from bezlab.envs.factory import compose_config, config_dir, env_config, env_from_config
-from bezlab.evaluation.episodes import run_episodes
+from bezlab.evaluation.episodes import BALL_MOVED, run_episodes
 from bezlab.evaluation.metrics import kick_metrics
 from bezlab.evaluation.policy import load_policy, profile_of
 from bezlab.motion.keyframes import KeyframePlayer, load_motion
@@ -101,7 +101,7 @@ class ToppleAfterKick(KeyframePlayer):
     def __call__(self, td):
         td = super().__call__(td)
         s, step = self.env.state, self.env.episode_step
-        moved = (s.ball_pos[:, :2] - s.ball_start_xy).norm(dim=-1) > 0.01
+        moved = (s.ball_pos[:, :2] - s.ball_start_xy).norm(dim=-1) > BALL_MOVED  # as the attempt's clock
         self.kicked = torch.where(moved & (self.kicked < 0), step, self.kicked)
         late = (self.kicked >= 0) & ((step - self.kicked) * self.env.sim.control_dt > self.after)
         td["action"] = torch.where(late[:, None], 1.0, td["action"])

@@ -24,7 +24,6 @@ from bezlab.evaluation.transfer import physics_overrides
 from bezlab.robot import constants as C
 
 LEGS = [C.joint_index(j) for j in C.ACTUATOR_GROUPS["legs"]]
-FREE_DOFS = 6  # the torso's free joint comes first in qvel; the 18 servo joints follow in JOINT_NAMES order
 TIRED = 0.8  # physics=strict_servo's torque_scale
 
 

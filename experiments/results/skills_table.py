@@ -20,8 +20,7 @@ COLUMNS = {  # task -> (metric keys to show, in order)
     "walk": ["velocity_straight_m_s", "velocity_random_m_s", "pitch_deg", "fell_of_{n}", "fell_random_of_{n}",
              "action_delta", "saturated_pct", "unstable_of_{n}"],
     "kick": ["kick_velocity_m_s", "accuracy_of_{n}", "pitch_deg", "fell_of_{n}", "fell_in_5s_of_{n}", "action_delta",
-             "saturated_pct",
-             "unstable_of_{n}"],
+             "saturated_pct", "unstable_of_{n}"],
     "jump": ["jumps_in_a_row", "distance_z_m", "velocity_z_m_s", "distance_x_m", "velocity_x_m_s", "pitch_deg",
              "fell_of_{n}", "action_delta", "saturated_pct", "unstable_of_{n}"],
 }
