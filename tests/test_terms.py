@@ -52,6 +52,12 @@ def test_action_l2_is_the_squared_action():
     assert REWARDS["action_l2"](s).tolist() == pytest.approx([0.0, 1.25])
 
 
+def test_action_saturated_is_the_share_of_joints_at_the_bound():
+    s = state(n=3, action=torch.tensor([[0.0] * 18, [1.0, -0.995] + [0.5] * 16, [-1.0] * 18]))
+    assert REWARDS["action_saturated"](s).tolist() == pytest.approx([0.0, 2 / 18, 1.0])
+    assert REWARDS["action_saturated"](s, bound=0.4).tolist() == pytest.approx([0.0, 1.0, 1.0])
+
+
 def test_foot_clearance_pays_the_swing_foot_in_single_support_only():
     # left foot lifted 1.5 cm / 4 cm (its lowest corner counts), right down; both down; both up
     left_up = lambda z: [z, z + 0.01, z, z + 0.02] + [0.0] * 4  # noqa: E731

@@ -71,6 +71,12 @@ def action_l2(s: BezState) -> torch.Tensor:
 
 
 @reward
+def action_saturated(s: BezState, bound: float = 0.99) -> torch.Tensor:
+    """Share of the joints whose |action| is at or above `bound` (bezlab-eval's saturation); weight it negative."""
+    return (s.action.abs() >= bound).float().mean(-1)
+
+
+@reward
 def torque(s: BezState) -> torch.Tensor:
     """Sum of squared servo torques (N^2 m^2); weight it negative."""
     return (s.joint_torque**2).sum(-1)

@@ -1,0 +1,39 @@
+# @package _global_
+# Skill recipe: skills/walk_thesis_pd_clearance_short (shipped as policy:walk_thesis_pd: 1.00-1.01
+# m/s straight, 0.56-0.72 toward random goals, but 18 % of its leg actions at the bound against
+# issue 12's 14 % reference) trained on with the saturation itself penalised: `action_saturated`
+# pays -3 times the share of joints at |a| >= 0.99, the quantity bezlab-eval reports. The squared
+# action (`action_l2` -0.3, `_short_calmer`) took only a tenth of it away: it weighs a joint at
+# 0.9 almost as much as one at the bound, so it slowed the walk more than it unsaturated it.
+# Target (issue 12): >= 1.0 m/s straight, >= 0.55 m/s toward random goals, fell <= 2/10, <= 14 %
+# saturated.
+defaults:
+  - override /robot: thesis_pd
+  - override /sim: thesis
+  - _self_
+
+experiment:
+  name: skills/walk_thesis_pd_clearance_short_unsaturated
+  parent: skills/walk_thesis_pd_clearance_short
+  init_from_parent: true
+  change: "from walk_thesis_pd_clearance_short's result: action_saturated -3 (the share of joints at the bound)"
+  note: ""
+  claim: ""
+  changes: [task.rewards.action_saturated]
+init_from: null  # the parent's result (init_from_parent)
+algo:
+  init_from_std: 0.12
+  gamma: 0.98
+frames: 1_500_000
+task:
+  params:
+    goal_mode: mixed
+    fixed_share: 0.5
+  rewards:
+    velocity_forward: {weight: 4.0, max_speed: 1.5}
+    fall: {weight: -30.0}
+    foot_clearance: {weight: 1.0, height: 0.03}
+    action_l2: {weight: -0.1}
+    action_saturated: {weight: -3.0, bound: 0.99}
+  terminations:
+    goal_reached: {time_out: true}
