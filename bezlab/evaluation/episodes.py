@@ -23,11 +23,15 @@ BALL_MOVED = 0.01  # m: the ball has been kicked once it is this far from where 
 
 @torch.no_grad()
 def run_episodes(env, policy=None, follow_through_s: float | None = None,
-                 ignore_terminations: tuple[str, ...] = ()) -> dict[str, torch.Tensor]:
+                 ignore_terminations: tuple[str, ...] = (), run_on_s: float | None = None) -> dict[str, torch.Tensor]:
     """One episode per robot, deterministic policy (None: zero actions). An attempt ends when
     the env says done, except for the terminations named in `ignore_terminations` (training
     devices such as "ball in goal", which would cut the attempt before the robot falls), or
     `follow_through_s` after the ball first moves (the whole kick, falls after contact included).
+    `run_on_s`: the env's episode limit was raised by this much (the attempt's own limit is the
+    rest); each robot is simulated on past its attempt until run_on_s after the ball first moved in it
+    (or the raised limit) and `fell_run_on` / `unstable_run_on` say whether it fell / blew up
+    anywhere in that longer run. Every other figure is the attempt's alone.
 
     Returns per-episode tensors: duration_s, progress_velocity (m/s of distance to the goal
     closed), toward_goal_velocity (mean of unit(goal - torso) . v_xy, the thesis's
@@ -65,6 +69,10 @@ def run_episodes(env, policy=None, follow_through_s: float | None = None,
     prev_action = torch.zeros(n, len(LEG_JOINTS))
     kick_step = torch.full((n,), -1)  # the step the ball first moved, -1 before
     follow_steps = None if follow_through_s is None else int(round(follow_through_s / env.sim.control_dt))
+    on_steps = None if run_on_s is None else int(round(run_on_s / env.sim.control_dt))
+    attempt_steps = env.max_steps - (on_steps or 0)  # the attempt's own episode limit
+    running = active.clone()  # still simulated: in its attempt, or run on past it
+    fell_on, unstable_on = fell.clone(), unstable.clone()
     with set_exploration_type(ExplorationType.DETERMINISTIC):
         for step in range(env.max_steps):
             td["action"] = torch.zeros(n, 18) if policy is None else policy(td)["action"]
@@ -82,6 +90,8 @@ def run_episodes(env, policy=None, follow_through_s: float | None = None,
             prev_action = legs
             fell |= live & (s.torso_pos[:, 2] < fall_z)
             unstable |= live & nxt["unstable"].squeeze(-1)
+            fell_on |= running & (s.torso_pos[:, 2] < fall_z)
+            unstable_on |= running & nxt["unstable"].squeeze(-1)
             end_dist = torch.where(live, s.goal_distance, end_dist)
             end_pos = torch.where(live[:, None], s.torso_pos, end_pos)
             rise_max = torch.where(live, torch.maximum(rise_max, s.torso_pos[:, 2] - start_pos[:, 2]), rise_max)
@@ -103,10 +113,13 @@ def run_episodes(env, policy=None, follow_through_s: float | None = None,
                 # loop's range is the time limit; a time-out term may be an ignored one)
                 fired = torch.stack([nxt["termination_terms", t.name].squeeze(-1) for t in env.term_terms], -1)
                 done = nxt["unstable"].squeeze(-1) | (fired & kept).any(-1)
+            kicked_for = torch.where(kick_step >= 0, step - kick_step, -1)  # steps since the kick
+            ended = done | (step + 1 >= attempt_steps)
             if follow_steps is not None:
-                done = done | ((kick_step >= 0) & (step - kick_step >= follow_steps))
-            active &= ~done
-            if not active.any():
+                ended |= kicked_for >= follow_steps
+            active &= ~ended
+            running = active.clone() if on_steps is None else running & ~(done | (kicked_for >= on_steps))
+            if not running.any():
                 break
             td = env.step_mdp(out)
     duration = steps * env.sim.control_dt
@@ -121,6 +134,8 @@ def run_episodes(env, policy=None, follow_through_s: float | None = None,
         "distance_x": end_pos[:, 0] - start_pos[:, 0], "rise_z_max": rise_max,
         "velocity_z_max": vz_max, "velocity_x_max": vx_max, "flights": flights,
     }
+    if on_steps is not None:
+        result |= {"fell_run_on": fell_on, "unstable_run_on": unstable_on}
     if ball_end is not None:
         result |= {"ball_start": ball_start, "ball_end": ball_end, "ball_speed_max": ball_speed_max,
                    "ball_goal_min_dist": ball_goal_min,

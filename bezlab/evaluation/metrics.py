@@ -70,14 +70,12 @@ def kick_metrics(make_env: Callable, policy) -> dict[str, float]:
     after the ball first moved (the episode limit raised by STAND_S), a fall anywhere in them.
     Also the ball's travel and, over the attempts whose ball moved more than 5 cm, the angle
     between its path (start to end) and the goal direction."""
-    env = make_env([])
-    r = run_episodes(env, policy, follow_through_s=FOLLOW_THROUGH_S, ignore_terminations=KICK_TRAINING_ONLY)
-    n = len(r["fell"])
+    env = make_env([])  # only read: the episode limit the attempts keep, the goal radius
     limit_s = env.max_steps * env.sim.control_dt
-    # the same robots from the same resets (the same seed), a deterministic policy: the same
-    # attempts until the first run's end, then on
-    on = run_episodes(make_env([f"task.episode_length_s={limit_s + STAND_S:.6g}"]), policy,
-                      follow_through_s=STAND_S, ignore_terminations=KICK_TRAINING_ONLY)
+    # one run: each attempt within its own limit, then on to STAND_S past the kick
+    r = run_episodes(make_env([f"task.episode_length_s={limit_s + STAND_S:.6g}"]), policy,
+                     follow_through_s=FOLLOW_THROUGH_S, ignore_terminations=KICK_TRAINING_ONLY, run_on_s=STAND_S)
+    n = len(r["fell"])
     start, end = r["ball_start"][:, :2], r["ball_end"][:, :2]
     radius = float(env.task.cfg.get("goal_radius", 0.1))
     ok = ~r["unstable"]
@@ -88,7 +86,7 @@ def kick_metrics(make_env: Callable, policy) -> dict[str, float]:
         f"accuracy_of_{n}": count_of(r["ball_goal_min_dist"] <= radius, ok),
         "pitch_deg": mean_of(r["mean_abs_pitch_deg"], ok),
         f"fell_of_{n}": count_of(r["fell"], ok),
-        f"fell_in_{STAND_S:g}s_of_{n}": count_of(on["fell"], ok & ~on["unstable"]),
+        f"fell_in_{STAND_S:g}s_of_{n}": count_of(r["fell_run_on"], ok & ~r["unstable_run_on"]),
         "ball_travel_m": mean_of((end - start).norm(dim=-1), ok),
         "ball_angle_error_deg": None if angle is None else angle * 180 / math.pi,
         "episode_s": mean_of(r["duration_s"], ok),
