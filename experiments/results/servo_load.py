@@ -28,21 +28,27 @@ TIRED = 0.8  # physics=strict_servo's torque_scale
 
 
 @torch.no_grad()
-def leg_drive_torques(env, actor, seconds: float) -> torch.Tensor:
-    """|drive torque| of every leg joint at every control step a robot is still in its attempt [K]."""
+def attempt_steps(env, actor, seconds: float, read) -> torch.Tensor:
+    """`read(env, td)` [N, ...] at every control step, of the robots still in their attempt,
+    concatenated over the steps [K, ...] (deterministic policy, up to `seconds`)."""
     td = env.reset()
     alive = torch.ones(env.num_envs, dtype=torch.bool)
-    out_torques = []
+    rows = []
     with set_exploration_type(ExplorationType.DETERMINISTIC):
         for _ in range(int(round(seconds / env.sim.control_dt))):
             td = actor(td)
             out = env.step(td)
-            out_torques.append(env.state.joint_torque[:, LEGS].abs()[alive].flatten())
+            rows.append(read(env, td)[alive])
             alive &= ~out["next", "done"].squeeze(-1)
             if not alive.any():
                 break
             td = env.step_mdp(out)
-    return torch.cat(out_torques)
+    return torch.cat(rows)
+
+
+def leg_drive_torques(env, actor, seconds: float) -> torch.Tensor:
+    """|drive torque| of every leg joint at every control step a robot is still in its attempt [K]."""
+    return attempt_steps(env, actor, seconds, lambda e, td: e.state.joint_torque[:, LEGS].abs()).flatten()
 
 
 def main(argv: list[str] | None = None) -> None:

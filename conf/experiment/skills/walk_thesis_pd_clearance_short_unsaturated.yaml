@@ -17,7 +17,7 @@ experiment:
   parent: skills/walk_thesis_pd_clearance_short
   init_from_parent: true
   change: "from walk_thesis_pd_clearance_short's result: action_saturated -3 (the share of joints at the bound)"
-  note: ""
+  note: "1.5 M frames, 17.5 min beside one or two trainings (one thread each, sim.nthread=1; AMD EPYC, 2 vCPU), from walk_thesis_pd_clearance_short's run (init_from=its checkpoint): eval seed 1000 0.996 m/s straight, 0.566 toward random goals, fell 0/10 and 0/10; seed 7 0.997 / 0.533, fell 0 and 0; seed 2 (40) 0.981 / 0.644, fell 0/40 and 1/40; 17.0-17.4 % saturated (policy:walk_thesis_pd: 18.3 %): a twentieth of the saturation gone for 1-2 % of the speed, under 1.0 straight on all three seeds; not kept. The saturation is three joints resting at one bound (experiments/results/saturation_by_joint.py: left hip roll at +bound 58 %, left ankle roll at -bound 75 %, right hip yaw at -bound 48 % of steps), a posture the +-0.5 rad action range cuts off, not bang-bang"
   claim: ""
   changes: [task.rewards.action_saturated]
 init_from: null  # the parent's result (init_from_parent)

@@ -1,0 +1,49 @@
+"""Which leg joints of a shipped policy sit at the action bound, and at which end:
+
+    .venv/bin/python experiments/results/saturation_by_joint.py --policies walk_thesis_pd walk
+
+bezlab-eval's `saturated_pct` is the share of leg actions at |a| >= 0.99 (a joint target
+`task.action_scale` from the ready pose). This splits it by joint and by bound, over `--robots`
+robots walking to the straight goal (deterministic, up to `--seconds`): a joint that rests at one
+bound holds a posture the action range cuts off; one that flips between the bounds is bang-bang.
+"""
+
+from __future__ import annotations
+
+import argparse
+
+from servo_load import attempt_steps
+
+from bezlab import policies
+from bezlab.evaluation.episodes import SATURATED
+from bezlab.evaluation.policy import load_policy
+from bezlab.robot import constants as C
+
+LEGS = list(C.ACTUATOR_GROUPS["legs"])
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--policies", nargs="*", default=["walk_thesis_pd", "walk"])
+    parser.add_argument("--robots", type=int, default=10)
+    parser.add_argument("--seconds", type=float, default=2.0)
+    parser.add_argument("--seed", type=int, default=7, help="evaluation seed (training used 0)")
+    args = parser.parse_args(argv)
+    idx = [C.joint_index(j) for j in LEGS]
+    print(f"{args.robots} robots, straight goal, seed {args.seed}, up to {args.seconds} s each\n")
+    for name in args.policies:
+        over = ["task.params.goal_mode=fixed"] if name.startswith("walk") else []
+        env, actor, cfg = load_policy(str(policies.path(name)), args.robots, over, seed=args.seed)
+        a = attempt_steps(env, actor, args.seconds, lambda e, td: td["action"][:, idx].clamp(-1, 1))
+        upper, lower = (a >= SATURATED).float().mean(0), (a <= -SATURATED).float().mean(0)
+        print(f"## {name}: {100 * (upper + lower).mean():.1f} % of leg actions at the bound "
+              f"(action_scale {cfg.task.action_scale} rad)\n")
+        print("| joint | at +bound | at -bound | mean action |\n|---|---|---|---|")
+        for j, joint in enumerate(LEGS):
+            if upper[j] + lower[j] > 0.005:
+                print(f"| {joint} | {100 * upper[j]:.1f} % | {100 * lower[j]:.1f} % | {a[:, j].mean():+.2f} |")
+        print()
+
+
+if __name__ == "__main__":
+    main()
