@@ -16,7 +16,7 @@ experiment:
   parent: skills/kick_thesis_pd_smoother
   init_from_parent: false
   change: "policy:kick_thesis_pd trained on in the default servos (robot=bez sim=default), ball speed paid up to 1.8 m/s"
-  note: ""
+  note: "1.5 M frames, 10.2 min beside one training (one thread each, sim.nthread=1; AMD EPYC, 2 vCPU), from policy:kick_thesis_pd (its actor and normaliser, a fresh critic): eval seed 1000 1.68 m/s, 8/10 accurate, fell 2/10, fell within 5 s of the kick 3/10; seed 7 1.67, 8/10, fell 3/10, within 5 s 3/10; seed 2 (40) 1.63, 34/40, fell 13/40, within 5 s 14/40; leg |da| 0.04: a third fall, but the rest stand 5 s (policy:kick: 40/40 fall within 5 s); trained on as _steady"
   claim: ""
   changes: [robot, sim, init_from, frames, task.rewards.ball_velocity_forward.max_speed]
 init_from: policy:kick_thesis_pd

@@ -13,7 +13,7 @@ experiment:
   parent: skills/kick_from_thesis_pd
   init_from_parent: true
   change: "from kick_from_thesis_pd's result: fall -600 -> -1000, 5.5 s episodes (4 s), 2 M frames"
-  note: ""
+  note: "2 M frames, 12.0 min beside one or two trainings (one thread each, sim.nthread=1; AMD EPYC, 2 vCPU), from kick_from_thesis_pd's run (init_from=its checkpoint): eval seed 1000 1.58 m/s, 10/10 accurate, fell 0/10, fell within 5 s of the kick 0/10; seed 7 1.55, 10/10, 1/10, 1/10; seeds 2 and 3 (40 each) 1.59 / 1.60, 38/40 and 38/40, fell 2/40 and 1/40, the same within 5 s; leg |da| 0.086-0.089, 2 % saturated: 4 falls in 100 attempts, each robot that stands through the 2 s stands 5 s. Held out (seed 7): strict_servo 1.37 m/s (88 %), 9/10, fell 3/10; low_friction 1.61 (104 %), 9/10, fell 1/10; soft_contacts 1.40 (90 %), 3/10, fell 9/10"
   claim: ""
   changes: [init_from, task.rewards.fall.weight, task.episode_length_s, task.rewards.win.episode_length_s, frames]  # win reads the episode length (unused: time_scaled false)
 init_from: null  # the parent's result (init_from_parent)
