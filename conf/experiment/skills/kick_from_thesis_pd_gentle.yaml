@@ -13,7 +13,7 @@ experiment:
   parent: skills/kick_from_thesis_pd
   init_from_parent: true
   change: "from kick_from_thesis_pd's result as _steady (fall -1000, 5.5 s episodes), the ball speed paid up to 1.6 m/s (1.8)"
-  note: ""
+  note: "2 M frames, 11.2 min beside one or two trainings (one thread each, sim.nthread=1; AMD EPYC, 2 vCPU), from kick_from_thesis_pd's run (init_from=its checkpoint): eval seed 1000 1.18 m/s, 8/10 accurate, fell 0/10, within 5 s 0/10; seed 7 1.32, 10/10, 0/10, 0/10 (_steady, the same start with the speed paid up to 1.8: 1.55-1.58, 10/10, 0-1/10): the cap took a fifth of the speed, under the 1.5 target, for no fall fewer; not kept"
   claim: ""
   changes: [init_from, task.rewards.fall.weight, task.episode_length_s, task.rewards.win.episode_length_s, frames, task.rewards.ball_velocity_forward.max_speed]
 init_from: null  # the parent's result (init_from_parent)
