@@ -56,11 +56,11 @@ def test_init_from_a_shipped_policy_keeps_its_actor_under_a_fresh_critic(tmp_pat
 
 
 def test_init_from_a_policy_whose_critic_does_not_fit_keeps_the_actor_under_a_fresh_critic(tmp_path):
-    # policy:kick ships with a critic of the policy's observation; a privileged group changes its input
-    shipped = checkpoint.load(policies.path("kick"))
-    assert "critic" in shipped
+    # policy:walk ships with a critic of the policy's observation; a privileged group changes its input
+    shipped = checkpoint.load(policies.path("walk"))
+    assert "critic" in shipped and not shipped["config"]["task"].get("critic_observations")
     cfg = compose_config("train", [*shipped["overrides"], "num_envs=8", "algo.horizon=8", "frames=128",
-                                   "init_from=policy:kick", "+task.critic_observations.lin_vel={}",
+                                   "init_from=policy:walk", "+task.critic_observations.lin_vel={}",
                                    "algo.critic_warmup=100", "eval.episodes=0", "record.steps=0"])
     train(cfg, tmp_path)
     saved = checkpoint.load(tmp_path)

@@ -28,8 +28,9 @@ def smoothness(r: dict, scored) -> dict:
 
 FOLLOW_THROUGH_S = 2.0  # a kick attempt lasts this long after the ball first moves
 # ...and is run on until this long after it, the episode limit raised to hold that: a robot that
-# stands through the 2 s and falls next has not finished its kick (policy:kick of 2026-12-21 fell
-# in 17 of 40 attempts of its own 3 s episode and 40 of 40 within 5 s, 14 of 100 within the 2 s)
+# stands through the 2 s and falls next has not finished its kick (policy:kick_steady, shipped as
+# the kick until 2026-12-21, fell in 17 of 40 attempts of its own 3 s episode, 40 of 40 within 5 s,
+# 14 of 100 within the 2 s)
 STAND_S = 5.0
 # terminations that shape kick training but would end an attempt before its outcome is known
 KICK_TRAINING_ONLY = ("ball_in_goal", "ball_out_of_bound", "too_far")

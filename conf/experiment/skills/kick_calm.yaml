@@ -16,8 +16,8 @@ experiment:
   change: "kick_steady with the policy's std reset to 0.1 (algo.init_from_std)"
   note: "1.5 M frames, 9.8 min beside one training (AMD EPYC, one thread each), from policy:kick: eval seed 1000 1.44 m/s, 1/10 accurate, fell 5/10, leg |da| 0.19 (kick_steady run a second time from its own result, the same recipe with the saved std ~0.27: 1.69 m/s, 9/10, fell 3/10): the episode return fell from ~500 to ~250 over the run, KL 0.02-0.03 against the 0.008 target; not kept. Run again 2026-12-21, policy:kick now shipping with the critic fitted to it (1.5 M frames, 20.1 min beside one training, both on two threads): the episode return rose from -141 (the first batches, std 0.1) to ~400 by 0.2 M frames and sank to ~290 by the end; its own evaluation (seed 1000) 1.55 m/s, 9/10 accurate, fell 10/10, leg |da| 0.11, 1.1 % saturated: the fitted critic does not save it; not kept"
   claim: ""
-  changes: [algo.init_from_std]
-init_from: policy:kick
+  changes: [init_from, algo.init_from_std]
+init_from: policy:kick_steady  # the kick shipped as policy:kick 2026-12-15 to 2026-12-21
 algo:
   critic_warmup: 10
   init_from_std: 0.1

@@ -16,8 +16,8 @@ experiment:
   change: "kick_steady with the ball's speed paid up to 1.6 m/s (1.8)"
   note: "1.5 M frames, 9.8 min beside one training (one thread each, sim.nthread=1; AMD EPYC, 2 vCPU), from policy:kick: eval seed 1000 1.43 m/s, 5/10 accurate, fell 5/10, leg |da| 0.21 (policy:kick there: 1.60, 10/10, 0/10): paid less for the ball, the kick lost its aim and its balance together (the return fell from 530 to 200-350 over the run); not kept"
   claim: ""
-  changes: [task.rewards.ball_velocity_forward.max_speed]
-init_from: policy:kick
+  changes: [init_from, task.rewards.ball_velocity_forward.max_speed]
+init_from: policy:kick_steady  # the kick shipped as policy:kick 2026-12-15 to 2026-12-21
 algo:
   critic_warmup: 10
 frames: 1_500_000

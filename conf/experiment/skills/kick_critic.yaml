@@ -16,7 +16,7 @@ experiment:
   change: "from kick_steady's result (the shipped kick): a privileged critic, 1.5 M frames"
   note: "1.5 M frames, 10.7 min beside one training (AMD EPYC, one thread each), from the shipped kick (init_from=policy:kick: its actor, a fresh privileged critic): eval seed 1000 1.45 m/s, 10/10 accurate, fell 0/10; seed 7 1.28, 9/10, fell 2/10; leg |da| 0.21-0.22 (the shipped kick: 0.13): as with 4 s episodes (kick_steady_critic), the critic kick falls less but kicks slower; not kept"
   claim: ""
-  changes: [init_from, task.critic_observations]
+  changes: [task.critic_observations]
 init_from: null  # the parent's result (init_from_parent)
 algo:
   critic_warmup: 10

@@ -17,7 +17,7 @@ experiment:
   change: "from kick_steady's result (the shipped kick): gamma 0.99 -> 0.995, 30 critic warm-up updates, 1.5 M frames"
   note: "1.5 M frames, 12.5 min beside one or two trainings (AMD EPYC, one thread each), from the shipped kick (init_from=policy:kick, a fresh critic): eval seed 1000 1.61 m/s, 7/10 accurate, fell 10/10; seed 7 1.65, 8/10, fell 10/10, leg |da| 0.16-0.17: the longer horizon made the falls certain; not kept"
   claim: ""
-  changes: [algo.critic_warmup, algo.gamma, init_from]
+  changes: [algo.critic_warmup, algo.gamma]
 init_from: null  # the parent's result (init_from_parent)
 algo:
   critic_warmup: 30

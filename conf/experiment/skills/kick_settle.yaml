@@ -15,8 +15,8 @@ experiment:
   change: "from the shipped kick: kick_steady's rewards and posture_after_kick -0.5"
   note: "1.5 M frames, 7.1 min beside one training and a helper: eval seed 1000 1.64 m/s, 10/10 accurate, fell 8/10 (the shipped kick there: 1.60, 10/10, fell 0/10): pulling the joints back to the ready pose after the kick made it fall; not kept"
   claim: ""
-  changes: [task.rewards]
-init_from: policy:kick
+  changes: [init_from, task.rewards]
+init_from: policy:kick_steady  # the kick shipped as policy:kick 2026-12-15 to 2026-12-21
 algo:
   critic_warmup: 10
 frames: 1_500_000

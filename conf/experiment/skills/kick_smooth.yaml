@@ -17,7 +17,7 @@ experiment:
   change: "from kick_steady's result (the shipped kick): privileged critic, action rate -0.01 -> -0.04, 4 s episodes, 1.5 M frames"
   note: "1.5 M frames, 9.9 min beside one training (AMD EPYC, one thread each), from the shipped kick (init_from=policy:kick: its actor, a fresh privileged critic): eval seed 1000 1.67 m/s, 9/10 accurate, fell 2/10; seed 7 1.68, 9/10, fell 6/10; leg |da| 0.33-0.35 per step (the shipped kick: 0.13): rougher and falls more; not kept. The same two changes from kick_steady_critic's trained critic (skills/kick_critic_smooth) gave 6 falls in 60 at |da| 0.17"
   claim: ""
-  changes: [init_from, task.episode_length_s, task.critic_observations, task.rewards.action_rate.weight, task.rewards.win.episode_length_s]
+  changes: [task.episode_length_s, task.critic_observations, task.rewards.action_rate.weight, task.rewards.win.episode_length_s]
 init_from: null  # the parent's result (init_from_parent)
 algo:
   critic_warmup: 10

@@ -17,8 +17,8 @@ experiment:
   change: "kick_steady on 6 s episodes (3 s)"
   note: "2.5 M frames, 19.6 min beside two trainings (one thread each, sim.nthread=1; AMD EPYC, 2 vCPU), from policy:kick: eval seed 1000 1.66 m/s, 8/10 accurate, fell 6/10, fell within 5 s of the kick 6/10; seed 7 1.70, 9/10, fell 7/10, within 5 s 9/10 (policy:kick, seed 7: 1.66, 10/10, 4/10, within 5 s 10/10); leg |da| 0.14: trained to stand 6 s, it falls sooner, within the 2 s; not kept"
   claim: ""
-  changes: [task.episode_length_s, task.rewards.win.episode_length_s, frames]  # win reads the episode length (unused: time_scaled false)
-init_from: policy:kick
+  changes: [init_from, task.episode_length_s, task.rewards.win.episode_length_s, frames]  # win reads the episode length (unused: time_scaled false)
+init_from: policy:kick_steady  # the kick shipped as policy:kick 2026-12-15 to 2026-12-21
 algo:
   critic_warmup: 10
 frames: 2_500_000

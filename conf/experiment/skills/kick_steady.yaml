@@ -13,12 +13,12 @@ defaults:
 experiment:
   name: skills/kick_steady
   parent: skills/kick
-  init_from_parent: false
+  init_from_parent: true  # it was run from policy:kick of 2026-12-15, skills/kick's result
   change: "from the shipped kick: follow-through penalties from the start, fall -300, ball speed paid up to 1.8 m/s"
   note: "v2 (this file, 1.5 M frames, 17.7 min beside one to three other trainings; shipped as policy:kick): eval seed 1000 1.60 m/s, 10/10 accurate, fell 0/10; seed 7 1.66, 10/10, fell 4/10; seeds 2 and 3 (40 attempts each) 1.60 / 1.59 m/s, 40/40 and 40/40 accurate, fell 4/40 and 6/40. Run a second time, from its own result (1.5 M frames, 7.6 min): seed 1000 1.69 m/s, 9/10, fell 3/10; seeds 2 and 3: 30/40 and 30/40 accurate, fell 9/40 and 17/40: worse, not kept. v1 (fall -200, randomization=robust, ball speed uncapped, 2 M frames, 25.5 min beside three trainings): 1.46 m/s, 3/10 accurate, fell 10/10 (eval seed 1000)"
   claim: ""
-  changes: [algo.critic_warmup, curriculum.stages, frames, init_from, task.rewards]
-init_from: policy:kick
+  changes: [algo.critic_warmup, curriculum.stages, frames, task.rewards]
+init_from: null  # the parent's result (init_from_parent); shipped as policy:kick_steady
 algo:
   critic_warmup: 10
 frames: 1_500_000

@@ -18,7 +18,7 @@ experiment:
   note: "1.5 M frames, 8.4 min beside one training (AMD EPYC, 1 thread each): eval seed 1000 1.46 m/s, 10/10 accurate, fell 0/10; seed 7 1.36, 9/10, fell 0/10; seed 2 (40) 1.38, 36/40, fell 3/40 (kick_steady_long: seed 7 1.36, 8/10, 3/10; seed 2 1.48, 33/40, 2/40; the shipped kick: seed 7 1.66, 10/10, 4/10; seed 2 1.60, 40/40, 4/40): 3 falls in 60 instead of 8, but slower and less accurate; not shipped (>= 1.5 m/s and 10/10 not met)"
   claim: ""
   changes: [task.critic_observations]
-init_from: policy:kick
+init_from: policy:kick_steady  # the kick shipped as policy:kick 2026-12-15 to 2026-12-21
 algo:
   critic_warmup: 10
 frames: 1_500_000

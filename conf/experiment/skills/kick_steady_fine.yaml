@@ -16,8 +16,8 @@ experiment:
   change: "from the shipped kick: lr 3e-4 -> 1e-4, kl_target 0.008 -> 0.004, fall -300 -> -400"
   note: "1.5 M frames, 9.5 min beside one training and a helper: eval seed 1000 1.59 m/s, 8/10 accurate, fell 6/10 (the shipped kick there: 1.60, 10/10, fell 0/10): worse even at a third of the rate; not kept"
   claim: ""
-  changes: [algo.lr, algo.kl_target, task.rewards]
-init_from: policy:kick
+  changes: [init_from, algo.lr, algo.kl_target, task.rewards]
+init_from: policy:kick_steady  # the kick shipped as policy:kick 2026-12-15 to 2026-12-21
 algo:
   critic_warmup: 10
   lr: 1.0e-4

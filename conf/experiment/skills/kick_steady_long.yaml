@@ -15,8 +15,8 @@ experiment:
   change: "from the shipped kick: kick_steady's rewards with 4 s episodes (3 s before)"
   note: "1.5 M frames, 9.7 min beside one training and a helper: eval seed 1000 1.51 m/s, 9/10 accurate, fell 0/10; seed 7 1.36 m/s, 8/10, fell 3/10; seed 2 (40) 1.48 m/s, 33/40, fell 2/40: slower and less accurate than the shipped kick (seed 7 1.66, 10/10, 4/10; seed 2 1.60, 40/40, 4/40), not kept"
   claim: ""
-  changes: [task.episode_length_s, task.rewards]
-init_from: policy:kick
+  changes: [init_from, task.episode_length_s, task.rewards]
+init_from: policy:kick_steady  # the kick shipped as policy:kick 2026-12-15 to 2026-12-21
 algo:
   critic_warmup: 10
 frames: 1_500_000

@@ -17,7 +17,7 @@ experiment:
   change: "from kick_steady's result (the shipped kick): action rate -0.01 -> -0.04, 1.5 M frames"
   note: "1.5 M frames, 19.2 min beside two or three trainings (AMD EPYC, one thread each), from the shipped kick (init_from=policy:kick: its actor, a fresh critic): eval seed 1000 1.64 m/s, 10/10 accurate, fell 4/10; seed 7 1.47, 6/10, fell 6/10; leg |da| 0.18 (the shipped kick: 0.13; the penalty is the squared change of all 18 actions, and the heavier weight did not make the legs' mean change smaller): worse on every count; not kept"
   claim: ""
-  changes: [init_from, task.rewards.action_rate.weight]
+  changes: [task.rewards.action_rate.weight]
 init_from: null  # the parent's result (init_from_parent)
 algo:
   critic_warmup: 10

@@ -16,8 +16,8 @@ experiment:
   change: "kick_steady with the torso's angular velocity in the after-kick penalty (velocity_after_kick angular)"
   note: "1.5 M frames, 10.0 min beside one training (one thread each, sim.nthread=1; AMD EPYC, 2 vCPU), from policy:kick: eval seed 1000 1.62 m/s, 7/10 accurate, fell 8/10, leg |da| 0.135 (policy:kick there: 1.60, 10/10, 0/10); the training return fell from ~530 to ~110 over the run, as in skills/kick_capped: every 1-1.5 M-frame fine-tune of the shipped kick tried so far falls more than it did. In training the sampled policy (std 0.27) fell in 62-81 % of its episodes at the start and 76 % at the end (21-29 % midway; train/scalars/episode/term_rate/fall.csv), its mean in 14 of 100 bezlab-eval attempts: what the fall penalty trains against is mostly the exploration noise's falls; not kept"
   claim: ""
-  changes: [task.rewards.velocity_after_kick.angular]
-init_from: policy:kick
+  changes: [init_from, task.rewards.velocity_after_kick.angular]
+init_from: policy:kick_steady  # the kick shipped as policy:kick 2026-12-15 to 2026-12-21
 algo:
   critic_warmup: 10
 frames: 1_500_000

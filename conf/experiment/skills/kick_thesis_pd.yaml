@@ -21,7 +21,7 @@ experiment:
   note: "v2 (this file, 3 M frames, 34.8 min beside one or two trainings and the CI; shipped as policy:kick_thesis_pd): eval seed 1000 1.60 m/s, 10/10 accurate, fell 5/10, action_delta 0.07; seed 7 1.55 m/s, 10/10, fell 8/10. v1 (fall -200, ball speed uncapped, action_rate -0.01, 1.5 M frames, 17.3 min beside two trainings): 2.31 m/s, 7/10 accurate, fell 10/10 at 0.8 s, action_delta 0.63 (eval seed 1000)"
   claim: ""
   changes: [algo.critic_warmup, curriculum.stages, frames, init_from, robot, sim, task.rewards]
-init_from: policy:kick
+init_from: policy:kick_steady  # the kick shipped as policy:kick 2026-12-15 to 2026-12-21
 algo:
   critic_warmup: 10
 frames: 3_000_000
