@@ -17,7 +17,7 @@ experiment:
   parent: skills/kick_from_thesis_pd_steady
   init_from_parent: true
   change: "from kick_from_thesis_pd_steady's result: randomization=ground_and_servos"
-  note: ""
+  note: "2 M frames, 12.1 min beside one or two trainings (one thread each, sim.nthread=1; AMD EPYC, 2 vCPU), from kick_from_thesis_pd_steady's run (init_from=its checkpoint): eval seed 1000 1.62 m/s, 9/10 accurate, fell 0/10; seed 7 1.40, 8/10, fell 1/10, within 5 s 2/10; leg |da| 0.14. Held out (seed 7, in-distribution but for strict_servo's kp and friction loss): strict_servo 1.34 m/s, 7/10, fell 2/10; low_friction 1.38, 6/10, fell 5/10; soft_contacts 0.95, 0/10, fell 4/10, within 5 s 9/10 (_steady: 1.37 / 1.61 / 1.40, 9 / 9 / 3 accurate, fell 3 / 1 / 9): rougher, slower and less accurate everywhere, one tired-servo fall fewer; not kept"
   claim: ""
   changes: [randomization]
 init_from: null  # the parent's result (init_from_parent)
