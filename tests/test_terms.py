@@ -52,6 +52,13 @@ def test_action_l2_is_the_squared_action():
     assert REWARDS["action_l2"](s).tolist() == pytest.approx([0.0, 1.25])
 
 
+def test_flat_orientation_is_the_squared_sine_of_the_tilt():
+    tilt = torch.tensor([0.0, 0.3, math.pi / 2])  # upright, leaning 0.3 rad forward, lying
+    g = torch.stack([torch.sin(tilt), torch.zeros(3), -torch.cos(tilt)], -1)
+    assert REWARDS["flat_orientation"](state(n=3, gravity=g)).tolist() == pytest.approx(
+        [0.0, math.sin(0.3) ** 2, 1.0], abs=1e-6)
+
+
 def test_action_saturated_is_the_share_of_joints_at_the_bound():
     s = state(n=3, action=torch.tensor([[0.0] * 18, [1.0, -0.995] + [0.5] * 16, [-1.0] * 18]))
     assert REWARDS["action_saturated"](s).tolist() == pytest.approx([0.0, 2 / 18, 1.0])

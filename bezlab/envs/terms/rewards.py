@@ -27,6 +27,13 @@ def upright(s: BezState) -> torch.Tensor:
 
 
 @reward
+def flat_orientation(s: BezState) -> torch.Tensor:
+    """Squared sine of the torso's tilt (gravity's x, y in the torso frame): 0 upright, ~tilt^2 when
+    leaning; weight it negative. Unlike `upright` (a cosine) it is steep at small tilts."""
+    return (s.gravity[:, :2] ** 2).sum(-1)
+
+
+@reward
 def posture(s: BezState) -> torch.Tensor:
     """Squared distance of the joints from the ready pose (rad^2); weight it negative."""
     d = s.joint_pos - s.extras["ready_pose"]
