@@ -15,7 +15,7 @@ experiment:
   parent: skills/walk_smoothest_steady_more
   init_from_parent: true
   change: "from walk_smoothest_steady_more's result: flat_orientation -3 (the torso's squared tilt)"
-  note: ""
+  note: "1.5 M frames, 6.3 min beside one training (one thread each, sim.nthread=1; AMD EPYC, 2 vCPU), from walk_smoothest_steady_more's run (policy:walk; init_from=its checkpoint): eval seed 1000 0.665 m/s straight, 0.427 toward random goals, fell 0/10 and 0/10; seed 7 0.665 / 0.387, fell 0 and 0; seed 2 (40) 0.667 / 0.424, fell 0/40 and 3/40; head pitch 10.3-10.5 degrees (17), leg |da| 0.074, 8.2 % saturated. Held out (seed 7): strict_servo 0.453 / 0.294, fell 1/10 and 1/10 (seed 2, 40: 0.454 / 0.350, fell 3/40 and 4/40); low_friction 0.626 / 0.283, fell 0 and 2; soft_contacts 0.597 / 0.313, fell 8/10 and 3/10 (policy:walk, seed 7: strict 0.444 / 0.342, fell 4 and 3; low 0.661 / 0.411, 0 and 2; soft 0.722 / 0.396, 10 and 2): fewer falls on tired servos and soft ground for a slower turning walk; trained on as _more"
   claim: ""
   changes: [task.rewards.flat_orientation]
 init_from: null  # the parent's result (init_from_parent)
