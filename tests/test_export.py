@@ -230,6 +230,18 @@ def test_export_uses_the_action_scale_of_the_saved_curriculum_state(exported, tm
     np.testing.assert_allclose(targets, expected, rtol=0, atol=1e-6)
 
 
+def test_evaluation_runs_in_the_saved_curriculum_state_unless_overridden(exported, tmp_path):
+    # bezlab-eval, -play and -export load a policy the same way: a policy trained under a schedule
+    # is measured at the value it was trained with last, not the config's start value
+    run, _ = exported
+    ckpt = checkpoint.load(run)
+    ckpt["config"]["curriculum"] = {"stages": [], "schedules": [
+        {"param": "task.action_scale", "start": 1.0, "end": 0.5, "frames": [0, 2 * ckpt["frames"]]}]}
+    checkpoint.save_atomic(ckpt, tmp_path / "checkpoint.pt")
+    assert load_policy(str(tmp_path), 2)[0].action_scale == pytest.approx(0.75)
+    assert load_policy(str(tmp_path), 2, ["task.action_scale=0.3"])[0].action_scale == pytest.approx(0.3)
+
+
 def test_gravity_from_quaternion_matches_the_env():
     from bezlab.deploy.robot_runner import gravity_from_quaternion
     from bezlab.envs.state import quat_rotate_inverse

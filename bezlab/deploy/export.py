@@ -126,17 +126,6 @@ def deployed_from_actor(actor, env) -> DeployedPolicy:
                           env.action_scale, env.frozen, env.lower, env.upper).eval()
 
 
-def _apply_curriculum(env, cfg, ckpt: dict) -> None:
-    """Put the env in the curriculum state the checkpoint was saved in (e.g. a scheduled
-    task.action_scale): its stages up to the saved one, and its schedules at the saved frames."""
-    from bezlab.curricula import Curriculum
-
-    cur = Curriculum(cfg.get("curriculum"), env)
-    if "curriculum" in ckpt:
-        cur.load_state_dict(ckpt["curriculum"])
-    cur.apply_schedules(int(ckpt.get("frames", 0)))
-
-
 def _last_action_lag(env, start: int) -> int:
     """How many control steps back the env's last_action observation looks: step a fresh robot
     with two different actions and see which one the observation holds."""
@@ -180,8 +169,7 @@ def policy_from_checkpoint(path: str, overrides: Sequence[str] = ()) -> tuple[De
     from bezlab.evaluation.policy import load_policy
 
     ckpt = checkpoint.load(path)
-    env, actor, cfg = load_policy(path, 1, overrides)
-    _apply_curriculum(env, cfg, ckpt)
+    env, actor, cfg = load_policy(path, 1, overrides)  # in the checkpoint's curriculum state
     policy = deployed_from_actor(actor, env)
     layout = observation_layout(env, cfg)
     meta = {

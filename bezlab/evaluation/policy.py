@@ -37,11 +37,37 @@ def checkpoint_config(ckpt: dict, num_envs: int, overrides: Sequence[str] = ()) 
     return cfg
 
 
+class _Overridden:
+    """An env whose `set_param` leaves alone the parameters an evaluation set itself."""
+
+    def __init__(self, env, kept: set[str]):
+        self.env, self.kept = env, kept
+
+    def set_param(self, path: str, value) -> None:
+        if path not in self.kept:
+            self.env.set_param(path, value)
+
+
+def apply_curriculum(env, cfg, ckpt: dict, overrides: Sequence[str] = ()) -> None:
+    """Put the env in the curriculum state the checkpoint was saved in (a scheduled
+    task.action_scale at the saved frames, the stages up to the saved one): the policy acts as it
+    was trained last. A parameter named in `overrides` keeps the override's value."""
+    from bezlab.curricula import Curriculum
+
+    kept = {o.split("=", 1)[0].lstrip("+~") for o in overrides}
+    cur = Curriculum(cfg.get("curriculum"), _Overridden(env, kept))
+    if "curriculum" in ckpt:
+        cur.load_state_dict(ckpt["curriculum"])
+    cur.apply_schedules(int(ckpt.get("frames", 0)))
+
+
 def load_policy(path: str, num_envs: int, overrides: Sequence[str] = (), seed: int = 0):
-    """(env, actor, cfg) from a checkpoint: the actor includes its observation normalisation."""
+    """(env, actor, cfg) from a checkpoint: the actor includes its observation normalisation; the
+    env is in the checkpoint's curriculum state (apply_curriculum)."""
     ckpt = checkpoint.load(path)
     cfg = checkpoint_config(ckpt, num_envs, overrides)
     env = env_from_config(cfg, seed=seed)
+    apply_curriculum(env, cfg, ckpt, overrides)
     if env.obs_dim != ckpt["obs_dim"]:
         raise ValueError(f"the checkpoint's policy reads {ckpt['obs_dim']} observations but this env "
                          f"gives {env.obs_dim}: the overrides changed task.observations")

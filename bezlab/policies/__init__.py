@@ -16,7 +16,7 @@ from importlib import resources
 from pathlib import Path
 
 # what a shipped policy keeps of a training checkpoint
-KEPT = ("actor", "config", "overrides", "obs_dim", "frames", "iteration", "minutes")
+KEPT = ("actor", "config", "overrides", "obs_dim", "frames", "iteration", "minutes", "curriculum")
 
 
 def folder() -> Path:

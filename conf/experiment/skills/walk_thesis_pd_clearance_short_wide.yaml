@@ -18,7 +18,7 @@ experiment:
   parent: skills/walk_thesis_pd_clearance_short
   init_from_parent: true
   change: "from walk_thesis_pd_clearance_short's result: task.action_scale 0.5 -> 1.0 over 1 M frames (the thesis's range is 1.95), 2 M frames"
-  note: ""
+  note: "2 M frames, 21.0 min beside one or two trainings (one thread each, sim.nthread=1; AMD EPYC, 2 vCPU), from walk_thesis_pd_clearance_short's run (init_from=its checkpoint): the training return fell from ~175 to ~0-50 as the scale reached 1.0 and stayed there. At its trained scale (1.0): eval seed 7 0.445 m/s straight, 0.414 toward random goals, fell 10/10 and 7/10; seed 1000 0.470 / 0.326, fell 10 and 8; 24.5-25.3 % saturated: the wider range does not unsaturate the walk, the held joints move to the new bound (left hip roll +0.92, left ankle roll -0.93, right hip yaw -0.96 of it), and the gait falls; not kept. (Its end-of-training evaluation read 0.856 / 0.517, fell 1 and 1, 14.0 %: bezlab-eval measured it at the config's 0.5, not the 1.0 it trained with; fixed the same day, evaluation/policy.apply_curriculum)"
   claim: ""
   changes: [curriculum.schedules, frames]
 init_from: null  # the parent's result (init_from_parent)
