@@ -5,7 +5,7 @@
 bezlab-eval's `saturated_pct` is the share of leg actions at |a| >= 0.99 (a joint target
 `task.action_scale` from the ready pose). This splits it by joint and by bound, over `--robots`
 robots walking to the straight goal (deterministic, up to `--seconds`): a joint that rests at one
-bound holds a posture the action range cuts off; one that flips between the bounds is bang-bang.
+bound holds a posture at the range's end; one that flips between the bounds is bang-bang.
 """
 
 from __future__ import annotations
