@@ -14,7 +14,7 @@ experiment:
   parent: skills/kick_from_thesis_pd_steady
   init_from_parent: false
   change: "kick_from_thesis_pd_steady in one stage, from policy:kick_thesis_pd, 3 M frames"
-  note: ""
+  note: "3 M frames, 14.6-16.5 min beside one or two trainings (one thread each, sim.nthread=1; AMD EPYC, 2 vCPU), from policy:kick_thesis_pd, three training seeds: seed 0: eval seed 1000 1.07 m/s, 8/10 accurate, fell 1/10 (within 5 s 2/10); seed 7 0.92, 5/10, 2 (4). seed 1: seed 1000 1.62, 7/10, fell 2/10; seed 7 1.61, 6/10, 1 (1); seed 2 (40) 1.64, 20/40, 1/40 (1/40). seed 2: seed 1000 1.31, 10/10, fell 0/10; seed 7 1.47, 9/10, 0 (0). Every seed stands (4 falls in 80 attempts over the three) where the two-stage chain's seed 1 fell 10/10, but none kicks >= 1.5 m/s and accurately: one is slow, one inaccurate, one just under 1.5; not kept (the shipped kick is the chain's seed 0)"
   claim: ""
   changes: [init_from, frames]
 init_from: policy:kick_thesis_pd
