@@ -213,12 +213,17 @@ def test_export_command_line_errors(tmp_path):
         export_main([f"checkpoint={tmp_path}"])
 
 
-def test_export_uses_the_action_scale_of_the_saved_curriculum_state(exported, tmp_path):
-    run, _ = exported
+def save_with_action_scale_schedule(run, out: Path) -> None:
+    """`run`'s checkpoint in `out`, its config given a task.action_scale schedule from 1.0 to 0.5
+    over twice the frames it was saved at: 0.75 in its saved curriculum state."""
     ckpt = checkpoint.load(run)
     ckpt["config"]["curriculum"] = {"stages": [], "schedules": [
         {"param": "task.action_scale", "start": 1.0, "end": 0.5, "frames": [0, 2 * ckpt["frames"]]}]}
-    checkpoint.save_atomic(ckpt, tmp_path / "checkpoint.pt")
+    checkpoint.save_atomic(ckpt, out / "checkpoint.pt")
+
+
+def test_export_uses_the_action_scale_of_the_saved_curriculum_state(exported, tmp_path):
+    save_with_action_scale_schedule(exported[0], tmp_path)
     onnx_path, json_path = export.export(str(tmp_path))
     assert onnx_path == tmp_path / "policy.onnx"
     assert json.loads(json_path.read_text())["action_scale"] == pytest.approx(0.75)
@@ -233,11 +238,7 @@ def test_export_uses_the_action_scale_of_the_saved_curriculum_state(exported, tm
 def test_evaluation_runs_in_the_saved_curriculum_state_unless_overridden(exported, tmp_path):
     # bezlab-eval, -play and -export load a policy the same way: a policy trained under a schedule
     # is measured at the value it was trained with last, not the config's start value
-    run, _ = exported
-    ckpt = checkpoint.load(run)
-    ckpt["config"]["curriculum"] = {"stages": [], "schedules": [
-        {"param": "task.action_scale", "start": 1.0, "end": 0.5, "frames": [0, 2 * ckpt["frames"]]}]}
-    checkpoint.save_atomic(ckpt, tmp_path / "checkpoint.pt")
+    save_with_action_scale_schedule(exported[0], tmp_path)
     assert load_policy(str(tmp_path), 2)[0].action_scale == pytest.approx(0.75)
     assert load_policy(str(tmp_path), 2, ["task.action_scale=0.3"])[0].action_scale == pytest.approx(0.3)
 
