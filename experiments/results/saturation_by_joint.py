@@ -15,11 +15,11 @@ import argparse
 from servo_load import attempt_steps
 
 from bezlab import policies
-from bezlab.evaluation.episodes import SATURATED
+from bezlab.evaluation.episodes import LEG_JOINTS, SATURATED
 from bezlab.evaluation.policy import load_policy
 from bezlab.robot import constants as C
 
-LEGS = list(C.ACTUATOR_GROUPS["legs"])
+LEG_NAMES = C.ACTUATOR_GROUPS["legs"]  # in LEG_JOINTS order
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -29,17 +29,16 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--seconds", type=float, default=2.0)
     parser.add_argument("--seed", type=int, default=7, help="evaluation seed (training used 0)")
     args = parser.parse_args(argv)
-    idx = [C.joint_index(j) for j in LEGS]
     print(f"{args.robots} robots, straight goal, seed {args.seed}, up to {args.seconds} s each\n")
     for name in args.policies:
         over = ["task.params.goal_mode=fixed"] if name.startswith("walk") else []
         env, actor, cfg = load_policy(str(policies.path(name)), args.robots, over, seed=args.seed)
-        a = attempt_steps(env, actor, args.seconds, lambda e, td: td["action"][:, idx].clamp(-1, 1))
+        a = attempt_steps(env, actor, args.seconds, lambda e, td: td["action"][:, LEG_JOINTS].clamp(-1, 1))
         upper, lower = (a >= SATURATED).float().mean(0), (a <= -SATURATED).float().mean(0)
         print(f"## {name}: {100 * (upper + lower).mean():.1f} % of leg actions at the bound "
               f"(action_scale {cfg.task.action_scale} rad)\n")
         print("| joint | at +bound | at -bound | mean action |\n|---|---|---|---|")
-        for j, joint in enumerate(LEGS):
+        for j, joint in enumerate(LEG_NAMES):
             if upper[j] + lower[j] > 0.005:
                 print(f"| {joint} | {100 * upper[j]:.1f} % | {100 * lower[j]:.1f} % | {a[:, j].mean():+.2f} |")
         print()

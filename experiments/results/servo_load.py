@@ -19,11 +19,11 @@ import torch
 from torchrl.envs.utils import ExplorationType, set_exploration_type
 
 from bezlab import policies
+from bezlab.evaluation.episodes import LEG_JOINTS as LEGS
 from bezlab.evaluation.policy import load_policy
 from bezlab.evaluation.transfer import physics_overrides
 from bezlab.robot import constants as C
 
-LEGS = [C.joint_index(j) for j in C.ACTUATOR_GROUPS["legs"]]
 TIRED = 0.8  # physics=strict_servo's torque_scale
 
 
