@@ -156,6 +156,7 @@ class Algo:
     clip_grad: str = "joint"  # joint: one norm over actor and critic; per_network: each its own
     normalize_advantage: bool = True
     reward_scale: float = 1.0
+    symmetry_coef: float = 0.0  # the mirror-symmetry loss's weight (bezlab.objectives.symmetry); 0 = off
     amp: Optional[Amp] = None
 
 
@@ -237,6 +238,7 @@ RANGES = [
     ("algo.lr_min", lambda v: v >= 0, ">= 0"),
     ("algo.lr_max", lambda v: v > 0, "positive"),
     ("algo.max_grad_norm", lambda v: v > 0, "positive"),
+    ("algo.symmetry_coef", lambda v: v >= 0, ">= 0 (0 switches the symmetry loss off)"),
     ("algo.amp.hidden", lambda v: len(v) >= 1 and min(v) >= 1, "a non-empty list of positive layer sizes"),
     ("algo.amp.lr", lambda v: v >= 0, ">= 0"),
     ("algo.amp.buffer_size", lambda v: v >= 1, "an integer >= 1"),

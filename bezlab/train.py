@@ -34,6 +34,7 @@ from bezlab.envs.factory import compose_config, config_dir, env_from_config
 from bezlab.nn.models import lstm_of, make_actor_critic, recurrent_env, set_policy_std
 from bezlab.objectives.amp.extension import AMPStyle
 from bezlab.objectives.ppo import PPO
+from bezlab.objectives.symmetry import Symmetry, SymmetryLoss
 from bezlab.schema import check_train
 from bezlab.training import checkpoint, sweep
 from bezlab.training.episodes import EpisodeTracker
@@ -184,7 +185,14 @@ def _train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None) -> dict:
     if amp_cfg is not None:  # a discriminator to start from is read here, where the run dirs are
         judge = checkpoint.load(amp_cfg.discriminator_from) if amp_cfg.get("discriminator_from") else None
         amp = AMPStyle(amp_cfg, base_env.control_dt, cfg.seed, robot=cfg.robot, start=judge, device=base_env.device)
-    ppo = PPO(actor, critic, norm, cfg.algo, extensions=[amp] if amp is not None else [], recurrent=recurrent)
+    extensions = [amp] if amp is not None else []
+    if cfg.algo.get("symmetry_coef"):  # the same gait of both legs: a mirrored state gets the mirrored action
+        if recurrent:
+            raise ValueError("algo.symmetry_coef needs a feed-forward policy (algo.lstm_hidden=null)")
+        maps = base_env.mirror_maps()
+        extensions.append(Symmetry(SymmetryLoss(actor.module[0], maps["observation"], maps["action"],
+                                                cfg.algo.symmetry_coef, base_env.free_joints)))
+    ppo = PPO(actor, critic, norm, cfg.algo, extensions=extensions, recurrent=recurrent)
 
     frames_done, iteration, minutes_before = 0, 0, 0.0
     if resume:  # same frame count, optimiser state and normalisation as when it stopped

@@ -26,9 +26,11 @@ from bezlab.envs.sim import build_model
 from bezlab.envs.state import BezState, read_state
 from bezlab.envs.tasks import TASKS
 from bezlab.envs.terms import REWARDS, TERMINATIONS, binding
+from bezlab.envs.terms.observations import mirror_rule
 from bezlab.envs.terms.registry import config_number
 from bezlab.motion.features import AMP_OBS_DIM, amp_observation_from_sim
 from bezlab.robot import constants as C
+from bezlab.robot.symmetry import mirror_columns
 
 # A robot whose speed exceeds this is numerically exploding: reset it rather than go on.
 MAX_SPEED = 1e3
@@ -156,7 +158,7 @@ class BezEnv(EnvBase):
     def _make_specs(self) -> None:
         n = self.num_envs
         sizes = [term(self.state).shape[-1] for term in self.obs_terms]
-        self.obs_dim = sum(sizes)
+        self.obs_dim, self.obs_sizes = sum(sizes), sizes
         # sensor noise: the observation columns of the noisy terms and each column's std
         stds = torch.cat([torch.full((k,), std, **self._on) for k, std in zip(sizes, self._noise_per_term)])
         self._noisy_cols = stds.nonzero().squeeze(-1)
@@ -186,6 +188,20 @@ class BezEnv(EnvBase):
         if self.device.type != "cpu":
             for name in ("observation_spec", "action_spec", "reward_spec", "done_spec"):
                 setattr(self, name, getattr(self, name).to(self.device))
+
+    @property
+    def free_joints(self) -> torch.Tensor:
+        """[18] booleans: the joints the action moves (frozen ones hold the ready pose)."""
+        return self._free.bool()
+
+    def mirror_maps(self) -> dict[str, tuple[torch.Tensor, torch.Tensor]]:
+        """How the observation and the action reflect left-right: {"observation": (index, sign),
+        "action": (index, sign)}, the mirror image of `x` being `sign * x[..., index]` (rules in
+        bezlab.envs.terms.observations.MIRROR_RULES); a term without a rule is an error."""
+        blocks = [(mirror_rule(t.name), k) for t, k in zip(self.obs_terms, self.obs_sizes)]
+        maps = {"observation": mirror_columns(blocks), "action": mirror_columns([("joints", C.NUM_JOINTS)])}
+        return {key: (torch.tensor(i, device=self.device), torch.tensor(s, device=self.device))
+                for key, (i, s) in maps.items()}
 
     def set_param(self, path: str, value) -> None:
         """Change a task parameter while running (curricula, schedules): `task.params.<key>`,

@@ -9,6 +9,7 @@ extension is any object with
 
     shape_reward(batch) -> dict of metrics   # before GAE: may rewrite ("next", "reward")
     update() -> dict of metrics              # after each PPO minibatch (e.g. a discriminator step)
+    policy_loss(minibatch) -> dict of loss_* tensors  # optional: added to PPO's loss (symmetry)
     state_dict() / load_state_dict(state)    # saved with the run's checkpoint
 
 A non-finite loss or gradient raises `FloatingPointError` before the optimiser step, so the
@@ -145,6 +146,9 @@ class PPO:
             for minibatch in minibatches(data, rows):
                 with set_recurrent_mode(self.recurrent):
                     out = self.loss(minibatch)
+                if not warming:  # extension losses train the actor, which a warm-up leaves alone
+                    for ext in self.extensions:
+                        out.update(ext.policy_loss(minibatch) if hasattr(ext, "policy_loss") else {})
                 loss = sum(v for k, v in out.items() if k.startswith("loss_") and (k == "loss_critic" or not warming))
                 check_finite("loss", loss.detach())
                 self.optim.zero_grad()

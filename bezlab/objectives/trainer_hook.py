@@ -22,6 +22,9 @@ class ExtensionHook(TrainerHookBase):
     """Runs a PPO extension inside a TorchRL `Trainer` (e.g. `PPOTrainer`)."""
 
     def __init__(self, extension):
+        if hasattr(extension, "policy_loss"):  # TorchRL's trainer sums its own loss module's outputs only
+            raise ValueError(f"{type(extension).__name__} adds a loss term; run it in bezlab.objectives.ppo.PPO, "
+                             "whose update sums extension losses, not in a TorchRL Trainer")
         self.extension = extension
         self.metrics: dict[str, float] = {}
 

@@ -25,3 +25,4 @@ max_grad_norm: 1.0
 clip_grad: joint           # joint: one gradient norm over actor and critic; per_network: each clipped alone
 normalize_advantage: true
 reward_scale: 1.0         # rewards are multiplied by this before the value estimate
+symmetry_coef: 0.0        # mirror-symmetry loss (bezlab.objectives.symmetry): the mirrored state gets the mirrored action; 0 = off

@@ -88,3 +88,20 @@ def physics(s: BezState) -> torch.Tensor:
         raise ValueError("the observation term physics reads the randomised factors, and randomization is off; "
                          "choose a randomization (e.g. randomization=ground_and_servos) or drop the term")
     return torch.cat(list(values.values()), dim=-1)
+
+
+# How each term's value reflects when the robot and its world mirror left-right (the rules of
+# bezlab.robot.symmetry), for the symmetry loss (algo.symmetry_coef). A new term adds its line.
+MIRROR_RULES = {
+    "joint_pos": "joints", "joint_vel": "joints", "last_action": "joints",
+    "ang_vel": "pseudovector", "imu_accel": "vector", "lin_vel": "vector", "projected_gravity": "vector",
+    "goal_dir": "planar", "ball_pos": "planar", "foot_contacts": "feet",
+}
+
+
+def mirror_rule(name: str) -> str:
+    """The mirror rule of observation term `name`, or a ValueError saying where to add one."""
+    if name not in MIRROR_RULES:
+        raise ValueError(f"observation term {name!r} has no mirror rule; the symmetry loss needs one "
+                         f"(bezlab.envs.terms.observations.MIRROR_RULES; terms with one: {sorted(MIRROR_RULES)})")
+    return MIRROR_RULES[name]
