@@ -291,6 +291,8 @@ def _check(cfg, schema) -> None:
     lo, hi = _select(typed, "algo.lr_min"), _select(typed, "algo.lr_max")
     if lo is not None and hi is not None and lo > hi:
         raise ValueError(f"algo.lr_min ({lo}) must not exceed algo.lr_max ({hi})")
+    if _select(typed, "algo.symmetry_coef") and _select(typed, "algo.lstm_hidden"):  # its state would need mirroring
+        raise ValueError("algo.symmetry_coef needs a feed-forward policy: set algo.lstm_hidden=null or algo.symmetry_coef=0")
 
 
 @functools.lru_cache(maxsize=None)

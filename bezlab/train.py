@@ -187,8 +187,6 @@ def _train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None) -> dict:
         amp = AMPStyle(amp_cfg, base_env.control_dt, cfg.seed, robot=cfg.robot, start=judge, device=base_env.device)
     extensions = [amp] if amp is not None else []
     if cfg.algo.get("symmetry_coef"):  # the same gait of both legs: a mirrored state gets the mirrored action
-        if recurrent:
-            raise ValueError("algo.symmetry_coef needs a feed-forward policy (algo.lstm_hidden=null)")
         maps = base_env.mirror_maps()
         extensions.append(Symmetry(SymmetryLoss(actor.module[0], maps["observation"], maps["action"],
                                                 cfg.algo.symmetry_coef, base_env.free_joints)))

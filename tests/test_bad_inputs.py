@@ -222,6 +222,7 @@ def test_a_non_finite_loss_stops_training_and_keeps_the_last_good_checkpoint(tmp
     ("checkpoint_every=0", "checkpoint_every must be an integer >= 1"),
     ("algo.gamma=1.5", r"algo.gamma must be in \[0, 1\]"),
     ("algo.init_from_std=-1", "algo.init_from_std must be positive, or null"),
+    ("algo.symmetry_coef=-1", "algo.symmetry_coef must be >= 0"),
     ("algo.reward_scale=nan", "algo.reward_scale must be a finite number"),
     ("collector.kind=fast", r"collector.kind must be one of \['sync', 'multisync'\]"),
     ("sim.solver=magic", "sim.solver must be one of"),
@@ -232,6 +233,12 @@ def test_bad_train_values_are_refused_before_anything_runs(tmp_path, override, m
     with pytest.raises(ValueError, match=message):
         train(cheap_cfg("frames=128", override), run)
     assert not (run / "checkpoint.pt").exists() and not (run / "train").exists()
+
+
+def test_a_symmetry_loss_on_a_recurrent_policy_is_refused_before_anything_runs(tmp_path):
+    with pytest.raises(ValueError, match="algo.symmetry_coef needs a feed-forward policy"):
+        train(cheap_cfg("frames=128", "algo.symmetry_coef=1.0", "algo.lstm_hidden=8"), tmp_path / "run")
+    assert not (tmp_path / "run").exists()
 
 
 @pytest.mark.slow

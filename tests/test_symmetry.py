@@ -115,3 +115,15 @@ def test_ppo_with_the_symmetry_loss_makes_the_policy_more_symmetric_than_ppo_alo
             after[coef] = float(sym(batch.reshape(-1))["loss_symmetry"])
     assert metrics["loss/symmetry"] > 0.0
     assert after[10.0] < 0.5 * after[0.0], after
+
+
+def test_bezlab_train_with_a_symmetry_coef_logs_a_shrinking_gap(tmp_path):
+    from bezlab.train import train
+    cfg = compose_config("train", ["num_envs=8", "algo.horizon=8", "algo.minibatch=64", "algo.hidden=[32,32]",
+                                   "algo.init_action_gain=1.0", "algo.symmetry_coef=10.0", "frames=640", "algo.epochs=16",
+                                   "algo.kl_target=null", "algo.lr=3e-3",
+                                   "eval.episodes=0", "record.steps=0"])
+    train(cfg, tmp_path / "run")
+    rows = (tmp_path / "run" / "train" / "scalars" / "loss" / "symmetry.csv").read_text().split()
+    gaps = [float(r.split(",")[1]) for r in rows]
+    assert len(gaps) == 10 and gaps[-1] < 0.5 * gaps[0], gaps

@@ -17,7 +17,7 @@ def head_pitch(quat: torch.Tensor) -> torch.Tensor:
 
 
 LEG_JOINTS = [C.joint_index(j) for j in C.ACTUATOR_GROUPS["legs"]]
-SATURATED = 0.99  # |action| at or above this is at the bound (a policy's tanh never reaches 1)
+SATURATED = C.ACTION_SATURATED  # |action| at or above this is at the bound (the reward term action_saturated's too)
 BALL_MOVED = 0.01  # m: the ball has been kicked once it is this far from where it started
 
 

@@ -104,6 +104,7 @@ READY_TORSO_HEIGHT = 0.324  # torso origin above the sole in the ready pose (FK)
 BALL_RADIUS = 0.08
 BALL_MASS = 0.3
 CONTROL_HZ = 120  # the real robot's control loop
+ACTION_SATURATED = 0.99  # |action| at or above this is at its bound (a tanh policy never reaches 1)
 
 # IMU full-scale ranges used for the thesis noise (LSM6DSOX): the original code clipped the
 # accelerometer at 2 g and the gyro at 500 deg/s, so noise is a percentage of those.

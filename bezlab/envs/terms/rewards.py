@@ -7,6 +7,7 @@ import torch
 
 from bezlab.envs.state import BezState
 from bezlab.envs.terms.registry import Registry
+from bezlab.robot import constants as C
 
 REWARDS = Registry("reward")
 reward = REWARDS.register
@@ -78,7 +79,7 @@ def action_l2(s: BezState) -> torch.Tensor:
 
 
 @reward
-def action_saturated(s: BezState, bound: float = 0.99) -> torch.Tensor:
+def action_saturated(s: BezState, bound: float = C.ACTION_SATURATED) -> torch.Tensor:
     """Share of the joints whose |action| is at or above `bound` (bezlab-eval's saturation); weight it negative."""
     return (s.action.abs() >= bound).float().mean(-1)
 
