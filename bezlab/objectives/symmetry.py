@@ -72,14 +72,15 @@ class SymmetryLoss(LossModule):
             raise ValueError(f"action_mask must be [{len(action_mirror[0])}] booleans with one true at least")
         self.register_buffer("act_mask", mask.to(action_mirror[0].device))
 
-    def _mean_action(self, observation: torch.Tensor) -> torch.Tensor:
+    def mean_action(self, observation: torch.Tensor) -> torch.Tensor:
+        """The policy's mean action tanh(loc) in [-1, 1] for raw observations [..., D]."""
         td = TensorDict({self.tensor_keys.observation: observation}, observation.shape[:-1])
         return torch.tanh(self.policy_net(td)[self.tensor_keys.loc])
 
     def forward(self, tensordict: TensorDictBase) -> TensorDict:
         obs = tensordict.get(self.tensor_keys.observation)
-        mu = self._mean_action(obs)
-        mirrored_mu = self._mean_action(self.obs_sign * obs[..., self.obs_index])
+        mu = self.mean_action(obs)
+        mirrored_mu = self.mean_action(self.obs_sign * obs[..., self.obs_index])
         gap = (mirrored_mu - self.act_sign * mu[..., self.act_index])[..., self.act_mask]
         return TensorDict({"loss_symmetry": self.coef * gap.pow(2).mean()}, [])
 

@@ -4,8 +4,9 @@
 # (algo.symmetry_coef, bezlab.objectives.symmetry). Its saturation is a lopsided posture (left hip
 # roll at +bound on 58 % of steps, left ankle roll at -bound on 75 %, right hip yaw at -bound on 48 %:
 # experiments/results/saturation_by_joint.py), and its mean action in the mirrored state differs
-# from the mirrored mean action by 1.05 (mean square over the 16 moving joints, seed 7, 32 robots,
-# 150 steps): one leg holds a bound the other does not. Asking both legs for one gait asks it to
+# from the mirrored mean action by 1.06 (mean square over the 16 moving joints, actions in [-1, 1];
+# hip yaws 2.40; experiments/results/symmetry_gap.py, straight goal, seed 7): one leg holds a
+# bound the other does not. Asking both legs for one gait asks it to
 # leave that posture.
 # Target (issue 12): >= 1.0 m/s straight, >= 0.55 m/s toward random goals, fell <= 2/10, leg
 # actions no rougher than the main job's walk (<= 14 % saturated).
