@@ -13,7 +13,7 @@ experiment:
   parent: skills/walk
   init_from_parent: false
   change: "skills/walk with the symmetry loss 1.0"
-  note: ""
+  note: "4 M frames, 28.3 min beside one or two trainings (one thread each, sim.nthread=1; AMD EPYC, 2 vCPU): eval seed 1000 0.572 m/s straight, 0.373 toward random goals, fell 0/10 and 0/10; seed 7 0.557 / 0.346, fell 0 and 0; head pitch 7.0 degrees (policy:walk 17, the thesis 6), leg |da| 0.128, 0.2-0.3 % saturated. Held out (seed 7): strict_servo 0.428 / 0.285, fell 0/10 and 4/10; low_friction 0.529 / 0.238, fell 0 and 2; soft_contacts 0.648 / 0.209, fell 3/10 and 3/10 (policy:walk: strict 4 and 3, soft 10 and 2). Upright and fewer straight falls held out, but slow toward random goals: trained on as walk_symmetric_arrive"
   claim: ""
   changes: [algo.symmetry_coef]
 algo:

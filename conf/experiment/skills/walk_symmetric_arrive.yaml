@@ -1,0 +1,30 @@
+# @package _global_
+# Skill recipe: skills/walk_symmetric_scratch (the default walk learnt with the mirror-symmetry
+# loss from the first update) trained on as skills/walk_arrive trained skills/walk: reaching the
+# goal a time-out (bootstrapped) rather than a terminal state, half the episodes toward random
+# goals, the symmetry loss kept. Its parent walks upright (head pitch 7 degrees, policy:walk 17)
+# and held out fell 0/10 straight on tired servos and 3/10 on soft ground (policy:walk: 4/10 and
+# 10/10), but toward random goals it is slow (0.35-0.37 m/s).
+# Target (issue 12): >= 0.6 m/s straight, >= 0.4 m/s toward random goals, fell <= 1/10; held out
+# >= 80 % of every speed and at most one extra fall in 10.
+experiment:
+  name: skills/walk_symmetric_arrive
+  parent: skills/walk_symmetric_scratch
+  init_from_parent: true
+  change: "from walk_symmetric_scratch's result: goal_reached a time-out, half the episodes random goals, 3 M frames"
+  note: ""
+  claim: ""
+  changes: [curriculum.stages, frames, task.params.goal_mode, task.terminations.goal_reached.time_out]
+init_from: null  # the parent's result (init_from_parent)
+algo:
+  symmetry_coef: 1.0
+frames: 3_000_000
+task:
+  params:
+    goal_mode: mixed
+    fixed_share: 0.5
+  rewards:
+    velocity_forward: {max_speed: 0.7}
+    fall: {weight: -30.0}
+  terminations:
+    goal_reached: {time_out: true}
