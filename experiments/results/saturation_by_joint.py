@@ -31,8 +31,8 @@ def main(argv: list[str] | None = None) -> None:
     args = parser.parse_args(argv)
     print(f"{args.robots} robots, straight goal, seed {args.seed}, up to {args.seconds} s each\n")
     for name in args.policies:
-        over = ["task.params.goal_mode=fixed"] if name.startswith("walk") else []
-        env, actor, cfg = load_policy(str(policies.path(name)), args.robots, over, seed=args.seed)
+        over = ["task.params.goal_mode=fixed"] if "kick" not in name else []
+        env, actor, cfg = load_policy(name if name.endswith(".pt") else str(policies.path(name)), args.robots, over, seed=args.seed)
         a = attempt_steps(env, actor, args.seconds, lambda e, td: td["action"][:, LEG_JOINTS].clamp(-1, 1))
         upper, lower = (a >= SATURATED).float().mean(0), (a <= -SATURATED).float().mean(0)
         print(f"## {name}: {100 * (upper + lower).mean():.1f} % of leg actions at the bound "

@@ -19,7 +19,7 @@ experiment:
   parent: skills/walk_smoothest_steady_more
   init_from_parent: true
   change: "from walk_smoothest_steady_more's result: foot_clearance 0.5, flat_orientation -3, randomization=ground, 2 M frames"
-  note: ""
+  note: "2 M frames, 13.2 min beside one or two trainings (one thread each, sim.nthread=1; AMD EPYC, 2 vCPU), from walk_smoothest_steady_more's run (policy:walk; init_from=its checkpoint): eval seed 1000 0.650 m/s straight, 0.424 toward random goals, fell 0/10 and 0/10; seed 7 0.643 / 0.375, fell 0 and 0; head pitch 10.2 degrees (17), leg |da| 0.080, 8.9-9.0 % saturated. Held out (seed 7; soft_contacts and low_friction in-distribution): strict_servo 0.380 / 0.283, fell 2/10 and 2/10; low_friction 0.615 / 0.350, fell 0 and 0; soft_contacts 0.620 / 0.351, fell 6/10 and 5/10 (policy:walk: strict 0.444 / 0.342, fell 4 and 3; soft 0.722 / 0.396, 10 and 2): fewer straight falls on soft ground and tired servos, but still 6/10 on the soft ground it trained on, the tired servos' speed at 59 %, and toward random goals under 0.4 on seed 7; not kept"
   claim: ""
   changes: [frames, randomization, task.rewards.flat_orientation, task.rewards.foot_clearance.weight]
 init_from: null  # the parent's result (init_from_parent)
