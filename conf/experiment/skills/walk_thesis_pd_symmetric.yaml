@@ -20,7 +20,7 @@ experiment:
   parent: skills/walk_thesis_pd_clearance_short
   init_from_parent: true
   change: "from walk_thesis_pd_clearance_short's result: symmetry loss 1.0, 2 M frames"
-  note: ""
+  note: "2 M frames, 27.0 min beside two trainings (one thread each, sim.nthread=1; AMD EPYC, 2 vCPU), from walk_thesis_pd_clearance_short's run (policy:walk_thesis_pd; init_from=its checkpoint): eval seed 1000 1.001 m/s straight, 0.565 toward random goals, fell 0/10 and 0/10; seed 7 0.994 / 0.549, fell 0 and 0; leg |da| 0.27, 18.5-18.6 % saturated (policy:walk_thesis_pd: 18.3 %). The symmetry gap fell from 1.06 to 0.022, but the same three joints hold the same bounds (saturation_by_joint.py: left hip roll +bound 58.5 %, left ankle roll -bound 80 %, right hip yaw -bound 50 %): the policy is now mirror-equivariant, yet its gait still runs in one lopsided posture, whose mirror image it never visits (a symmetric policy with an asymmetric limit cycle). Held out (seed 7): low_friction 0.893 / 0.471, fell 1 and 1; soft_contacts 0.678 / 0.329, fell 7/10 and 4/10 (policy:walk_thesis_pd: 0.962 / 0.506, 0 and 2; 0.238 / 0.351, 10/10 and 3/10); not kept: saturation unchanged, speed on seed 7 under the targets"
   claim: ""
   changes: [algo.symmetry_coef, frames]
 init_from: null  # the parent's result (init_from_parent)
