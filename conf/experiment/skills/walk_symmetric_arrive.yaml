@@ -12,7 +12,7 @@ experiment:
   parent: skills/walk_symmetric_scratch
   init_from_parent: true
   change: "from walk_symmetric_scratch's result: goal_reached a time-out, half the episodes random goals, 3 M frames"
-  note: ""
+  note: "3 M frames, 25.7 min beside one or two trainings (one thread each, sim.nthread=1; AMD EPYC, 2 vCPU), from walk_symmetric_scratch's run (init_from=its checkpoint): eval seed 1000 0.766 m/s straight, 0.477 toward random goals, fell 0/10 and 0/10; seed 7 0.775 / 0.451, fell 0 and 0; head pitch 7.7-7.9 degrees, leg |da| 0.140-0.142, 1.2 % saturated, symmetry gap 0.006. Held out (seed 7): soft_contacts 0.780 / 0.437 (101 % / 97 %), fell 1/10 and 0/10: met, the first default-servo walk to stand on soft ground (policy:walk 10/10 straight falls); low_friction 0.751 / 0.355 (97 % / 79 %), fell 0 and 2; strict_servo 0.658 / 0.431 (85 % / 95 %), fell 10/10 and 1/10: the tired servos fell every straight attempt. Rougher than the 0.10 reference: trained on as walk_symmetric_steady"
   claim: ""
   changes: [curriculum.stages, frames, task.params.goal_mode, task.terminations.goal_reached.time_out]
 init_from: null  # the parent's result (init_from_parent)
