@@ -1,0 +1,33 @@
+# @package _global_
+# Skill recipe: skills/walk_symmetric_arrive (0.77 m/s straight; held out it stands on soft
+# ground, but on tired servos, physics=strict_servo, it fell 10/10 straight) trained on with the
+# ground and the servos randomised (randomization=ground_and_servos: floor friction 0.45-1.1,
+# contact time constants 0.8-3x, stall torque and no-load speed 0.75-1.05; the held-out
+# profiles lie inside these ranges, so they are in-distribution: say so beside their numbers).
+# Target (issue 12): >= 0.6 m/s straight, >= 0.4 m/s toward random goals, fell <= 1/10; held out
+# >= 80 % of every speed and at most one extra fall in 10.
+defaults:
+  - override /randomization: ground_and_servos
+  - _self_
+
+experiment:
+  name: skills/walk_symmetric_tired
+  parent: skills/walk_symmetric_arrive
+  init_from_parent: true
+  change: "from walk_symmetric_arrive's result: randomization=ground_and_servos, 2 M frames"
+  note: ""
+  claim: ""
+  changes: [frames, randomization]
+init_from: null  # the parent's result (init_from_parent)
+algo:
+  symmetry_coef: 1.0
+frames: 2_000_000
+task:
+  params:
+    goal_mode: mixed
+    fixed_share: 0.5
+  rewards:
+    velocity_forward: {max_speed: 0.7}
+    fall: {weight: -30.0}
+  terminations:
+    goal_reached: {time_out: true}
