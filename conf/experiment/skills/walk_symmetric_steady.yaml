@@ -10,7 +10,7 @@ experiment:
   parent: skills/walk_symmetric_arrive
   init_from_parent: true
   change: "from walk_symmetric_arrive's result: action_rate -0.5, fall -120, straight share 0.5 -> 0.2, 2 M frames"
-  note: ""
+  note: "2 M frames, 18.9 min beside one or two trainings (one thread each, sim.nthread=1; AMD EPYC, 2 vCPU), from walk_symmetric_arrive's run (init_from=its checkpoint): eval seed 1000 0.775 m/s straight, 0.504 toward random goals, fell 0/10 and 0/10; seed 7 0.779 / 0.463, fell 0 and 0; seed 2 (40) 0.780 / 0.549, fell 0/40 and 0/40; head pitch 9.4-9.5 degrees, leg |da| 0.087-0.088, 0.7-0.8 % saturated. Held out (seed 7): low_friction 0.711 / 0.419 (91 % / 91 %), fell 0 and 0: met; soft_contacts 0.617 / 0.408 (79 % / 88 %), fell 0 and 2: one extra random-goal fall and the straight speed 1 % under the 80 % line, NOT met; strict_servo 0.636 / 0.393 (82 % / 85 %), fell 10/10 and 2/10: NOT met (policy:walk until then: strict 4 and 3, low 0 and 2, soft 10 and 2). Every training-physics target met on seeds 7, 1000 and 2, faster than the walk it replaced and within the smoothness reference: shipped as policy:walk (2026-12-21, night). The chain, -m +experiment/skills=walk_symmetric_steady: 9 M frames, 28.3 + 25.7 + 18.9 = 72.9 min beside one to three other trainings (over the 60-min budget as measured; not timed alone)"
   claim: ""
   changes: [frames, task.params.fixed_share, task.rewards.action_rate.weight, task.rewards.fall.weight]
 init_from: null  # the parent's result (init_from_parent)
