@@ -15,7 +15,7 @@ experiment:
   parent: skills/walk_symmetric_arrive
   init_from_parent: true
   change: "from walk_symmetric_arrive's result: randomization=ground_and_servos, 2 M frames"
-  note: ""
+  note: "2 M frames, 18.7 min beside one or two trainings (one thread each, sim.nthread=1; AMD EPYC, 2 vCPU), from walk_symmetric_arrive's run (init_from=its checkpoint): eval seed 1000 0.647 m/s straight, 0.344 toward random goals, fell 0/10 and 1/10; seed 7 0.642 / 0.239, fell 0 and 3; leg |da| 0.14, 0.4 % saturated. Held out (seed 7, all three in-distribution): strict_servo 0.495 / 0.289, fell 0/10 and 2/10 (its parent: 10/10 and 1/10); low_friction 0.625 / 0.220, fell 0 and 3; soft_contacts 0.472 / 0.043, fell 3/10 and 7/10: the tired servos' straight falls gone, for a nominal walk 17 % slower straight and half as fast toward random goals, as with the earlier walks; not kept"
   claim: ""
   changes: [frames, randomization]
 init_from: null  # the parent's result (init_from_parent)
