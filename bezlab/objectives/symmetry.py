@@ -3,14 +3,15 @@ should take the mirrored action,
 
     loss_symmetry = coef * mean_i,j ( mu(M_o s)_j - (M_a mu(s))_j )^2,   mu = tanh(loc)
 
-over the actions j that move a joint (`action_mask`: a frozen joint's action is never applied,
-so what the policy outputs there is no asymmetry),
-where `mu` is the policy's mean action in [-1, 1] (its TanhNormal's `loc` squashed: a joint held
-at its bound counts as there whatever its `loc`, and tanh commutes with the signed permutations
-of a mirror) and M_o, M_a are the env's mirror maps
-(`BezEnv.mirror_maps()`: the mirrored x is `sign * x[..., index]`). Both sides carry gradient.
-A walk that holds one leg at a joint bound the other never reaches is asymmetric by this
-measure; the loss asks the same gait of both legs.
+where `mu` is the policy's mean action in [-1, 1] (its TanhNormal's `loc` squashed: a joint at
+its bound counts as there whatever its `loc`, and tanh commutes with a mirror's signed
+permutations), M_o and M_a are the env's mirror maps (`BezEnv.mirror_maps()`: the mirrored x is
+`sign * x[..., index]`), and j runs over the actions that move a joint (`action_mask`: a frozen
+joint's action is never applied). Both sides carry gradient.
+
+The loss makes the policy equivariant, not its gait symmetric: an equivariant policy may still
+run a lopsided limit cycle whose mirror image it never visits (fine-tuned into the thesis-physics
+walk, it kept the same joints at the same bounds; learnt with it from scratch, the walk holds no bound on more than 1 % of its leg steps).
 
     maps = env.mirror_maps()
     loss = SymmetryLoss(policy_net, maps["observation"], maps["action"], coef=0.5, action_mask=env.free_joints)
