@@ -11,7 +11,8 @@ joint's action is never applied). Both sides carry gradient.
 
 The loss makes the policy equivariant, not its gait symmetric: an equivariant policy may still
 run a lopsided limit cycle whose mirror image it never visits (fine-tuned into the thesis-physics
-walk, it kept the same joints at the same bounds; learnt with it from scratch, the walk holds no bound on more than 1 % of its leg steps).
+walk, it kept the same joints at the same bounds; learnt with it from scratch, the default walk
+holds no joint at a bound on more than 1 % of its leg steps).
 
     maps = env.mirror_maps()
     loss = SymmetryLoss(policy_net, maps["observation"], maps["action"], coef=0.5, action_mask=env.free_joints)
