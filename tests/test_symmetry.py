@@ -86,6 +86,8 @@ def test_the_symmetry_loss_has_its_hand_computed_value():
     lopsided = linear_policy(torch.tensor([[1.0, 0.0], [0.0, 0.0]]))
     expected = 0.5 * (math.tanh(2.0) ** 2 + math.tanh(1.0) ** 2) / 2
     assert float(SymmetryLoss(lopsided, obs_map, act_map, 0.5)(td)["loss_symmetry"].detach()) == pytest.approx(expected)
+    gap = SymmetryLoss(lopsided, obs_map, act_map, 0.5).gap(td["observation"]).detach()
+    torch.testing.assert_close(gap, torch.tensor([[math.tanh(2.0), -math.tanh(1.0)]]))
     # a frozen joint's action is left out: only the first action's gap counts
     masked = SymmetryLoss(lopsided, obs_map, act_map, 0.5, action_mask=torch.tensor([True, False]))
     assert float(masked(td)["loss_symmetry"].detach()) == pytest.approx(0.5 * math.tanh(2.0) ** 2)

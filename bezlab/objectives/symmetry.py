@@ -79,11 +79,13 @@ class SymmetryLoss(LossModule):
         td = TensorDict({self.tensor_keys.observation: observation}, observation.shape[:-1])
         return torch.tanh(self.policy_net(td)[self.tensor_keys.loc])
 
+    def gap(self, observation: torch.Tensor) -> torch.Tensor:
+        """mu(M_o s) - M_a mu(s) for raw observations [..., D]: [..., A], every action (masked or not)."""
+        mu = self.mean_action(observation)
+        return self.mean_action(self.obs_sign * observation[..., self.obs_index]) - self.act_sign * mu[..., self.act_index]
+
     def forward(self, tensordict: TensorDictBase) -> TensorDict:
-        obs = tensordict.get(self.tensor_keys.observation)
-        mu = self.mean_action(obs)
-        mirrored_mu = self.mean_action(self.obs_sign * obs[..., self.obs_index])
-        gap = (mirrored_mu - self.act_sign * mu[..., self.act_index])[..., self.act_mask]
+        gap = self.gap(tensordict.get(self.tensor_keys.observation))[..., self.act_mask]
         return TensorDict({"loss_symmetry": self.coef * gap.pow(2).mean()}, [])
 
 

@@ -12,11 +12,9 @@ from __future__ import annotations
 
 import argparse
 
-from servo_load import attempt_steps
+from servo_load import attempt_args, attempt_steps, load_straight
 
-from bezlab import policies
 from bezlab.evaluation.episodes import LEG_JOINTS, SATURATED
-from bezlab.evaluation.policy import load_policy
 from bezlab.robot import constants as C
 
 LEG_NAMES = C.ACTUATOR_GROUPS["legs"]  # in LEG_JOINTS order
@@ -24,15 +22,11 @@ LEG_NAMES = C.ACTUATOR_GROUPS["legs"]  # in LEG_JOINTS order
 
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--policies", nargs="*", default=["walk_thesis_pd", "walk"])
-    parser.add_argument("--robots", type=int, default=10)
-    parser.add_argument("--seconds", type=float, default=2.0)
-    parser.add_argument("--seed", type=int, default=7, help="evaluation seed (training used 0)")
+    attempt_args(parser, ["walk_thesis_pd", "walk"], robots=10, seconds=2.0)
     args = parser.parse_args(argv)
     print(f"{args.robots} robots, straight goal, seed {args.seed}, up to {args.seconds} s each\n")
     for name in args.policies:
-        over = ["task.params.goal_mode=fixed"] if "kick" not in name else []
-        env, actor, cfg = load_policy(name if name.endswith(".pt") else str(policies.path(name)), args.robots, over, seed=args.seed)
+        env, actor, cfg = load_straight(name, args.robots, args.seed)
         a = attempt_steps(env, actor, args.seconds, lambda e, td: td["action"][:, LEG_JOINTS].clamp(-1, 1))
         upper, lower = (a >= SATURATED).float().mean(0), (a <= -SATURATED).float().mean(0)
         print(f"## {name}: {100 * (upper + lower).mean():.1f} % of leg actions at the bound "

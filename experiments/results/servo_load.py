@@ -46,6 +46,23 @@ def attempt_steps(env, actor, seconds: float, read) -> torch.Tensor:
     return torch.cat(rows)
 
 
+def attempt_args(parser: argparse.ArgumentParser, policies: list[str], robots: int, seconds: float) -> None:
+    """The options the results scripts share: --policies (shipped names or checkpoint paths),
+    --robots, --seconds and --seed."""
+    parser.add_argument("--policies", nargs="*", default=policies, help="shipped names or checkpoint paths")
+    parser.add_argument("--robots", type=int, default=robots)
+    parser.add_argument("--seconds", type=float, default=seconds)
+    parser.add_argument("--seed", type=int, default=7, help="evaluation seed (training used 0)")
+
+
+def load_straight(name: str, robots: int, seed: int, overrides: list[str] = ()):
+    """(env, actor, cfg) of a shipped policy by name or of a checkpoint path; a walk toward the
+    straight goal."""
+    path = name if name.endswith(".pt") else str(policies.path(name))
+    over = [*overrides, *(["task.params.goal_mode=fixed"] if "kick" not in name else [])]
+    return load_policy(path, robots, over, seed=seed)
+
+
 def leg_drive_torques(env, actor, seconds: float) -> torch.Tensor:
     """|drive torque| of every leg joint at every control step a robot is still in its attempt [K]."""
     return attempt_steps(env, actor, seconds, lambda e, td: e.state.joint_torque[:, LEGS].abs()).flatten()
@@ -53,11 +70,8 @@ def leg_drive_torques(env, actor, seconds: float) -> torch.Tensor:
 
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--policies", nargs="*", default=["walk", "kick"])
+    attempt_args(parser, ["walk", "kick"], robots=20, seconds=2.0)
     parser.add_argument("--physics", nargs="*", default=["none", "strict_servo"], help="none: training physics")
-    parser.add_argument("--robots", type=int, default=20)
-    parser.add_argument("--seconds", type=float, default=2.0)
-    parser.add_argument("--seed", type=int, default=7, help="evaluation seed (training used 0)")
     args = parser.parse_args(argv)
     print(f"{args.robots} robots, seed {args.seed}, up to {args.seconds} s each\n")
     print("| policy | goals | physics | leg steps at the clip | above 80 % of nominal stall | mean torque / stall |")

@@ -15,35 +15,26 @@ from __future__ import annotations
 import argparse
 
 import torch
-from servo_load import attempt_steps
-from tensordict import TensorDict
+from servo_load import attempt_args, attempt_steps, load_straight
 
-from bezlab import policies
-from bezlab.evaluation.policy import load_policy
 from bezlab.objectives.symmetry import SymmetryLoss
 from bezlab.robot import constants as C
 
 
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--policies", nargs="*", default=["walk", "walk_thesis_pd"])
-    parser.add_argument("--robots", type=int, default=32)
-    parser.add_argument("--seconds", type=float, default=2.5)
-    parser.add_argument("--seed", type=int, default=7, help="evaluation seed (training used 0)")
+    attempt_args(parser, ["walk", "walk_thesis_pd"], robots=32, seconds=2.5)
     args = parser.parse_args(argv)
     print(f"{args.robots} robots, straight goal, seed {args.seed}, up to {args.seconds} s each\n")
     for name in args.policies:
-        path = name if name.endswith(".pt") else str(policies.path(name))
-        over = ["task.params.goal_mode=fixed"] if "kick" not in name else []
-        env, actor, _ = load_policy(path, args.robots, over, seed=args.seed)
+        env, actor, _ = load_straight(name, args.robots, args.seed)
         maps = env.mirror_maps()
-        gap = SymmetryLoss(actor.module[0], maps["observation"], maps["action"], 1.0, env.free_joints)
+        loss = SymmetryLoss(actor.module[0], maps["observation"], maps["action"], 1.0, env.free_joints)
         obs = attempt_steps(env, actor, args.seconds, lambda e, td: td["observation"])
         with torch.no_grad():
-            total = float(gap(TensorDict({"observation": obs}, obs.shape[:1]))["loss_symmetry"])
-            mu = gap.mean_action(obs)
-            mirrored = gap.mean_action(gap.obs_sign * obs[:, gap.obs_index])
-            per_joint = (mirrored - gap.act_sign * mu[:, gap.act_index]).pow(2).mean(0)
+            squared = loss.gap(obs).pow(2)  # [steps, 18]
+        total = float(squared[:, env.free_joints].mean())  # the loss at coef 1
+        per_joint = squared.mean(0)
         print(f"## {name}: symmetry gap {total:.3f} over {len(obs)} robot-steps\n")
         print("| joint (left and right) | gap |\n|---|---|")
         for j, joint in enumerate(C.JOINT_NAMES):
