@@ -116,3 +116,17 @@ def test_the_critic_can_read_each_robots_randomised_physics_and_the_policy_canno
     assert drawn[:, 1].std() > 0.1  # the robots' grounds differ, so the column tells them apart
     with pytest.raises(ValueError, match="physics reads the randomised factors, and randomization is off"):
         bezlab.make_env("walk", 2, ["+task.critic_observations.physics={}"])
+
+
+def test_servos_randomisation_covers_the_tired_servo_profile_and_leaves_the_ground_alone():
+    env = bezlab.make_env("walk", 64, ["randomization=servos"], seed=0)
+    r = env.reset()["randomization"]
+    assert set(r.keys()) == {"kp", "torque", "speed"}
+    assert env.sim.batch.expanded("geom_friction") is None and env.sim.batch.expanded("geom_solref") is None
+    strict = {"kp": 15.0 / 20.0, "torque": 0.8, "speed": 0.8}  # physics=strict_servo's legs
+    for name, value in strict.items():
+        cfg = env.randomizer.cfg[name]
+        assert cfg["low"] < value < cfg["high"], name  # the tired servos are in-distribution
+        assert cfg["low"] <= r[name].min() < value < r[name].max() <= cfg["high"], name
+    forces = env.sim.batch.expanded("actuator_forcerange")[:, :, 1]
+    assert np.allclose(forces / env.sim.model.actuator_forcerange[:, 1], r["torque"].numpy(), rtol=1e-5)
