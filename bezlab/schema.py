@@ -28,6 +28,7 @@ CHOICES = {  # field -> allowed values, for fields that no later layer checks be
     "algo.activation": ACTIVATIONS,
     "algo.loss_critic_type": ("l1", "l2", "smooth_l1"),
     "algo.clip_grad": ("joint", "per_network"),
+    "algo.update_precision": ("float32", "bfloat16", "auto"),
     "algo.amp.loss_type": ("lsq", "bce"),
     "robot.feet": ("flat", "cleats"),
     "sim.backend": ("c", "warp"),
@@ -154,6 +155,7 @@ class Algo:
     loss_critic_type: str = MISSING
     max_grad_norm: float = MISSING
     clip_grad: str = "joint"  # joint: one norm over actor and critic; per_network: each its own
+    update_precision: str = "float32"  # the PPO update's arithmetic: float32 | bfloat16 (CPU autocast) | auto
     normalize_advantage: bool = True
     reward_scale: float = 1.0
     symmetry_coef: float = 0.0  # the mirror-symmetry loss's weight (bezlab.objectives.symmetry); 0 = off

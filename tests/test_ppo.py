@@ -172,3 +172,43 @@ def test_minibatches_cover_every_row_once_and_a_whole_batch_minibatch_is_the_bat
         assert torch.equal(whole["x"], data["x"])  # in order: no gather
         whole["advantage"] = torch.zeros(10)  # the loss writes into its minibatch...
         assert "advantage" not in data.keys()  # ...not into the batch
+
+
+def test_a_bfloat16_update_computes_the_float32_loss_and_gradient():
+    """algo.update_precision=bfloat16: the loss's matmuls run in bf16 (the losses differ from
+    float32's, slightly) and its gradient points where float32's does."""
+    import copy
+
+    cfg = compose_config("train", ["num_envs=16", "algo.horizon=16", "algo.minibatch=256", "algo.hidden=[64,64]",
+                                   "algo.epochs=1"])
+    env = env_from_config(cfg, seed=0)
+    actor, critic, norm = make_actor_critic(env.obs_dim, env.action_spec, cfg.algo)
+    batch = rollout(env, actor)
+    losses, grads = {}, {}
+    for precision in ("float32", "bfloat16"):
+        a, c, n = copy.deepcopy(actor), copy.deepcopy(critic), copy.deepcopy(norm)
+        cfg.algo.update_precision = precision
+        ppo = PPO(a, c, n, cfg.algo)
+        assert ppo.autocast == (torch.bfloat16 if precision == "bfloat16" else None)
+        ppo.optim.step = lambda: None  # keep the weights: compare one gradient on the same batch
+        out = ppo.update(batch.clone())  # one epoch, one minibatch: the whole batch
+        losses[precision] = (out["loss/objective"], out["loss/critic"])
+        grads[precision] = torch.cat([p.grad.flatten() for p in ppo.loss.parameters() if p.grad is not None])
+    assert losses["float32"] != losses["bfloat16"]  # the arithmetic did run in bf16
+    for f32, b16 in zip(losses["float32"], losses["bfloat16"]):
+        assert abs(b16 - f32) <= 0.02 * abs(f32) + 1e-3
+    cosine = torch.nn.functional.cosine_similarity(grads["float32"], grads["bfloat16"], dim=0)
+    assert cosine > 0.99, float(cosine)
+
+
+def test_update_precision_names_its_allowed_values():
+    import pytest
+
+    from bezlab.objectives.ppo import update_dtype
+    from bezlab.schema import check_train
+
+    with pytest.raises(ValueError, match=r"algo.update_precision must be one of \['float32', 'bfloat16', 'auto'\]"):
+        check_train(compose_config("train", ["algo.update_precision=fp16"]))
+    with pytest.raises(ValueError, match="update_precision=bfloat16 is for the CPU update"):
+        update_dtype("bfloat16", "cuda")
+    assert update_dtype("float32", "cpu") is None and update_dtype("auto", "cuda") is None

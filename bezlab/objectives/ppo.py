@@ -12,6 +12,11 @@ extension is any object with
     policy_loss(minibatch) -> dict of loss_* tensors  # optional: added to PPO's loss (symmetry)
     state_dict() / load_state_dict(state)    # saved with the run's checkpoint
 
+`algo.update_precision` bfloat16 runs the loss's network arithmetic under CPU autocast (weights,
+optimiser and log-probs stay float32): on a CPU with native bf16 (`avx512_bf16`, AMX) its
+matmuls run 2-3x faster, and the log-prob it gives a batch differs from float32's by about 1e-3
+(a ratio error near 5e-4, far inside the 0.2 clip). `auto` picks it where the CPU has it.
+
 A non-finite loss or gradient raises `FloatingPointError` before the optimiser step, so the
 policy is never changed by it.
 
@@ -45,6 +50,22 @@ def adapt_lr(optim: torch.optim.Optimizer, kl: float, algo: Mapping) -> float:
         for group in optim.param_groups:
             group["lr"] = lr
     return lr
+
+
+def update_dtype(precision: str | None, device) -> torch.dtype | None:
+    """The autocast dtype of the update for `algo.update_precision` (None: plain float32).
+    auto: bfloat16 on a CPU with native bf16 matmuls (oneDNN's check), float32 elsewhere."""
+    precision = precision or "float32"
+    if precision not in CHOICES["algo.update_precision"]:
+        raise ValueError(f"algo.update_precision must be one of {list(CHOICES['algo.update_precision'])}, "
+                         f"got {precision!r}")
+    cpu = torch.device(device).type == "cpu"
+    if precision == "auto":
+        precision = "bfloat16" if cpu and torch.backends.mkldnn.is_available() and \
+            torch.ops.mkldnn._is_mkldnn_bf16_supported() else "float32"
+    if precision == "bfloat16" and not cpu:
+        raise ValueError("algo.update_precision=bfloat16 is for the CPU update; on a GPU use float32 or auto")
+    return torch.bfloat16 if precision == "bfloat16" else None
 
 
 def check_finite(what: str, value: torch.Tensor) -> None:
@@ -87,6 +108,8 @@ class PPO:
         # fused: one kernel over all parameters (3x faster a step on CPU than the per-tensor loop)
         self.optim = torch.optim.Adam(self.loss.parameters(), lr=algo["lr"], fused=True)
         self._clip_groups = self.clip_groups(algo.get("clip_grad", "joint"))
+        device = next(iter(self.loss.parameters())).device
+        self.autocast = update_dtype(algo.get("update_precision"), device)
 
     @torch.no_grad()
     def values(self, batch: TensorDictBase) -> None:
@@ -144,11 +167,12 @@ class PPO:
         kls = []
         for _ in range(algo["epochs"]):
             for minibatch in minibatches(data, rows):
-                with set_recurrent_mode(self.recurrent):
+                with set_recurrent_mode(self.recurrent), torch.autocast(
+                        "cpu", dtype=self.autocast or torch.bfloat16, enabled=self.autocast is not None):
                     out = self.loss(minibatch)
-                if not warming:  # extension losses train the actor, which a warm-up leaves alone
-                    for ext in self.extensions:
-                        out.update(ext.policy_loss(minibatch) if hasattr(ext, "policy_loss") else {})
+                    if not warming:  # extension losses train the actor, which a warm-up leaves alone
+                        for ext in self.extensions:
+                            out.update(ext.policy_loss(minibatch) if hasattr(ext, "policy_loss") else {})
                 loss = sum(v for k, v in out.items() if k.startswith("loss_") and (k == "loss_critic" or not warming))
                 check_finite("loss", loss.detach())
                 self.optim.zero_grad()

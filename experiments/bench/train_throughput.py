@@ -9,7 +9,8 @@ In one process, at the same number of robots N and the walk task as configured (
       forward pass and sampling, no updates);
   (b) training: `bezlab.train.train` with the default algo config (collection, GAE, PPO epochs,
       checkpoints, CSV logs), for `--frames` frames, with the PPO update on all cores
-      (`update_threads=0`, the default) and, as the baseline, on one (`update_threads=1`);
+      (`update_threads=0`, the default) and, as the baseline, on one (`update_threads=1`), in
+      float32 and, where the CPU has native bf16, in bfloat16 (`algo.update_precision`);
   (c) the update's floor: the actor's and the critic's MLPs alone (plain torch, no TorchRL, no
       loss), forward and backward and an Adam step on random inputs, as many minibatches as one
       PPO update takes, on all cores: how much of an update is the networks' arithmetic.
@@ -34,6 +35,7 @@ from torchrl.envs.utils import RandomPolicy
 
 from bezlab.envs.factory import compose_config, env_from_config
 from bezlab.nn.models import make_actor_critic, mlp
+from bezlab.objectives.ppo import update_dtype
 from bezlab.train import torch_threads, train
 
 
@@ -60,9 +62,10 @@ def collector_frames_per_s(cfg, policy_kind: str, frames: int) -> float:
     return timed / elapsed
 
 
-def network_floor_s(cfg, obs_dim: int, act_dim: int, repeats: int = 5) -> float:
+def network_floor_s(cfg, obs_dim: int, act_dim: int, repeats: int = 5, autocast=None) -> float:
     """Seconds of one PPO update's arithmetic alone: epochs x minibatches of forward, backward
-    and a fused Adam step of the actor's and the critic's MLPs on random inputs (best of `repeats`)."""
+    and a fused Adam step of the actor's and the critic's MLPs on random inputs (best of `repeats`),
+    under CPU autocast to `autocast` (a dtype) if given."""
     actor, critic = mlp(obs_dim, act_dim, cfg.algo), mlp(obs_dim, 1, cfg.algo)
     optim = torch.optim.Adam([*actor.parameters(), *critic.parameters()], fused=True)
     per_batch = cfg.num_envs * cfg.algo.horizon
@@ -73,7 +76,8 @@ def network_floor_s(cfg, obs_dim: int, act_dim: int, repeats: int = 5) -> float:
         for _ in range(repeats + 1):  # the first is a warm-up
             start = time.perf_counter()
             for _ in range(steps):
-                loss = actor(x).square().mean() + critic(x).square().mean()
+                with torch.autocast("cpu", dtype=autocast or torch.bfloat16, enabled=autocast is not None):
+                    loss = actor(x).float().square().mean() + critic(x).float().square().mean()
                 optim.zero_grad()
                 loss.backward()
                 optim.step()
@@ -120,10 +124,14 @@ def main() -> None:
     actor_fps_before = collector_frames_per_s(cfg, "actor", args.frames)
     print(f"(a) env only, untrained actor: {actor_fps_before:9.0f} frames/s")
     runs = {}
-    for threads in (1, 0):  # the baseline (update on one core) first, then the default
-        cfg.update_threads = threads
-        runs[threads] = trained = train_frames_per_s(cfg, args.frames)
-        label = "all cores" if threads == 0 else "1 thread "
+    # the baseline (float32 update on one core) first, then all cores, then all cores in bfloat16
+    for label, threads, precision in (("1 thread", 1, "float32"), ("all cores", 0, "float32"),
+                                      ("all cores, bf16", 0, "bfloat16")):
+        if precision == "bfloat16" and update_dtype("auto", "cpu") is None:
+            print(f"(b) training, update on {label}: skipped (this CPU has no native bf16)")
+            continue
+        cfg.update_threads, cfg.algo.update_precision = threads, precision
+        runs[label] = trained = train_frames_per_s(cfg, args.frames)
         print(f"(b) training, update on {label}: {trained['frames_per_s']:7.0f} frames/s "
               f"({trained['frames']} frames in {trained['loop_s']:.1f} s; last update {trained['last_update_s']:.2f} s; "
               f"episode return then {trained['return']:.1f})")
@@ -132,17 +140,20 @@ def main() -> None:
     actor_fps_after = collector_frames_per_s(cfg, "actor", args.frames)
     print(f"(a) env only, untrained actor, after the trainings: {actor_fps_after:9.0f} frames/s")
     actor_fps = (actor_fps_before + actor_fps_after) / 2
-    trained = runs[0]
+    for label, run in runs.items():
+        print(f"ratio training / env with actor, update on {label}: {run['frames_per_s'] / actor_fps:.2f} "
+              f"(against the env before / after alone: {run['frames_per_s'] / actor_fps_before:.2f} / "
+              f"{run['frames_per_s'] / actor_fps_after:.2f}; training / random policy: {run['frames_per_s'] / random_fps:.2f}; "
+              f"{run['frames_per_s'] / runs['1 thread']['frames_per_s']:.2f}x the one-thread float32 update)")
+    trained = runs.get("all cores, bf16", runs["all cores"])
     ratio = trained["frames_per_s"] / actor_fps
-    print(f"ratio training / env with actor: {ratio:.2f} (against the env before / after alone: "
-          f"{trained['frames_per_s'] / actor_fps_before:.2f} / {trained['frames_per_s'] / actor_fps_after:.2f}; update on 1 thread: "
-          f"{runs[1]['frames_per_s'] / actor_fps:.2f}); training / random policy: {trained['frames_per_s'] / random_fps:.2f}")
-    print(f"speed-up of the all-core update over one thread: {trained['frames_per_s'] / runs[1]['frames_per_s']:.2f}x")
     env = env_from_config(cfg)
-    floor = network_floor_s(cfg, env.obs_dim, env.action_spec.shape[-1])
-    print(f"(c) one PPO update {trained['last_update_s']:.3f} s; the networks' forward, backward and Adam alone "
-          f"{floor:.3f} s ({100 * floor / trained['last_update_s']:.0f} %); collecting its "
-          f"{per_batch} frames with the actor: {per_batch / actor_fps:.3f} s")
+    for label, run in runs.items():
+        floor = network_floor_s(cfg, env.obs_dim, env.action_spec.shape[-1],
+                                autocast=torch.bfloat16 if "bf16" in label else None)
+        print(f"(c) update on {label}: one PPO update {run['last_update_s']:.3f} s; the networks' forward, backward "
+              f"and Adam alone (all cores) {floor:.3f} s ({100 * floor / run['last_update_s']:.0f} %); collecting its "
+              f"{per_batch} frames with the actor: {per_batch / actor_fps:.3f} s")
 
     if args.json:
         with open(args.json, "w") as f:
@@ -151,7 +162,7 @@ def main() -> None:
                        | {"hidden": list(cfg.algo.hidden)},
                        "env_random_frames_per_s": random_fps, "env_actor_frames_per_s": actor_fps,
                        "env_actor_frames_per_s_before": actor_fps_before, "env_actor_frames_per_s_after": actor_fps_after,
-                       "train": trained, "train_update_1_thread": runs[1], "ratio_train_to_env_actor": ratio,
+                       "train": runs, "ratio_train_to_env_actor": ratio,
                        "update_networks_alone_s": floor,
                        "ratio_train_to_env_random": trained["frames_per_s"] / random_fps}, f, indent=2)
 
