@@ -71,11 +71,12 @@ def kick_metrics(make_env: Callable, policy) -> dict[str, float]:
     after the ball first moved (the episode limit raised by STAND_S), a fall anywhere in them.
     Also the ball's travel and, over the attempts whose ball moved more than 5 cm, the angle
     between its path (start to end) and the goal direction."""
-    env = make_env([])  # only read: the episode limit the attempts keep, the goal radius
-    limit_s = env.max_steps * env.sim.control_dt
-    # one run: each attempt within its own limit, then on to STAND_S past the kick
-    r = run_episodes(make_env([f"task.episode_length_s={limit_s + STAND_S:.6g}"]), policy,
-                     follow_through_s=FOLLOW_THROUGH_S, ignore_terminations=KICK_TRAINING_ONLY, run_on_s=STAND_S)
+    env = make_env([])
+    # one run: each attempt within its own episode limit, then on to STAND_S past the kick (the
+    # limit only truncates episodes, so raising it changes nothing else the env computes)
+    env.max_steps += int(round(STAND_S / env.sim.control_dt))
+    r = run_episodes(env, policy, follow_through_s=FOLLOW_THROUGH_S, ignore_terminations=KICK_TRAINING_ONLY,
+                     run_on_s=STAND_S)
     n = len(r["fell"])
     start, end = r["ball_start"][:, :2], r["ball_end"][:, :2]
     radius = float(env.task.cfg.get("goal_radius", 0.1))
