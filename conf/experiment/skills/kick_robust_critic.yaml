@@ -17,7 +17,7 @@ experiment:
   parent: skills/kick_from_thesis_pd_steady
   init_from_parent: true
   change: "from kick_from_thesis_pd_steady's result: randomization=ground_and_servos (as kick_from_thesis_pd_robust) and the critic reads the drawn physics"
-  note: ""
+  note: "2 M frames, 13.7 min beside one training (one thread each, sim.nthread=1; AMD EPYC, 2 vCPU), from kick_from_thesis_pd_steady's run (policy:kick; init_from=its checkpoint, the critic fresh: its input grew by the four drawn factors, 10 critic-only updates): eval seed 7 1.35 m/s, 4/10 accurate, fell 5/10; seed 1000 1.35, 8/10, fell 2/10; held out soft_contacts (seed 7) 1.09 m/s, 1/10, fell 10/10 (its control kick_from_thesis_pd_robust, which kept its fitted critic: 1.40 / 1.62 m/s, 8 / 9 accurate, fell 1 / 0; soft 0.95, 0/10, fell 4/10): the fresh critic cost the actor more than the drawn physics gave the critic; not kept"
   claim: ""
   changes: [randomization, task.critic_observations.physics]
 init_from: null  # the parent's result (init_from_parent)

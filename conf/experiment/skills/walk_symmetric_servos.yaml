@@ -16,7 +16,7 @@ experiment:
   parent: skills/walk_symmetric_steady
   init_from_parent: true
   change: "from walk_symmetric_steady's result: randomization=servos, 2 M frames"
-  note: ""
+  note: "2 M frames, 18.1 min beside one training (one thread each, sim.nthread=1; AMD EPYC, 2 vCPU), from walk_symmetric_steady's run (policy:walk; init_from=its checkpoint): eval seed 7 0.668 m/s straight, 0.392 toward random goals, fell 0/10 and 0/10; seed 1000 0.670 / 0.407, fell 0 and 0; head pitch 1.9-2.0 degrees, leg |da| 0.081, 0.8 % saturated. Held out (seed 7; strict_servo in-distribution but for its friction loss): strict_servo 0.581 / 0.331, fell 8/10 and 2/10 (policy:walk: 10/10 and 2/10); low_friction 0.398 / 0.267 (60 % / 68 %), fell 0 and 0; soft_contacts 0.733 / 0.321, fell 4/10 and 2/10 (policy:walk: 0 and 2): 14 % slower nominally, worse on slippery and soft ground, and the tired servos still fell it. Which part of strict_servo fells policy:walk (seed 7, 10 straight attempts each): torque and speed at 0.8 alone 0/10, kp 15 alone 0/10, friction loss doubled alone 0/10, kp with friction loss 0/10, torque and speed with friction loss 4/10, torque and speed with kp 15 8/10: the weaker drive and the softer loop together, a corner these independent draws reach 0.4 % of the time; not kept"
   claim: ""
   changes: [randomization]
 init_from: null  # the parent's result (init_from_parent)
