@@ -109,6 +109,29 @@ def test_action_rate_and_torque():
     assert REWARDS["torque"](s).tolist() == pytest.approx([4.5, 4.5])
 
 
+def test_torque_reserve_pays_only_for_the_torque_above_its_share_of_stall():
+    stall = torch.full((2, 18), 2.5)
+    torque = torch.zeros(2, 18)
+    torque[0, :9] = -2.5  # half the servos at stall (either sign)
+    torque[1, :] = 1.9    # every servo just under 0.8 of stall...
+    torque[1, 0] = 2.25   # ...but one at 0.9: half of the reserve used
+    s = state(joint_torque=torque, stall_torque=stall)
+    assert REWARDS["torque_reserve"](s).tolist() == pytest.approx([0.5, 0.5 / 18])
+    assert REWARDS["torque_reserve"](s, share=0.5).tolist() == pytest.approx([0.5, (0.8 + 17 * 0.52) / 18], rel=1e-5)
+
+
+def test_the_stall_torque_is_the_profiles_not_the_episodes_draw():
+    import bezlab
+
+    tired = bezlab.make_env("walk", 2, ["robot.servo.legs.torque_scale=0.8", "randomization=servos"], seed=0)
+    tired.reset()
+    legs = [C.joint_index(j) for j in C.ACTUATOR_GROUPS["legs"]]
+    assert tired.state.stall_torque.shape == (2, 18)
+    nominal = bezlab.make_env("walk", 1, seed=0)
+    nominal.reset()
+    torch.testing.assert_close(tired.state.stall_torque[:, legs], 0.8 * nominal.state.stall_torque[:, legs].expand(2, -1))
+
+
 def test_goal_direction_in_heading_frame():
     yaw = math.pi / 2  # facing +y
     q = torch.tensor([[1.0, 0, 0, 0], [math.cos(yaw / 2), 0, 0, math.sin(yaw / 2)]])

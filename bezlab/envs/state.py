@@ -192,6 +192,13 @@ class BezState:
         return self._derived("joint_torque", lambda t, sim: t.actuator_force)
 
     @lazy
+    def stall_torque(self) -> torch.Tensor:
+        """Each servo's stall torque in the profile's model, N·m [N, 18]: the nominal one under a
+        randomisation (what the robot was built with, not what this episode drew)."""
+        return self._derived("stall_torque", lambda t, sim: torch.as_tensor(
+            sim.model.actuator_forcerange[:, 1]).expand(sim.num_envs, -1))
+
+    @lazy
     def head_quat(self) -> torch.Tensor:
         """Head orientation in the world (w, x, y, z): its pitch is the thesis's lean metric."""
         return self._derived("head_quat", lambda t, sim: t.xquat[:, sim.head_body])

@@ -42,6 +42,7 @@ rewards:
   action_rate: {weight: -0.01}
   action_l2: {weight: 0.0}     # squared action: keeps joint targets off their bounds
   torque: {weight: 0.0}
+  torque_reserve: {weight: 0.0, share: 0.8}   # servo torque above 0.8 of stall (what tired servos give), 0 to 1 at stall
   feet_air_time: {weight: 0.0, threshold: 0.25}   # per landing foot: seconds in the air - threshold (stateful)
   foot_clearance: {weight: 0.0, height: 0.03}   # single support: the swing foot's lowest corner up to 3 cm, over 3 cm
 terminations:

@@ -91,6 +91,13 @@ def torque(s: BezState) -> torch.Tensor:
 
 
 @reward
+def torque_reserve(s: BezState, share: float = 0.8) -> torch.Tensor:
+    """Mean over the servos of the drive torque above `share` of stall, over the rest (0 below, 1 at stall); weight it negative."""
+    load = s.joint_torque.abs() / s.stall_torque
+    return ((load - share).clamp(min=0.0) / (1.0 - share)).mean(-1)
+
+
+@reward
 def yaw_rate(s: BezState) -> torch.Tensor:
     """Squared torso angular velocity about z; weight it negative."""
     return s.ang_vel[:, 2] ** 2
