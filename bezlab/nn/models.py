@@ -26,10 +26,24 @@ def _activation(name: str) -> type[nn.Module]:
     return ACTIVATIONS[name]
 
 
+class Float32Linear(nn.Linear):
+    """A linear layer that computes in float32 under autocast: the networks' output layers, so
+    that a bfloat16 update (algo.update_precision) rounds the hidden layers' arithmetic, not the
+    policy's mean (bf16 keeps 3 digits: a log-prob's error would grow as the std shrinks) nor the
+    value (returns of hundreds would be rounded to whole units). A plain Linear otherwise."""
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        with torch.autocast(x.device.type, enabled=False):
+            return nn.functional.linear(x.float(), self.weight, self.bias)
+
+
 def mlp(obs_dim: int, out: int, algo: Mapping) -> MLP:
-    """The MLP of `algo.hidden` and `algo.activation` that the actor and the critic are made of."""
-    return MLP(in_features=obs_dim, out_features=out, num_cells=list(algo["hidden"]),
-               activation_class=_activation(algo["activation"]))
+    """The MLP of `algo.hidden` and `algo.activation` that the actor and the critic are made of,
+    its output layer a `Float32Linear`."""
+    net = MLP(in_features=obs_dim, out_features=out, num_cells=list(algo["hidden"]),
+              activation_class=_activation(algo["activation"]))
+    net[-1].__class__ = Float32Linear  # the layer as initialised, its parameters and their names kept
+    return net
 
 
 def set_policy_std(actor: nn.Module, std: float) -> None:
