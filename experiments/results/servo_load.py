@@ -55,12 +55,16 @@ def attempt_args(parser: argparse.ArgumentParser, policies: list[str], robots: i
     parser.add_argument("--seed", type=int, default=7, help="evaluation seed (training used 0)")
 
 
+def policy_path(name: str) -> str:
+    """The checkpoint of a shipped policy's name, or `name` itself if it is a checkpoint path."""
+    return name if name.endswith(".pt") else str(policies.path(name))
+
+
 def load_straight(name: str, robots: int, seed: int, overrides: list[str] = ()):
     """(env, actor, cfg) of a shipped policy by name or of a checkpoint path; a walk toward the
     straight goal."""
-    path = name if name.endswith(".pt") else str(policies.path(name))
     over = [*overrides, *(["task.params.goal_mode=fixed"] if "kick" not in name else [])]
-    return load_policy(path, robots, over, seed=seed)
+    return load_policy(policy_path(name), robots, over, seed=seed)
 
 
 def leg_drive_torques(env, actor, seconds: float) -> torch.Tensor:
@@ -77,12 +81,12 @@ def main(argv: list[str] | None = None) -> None:
     print("| policy | goals | physics | leg steps at the clip | above 80 % of nominal stall | mean torque / stall |")
     print("|---|---|---|---|---|---|")
     for name in args.policies:
-        goals = ["fixed", "random"] if name.startswith("walk") else [None]
+        goals = [None] if "kick" in name else ["fixed", "random"]
         for goal in goals:
             for profile in args.physics:
                 over = [] if profile == "none" else physics_overrides(profile)
                 over += [] if goal is None else [f"task.params.goal_mode={goal}"]
-                env, actor, cfg = load_policy(str(policies.path(name)), args.robots, over, seed=args.seed)
+                env, actor, cfg = load_policy(policy_path(name), args.robots, over, seed=args.seed)
                 servo = cfg.robot.servo.legs
                 stall = C.SERVOS[servo.model]["stall_torque"]
                 clip = stall * float(servo.get("torque_scale", 1.0))
