@@ -130,3 +130,17 @@ def test_servos_randomisation_covers_the_tired_servo_profile_and_leaves_the_grou
         assert cfg["low"] <= r[name].min() < value < r[name].max() <= cfg["high"], name
     forces = env.sim.batch.expanded("actuator_forcerange")[:, :, 1]
     assert np.allclose(forces / env.sim.model.actuator_forcerange[:, 1], r["torque"].numpy(), rtol=1e-5)
+
+
+def test_fatigue_scales_gain_torque_and_speed_together():
+    env = bezlab.make_env("walk", 16, ["randomization=tired_servos"], seed=0)
+    f = env.reset()["randomization"]["fatigue"][:, 0]
+    assert 0.7 <= f.min() < 0.8 and f.max() <= 1.05 and f.std() > 0.05
+    m, legs = env.sim.model, env.sim.idx.actuators
+    gains = env.sim.batch.expanded("actuator_gainprm")[:, legs, 0] / m.actuator_gainprm[legs, 0]
+    forces = env.sim.batch.expanded("actuator_forcerange")[:, legs, 1] / m.actuator_forcerange[legs, 1]
+    dof = env.sim.idx.joint_dof
+    damping = env.sim.batch.expanded("dof_damping")[:, dof] / m.dof_damping[dof]
+    for scale in (gains, forces):
+        assert np.allclose(scale, f.numpy()[:, None], rtol=1e-5)
+    assert np.allclose(damping, 1.0, rtol=1e-5)  # back-EMF = stall / speed: both scaled alike

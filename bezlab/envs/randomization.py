@@ -30,6 +30,7 @@ PARAMS = {
     "kp": (1, 1.0),            # scale of servo position gains
     "torque": (1, 1.0),        # scale of servo stall torque
     "speed": (1, 1.0),         # scale of servo no-load speed (back-EMF damping = stall / speed)
+    "fatigue": (1, 1.0),       # one scale of gain, stall torque and no-load speed together (times kp/torque/speed)
     "latency": (1, 0.0),       # actuation delay, whole control steps (uniform integer draw)
     "imu_bias": (6, 0.0),      # gyro (3) and accelerometer (3) bias, held for the episode
     "push": (2, 0.0),          # xy velocity kick added every `push.interval_s`, m/s
@@ -105,10 +106,14 @@ class DomainRandomizer:
             b.expand("geom_solref")[ids] = solref
         if "gravity" in v:
             b.expand("opt.gravity")[ids] = nom["gravity"] + v["gravity"]
-        if {"kp", "torque", "speed"} & v.keys():
+        if {"kp", "torque", "speed", "fatigue"} & v.keys():
             a, dof = b.idx.actuators, b.idx.joint_dof
             one = torch.ones(n, 1, dtype=b.dtype, device=b.device)
-            kp, tq, sp = (v.get(k, one) for k in ("kp", "torque", "speed"))
+            # a tired or hot servo loses gain, torque and speed at once: independent draws would
+            # reach the corner where all three are low (physics=strict_servo) a fraction of a percent
+            # of the time, fatigue every time it draws low
+            tired = v.get("fatigue", one)
+            kp, tq, sp = (v.get(k, one) * tired for k in ("kp", "torque", "speed"))
             gain, bias = per_robot("gain"), per_robot("bias")
             gain[:, a, 0] *= kp
             bias[:, a, 1] *= kp
