@@ -155,7 +155,7 @@ class Algo:
     loss_critic_type: str = MISSING
     max_grad_norm: float = MISSING
     clip_grad: str = "joint"  # joint: one norm over actor and critic; per_network: each its own
-    update_precision: str = "float32"  # the PPO update's arithmetic: float32 | bfloat16 (CPU autocast) | auto
+    update_precision: str = "auto"  # the PPO update's hidden layers: float32 | bfloat16 (CPU autocast) | auto
     normalize_advantage: bool = True
     reward_scale: float = 1.0
     symmetry_coef: float = 0.0  # the mirror-symmetry loss's weight (bezlab.objectives.symmetry); 0 = off

@@ -236,9 +236,9 @@ def _train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None) -> dict:
             **({"amp": amp.state_dict()} if amp is not None else {}),
         }, path)
 
-    log.info("run %s: task %s, algo %s, %d robots, %d of %d frames to go%s", run_dir, cfg.task.name,
-             cfg.algo.name, cfg.num_envs, remaining, int(cfg.frames),
-             f" (resumed from {cfg.resume} at {frames_done})" if resume else "")
+    log.info("run %s: task %s, algo %s (update in %s), %d robots, %d of %d frames to go%s", run_dir, cfg.task.name,
+             cfg.algo.name, "bfloat16" if ppo.autocast is not None else "float32", cfg.num_envs, remaining,
+             int(cfg.frames), f" (resumed from {cfg.resume} at {frames_done})" if resume else "")
     progress = progress_logger()
     start_time, last_return, metrics, unstable_run = time.perf_counter(), float("nan"), {}, 0
     t_last = start_time

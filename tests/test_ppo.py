@@ -212,3 +212,27 @@ def test_update_precision_names_its_allowed_values():
     with pytest.raises(ValueError, match="update_precision=bfloat16 is for the CPU update"):
         update_dtype("bfloat16", "cuda")
     assert update_dtype("float32", "cpu") is None and update_dtype("auto", "cuda") is None
+
+
+def test_a_bfloat16_update_starts_from_a_ratio_of_one():
+    """The update takes its ratio against log-probs recomputed in its own (bf16) arithmetic: with
+    no step (lr 0) the KL is exactly 0, where against the collector's float32 log-probs a
+    small-std policy would read rounding as a policy change."""
+    from bezlab.nn.models import set_policy_std
+    from torchrl.envs.utils import ExplorationType, set_exploration_type
+
+    cfg = compose_config("train", ["num_envs=16", "algo.hidden=[64,64]", "algo.epochs=1", "algo.lr=0.0",
+                                   "algo.kl_target=null", "algo.update_precision=bfloat16"])
+    env = env_from_config(cfg, seed=0)
+    actor, critic, norm = make_actor_critic(env.obs_dim, env.action_spec, cfg.algo)
+    with torch.no_grad():  # a policy far from its initial near-zero output layer, with a small std
+        for p in actor.parameters():
+            p.add_(0.3 * torch.randn_like(p))
+    set_policy_std(actor, 0.05)
+    with set_exploration_type(ExplorationType.RANDOM):
+        batch = rollout(env, actor)
+    ppo = PPO(actor, critic, norm, cfg.algo)
+    ppo.norm.update = lambda x: None  # keep the normaliser the batch was collected with
+    assert ppo.update(batch.clone())["kl"] == 0.0
+    ppo.behaviour_log_prob = lambda data: None  # against the collector's float32 log-probs
+    assert abs(ppo.update(batch.clone())["kl"]) > 1e-4

@@ -131,6 +131,18 @@ class PPO:
         with torch.no_grad():
             self.gae(batch)
 
+    @torch.no_grad()
+    def behaviour_log_prob(self, data: TensorDictBase) -> None:
+        """Rewrite the batch's log-probs of its actions as the update's own arithmetic gives them
+        at the weights that collected it. In bf16 a log-prob is off by a few hundredths (more as
+        the std shrinks: std 0.12, a ratio std of 0.08 against float32's), so a ratio taken
+        against the collector's float32 value would be noise before any step; against this one
+        it starts at 1 and measures the update's change (RLHF trainers recompute them likewise)."""
+        key = self.loss.tensor_keys.sample_log_prob
+        with set_recurrent_mode(self.recurrent), torch.autocast("cpu", dtype=self.autocast):
+            dist = self.actor.get_dist(data.select(*self.actor.in_keys, strict=False))
+            data[key] = dist.log_prob(data["action"]).to(data[key].dtype)
+
     def clip_groups(self, mode: str) -> list[list[torch.Tensor]]:
         """The parameter groups whose gradient norms are clipped one by one. `joint` (rsl_rl's
         way): actor and critic together. `per_network`: each alone, so that a critic whose loss
@@ -152,6 +164,8 @@ class PPO:
         for ext in self.extensions:
             metrics |= ext.shape_reward(batch)
         warming = self.updates < self.critic_warmup
+        if self.autocast is not None:  # before the normaliser moves: the weights that collected it
+            self.behaviour_log_prob(batch)
         if not warming:  # a warm-up leaves the policy as it was, its observation normaliser included
             self.norm.update(batch["observation"])
         for key, norm in getattr(self.critic, "extra_norms", {}).items():  # the critic's privileged group

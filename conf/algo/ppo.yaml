@@ -23,7 +23,7 @@ entropy_coef: 0.0
 loss_critic_type: l2
 max_grad_norm: 1.0
 clip_grad: joint           # joint: one gradient norm over actor and critic; per_network: each clipped alone
-update_precision: float32  # the update's arithmetic: float32, bfloat16 (CPU autocast, 2-3x faster matmuls on a CPU with native bf16) or auto (bfloat16 where the CPU has it)
+update_precision: auto    # the update's hidden layers: float32, bfloat16 (CPU autocast: 2-3x faster matmuls where the CPU has native bf16) or auto (bfloat16 on such a CPU, else float32)
 normalize_advantage: true
 reward_scale: 1.0         # rewards are multiplied by this before the value estimate
 symmetry_coef: 0.0        # mirror-symmetry loss (bezlab.objectives.symmetry): the mirrored state gets the mirrored action; 0 = off
