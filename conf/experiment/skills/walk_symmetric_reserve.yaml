@@ -12,7 +12,7 @@ experiment:
   parent: skills/walk_symmetric_steady
   init_from_parent: true
   change: "from walk_symmetric_steady's result: torque_reserve -1 (torque above 0.8 of stall), 2 M frames"
-  note: ""
+  note: "2 M frames, 23.3 min beside two or three trainings (one thread each, sim.nthread=1; AMD EPYC, 2 vCPU), from walk_symmetric_steady's run (policy:walk; init_from=its checkpoint): eval seed 7 0.648 m/s straight, 0.386 toward random goals, fell 0/10 and 1/10; head pitch 6.3 degrees, leg |da| 0.059, 4.1 % saturated; the term per step 0.355 -> 0.201, leg steps at the stall clip 46.9 -> 24.4 % straight (servo_load.py). Held out (seed 7): strict_servo 0.503 / 0.356, fell 10/10 and 4/10 (policy:walk: 10 and 2); low_friction 0.510 / 0.350, fell 0 and 0; soft_contacts 0.628 / 0.328, fell 0 and 1: half the time at the clip, and the tired servos fell it as often; not kept"
   claim: ""
   changes: [task.rewards.torque_reserve.weight]
 init_from: null  # the parent's result (init_from_parent)
