@@ -52,6 +52,14 @@ def adapt_lr(optim: torch.optim.Optimizer, kl: float, algo: Mapping) -> float:
     return lr
 
 
+def native_bf16() -> bool:
+    """Whether this CPU multiplies bf16 matrices natively (oneDNN's check: avx512_bf16 or AMX)."""
+    try:
+        return torch.backends.mkldnn.is_available() and bool(torch.ops.mkldnn._is_mkldnn_bf16_supported())
+    except (AttributeError, RuntimeError):  # a torch build without the check: assume not
+        return False
+
+
 def update_dtype(precision: str | None, device) -> torch.dtype | None:
     """The autocast dtype of the update for `algo.update_precision` (None: plain float32).
     auto: bfloat16 on a CPU with native bf16 matmuls (oneDNN's check), float32 elsewhere."""
@@ -61,8 +69,7 @@ def update_dtype(precision: str | None, device) -> torch.dtype | None:
                          f"got {precision!r}")
     cpu = torch.device(device).type == "cpu"
     if precision == "auto":
-        precision = "bfloat16" if cpu and torch.backends.mkldnn.is_available() and \
-            torch.ops.mkldnn._is_mkldnn_bf16_supported() else "float32"
+        precision = "bfloat16" if cpu and native_bf16() else "float32"
     if precision == "bfloat16" and not cpu:
         raise ValueError("algo.update_precision=bfloat16 is for the CPU update; on a GPU use float32 or auto")
     return torch.bfloat16 if precision == "bfloat16" else None

@@ -17,7 +17,7 @@ experiment:
   parent: skills/walk_symmetric_steady
   init_from_parent: true
   change: "from walk_symmetric_steady's result: randomization=tired_servos (one fatigue draw scales gain, torque and speed together), 2 M frames"
-  note: ""
+  note: "2 M frames, 32.3 min beside two to four trainings (one thread each, sim.nthread=1; AMD EPYC, 2 vCPU), from walk_symmetric_steady's run (policy:walk; init_from=its checkpoint): eval seed 7 0.573 m/s straight, 0.353 toward random goals, fell 0/10 and 1/10; seed 1000 0.552 / 0.387, fell 0 and 1; head pitch 2.1 degrees, leg |da| 0.092-0.094, 0.1 % saturated. Held out (seed 7; strict_servo in-distribution but for its friction loss): strict_servo 0.487 / 0.325, fell 6/10 and 2/10 (policy:walk: 10 and 2); low_friction 0.576 / 0.291, fell 0 and 1; soft_contacts 0.532 / 0.281, fell 1/10 and 2/10: a quarter slower everywhere, under the 0.6 / 0.4 training targets, and the tired servos still fell it 6/10 straight, though every draw under 0.8 had been that corner (bar the friction loss); not kept"
   claim: ""
   changes: [randomization]
 init_from: null  # the parent's result (init_from_parent)
