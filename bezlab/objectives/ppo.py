@@ -12,10 +12,12 @@ extension is any object with
     policy_loss(minibatch) -> dict of loss_* tensors  # optional: added to PPO's loss (symmetry)
     state_dict() / load_state_dict(state)    # saved with the run's checkpoint
 
-`algo.update_precision` bfloat16 runs the loss's network arithmetic under CPU autocast (weights,
-optimiser and log-probs stay float32): on a CPU with native bf16 (`avx512_bf16`, AMX) its
-matmuls run 2-3x faster, and the log-prob it gives a batch differs from float32's by about 1e-3
-(a ratio error near 5e-4, far inside the 0.2 clip). `auto` picks it where the CPU has it.
+`algo.update_precision` bfloat16 runs the loss's hidden layers under CPU autocast (weights,
+optimiser, output layers and log-probs stay float32): on a CPU with native bf16 (`avx512_bf16`,
+AMX) their matmuls run 2-3x faster. Rounded hidden layers still move a sampled action's log-prob
+by a few hundredths (ratio std 0.03 at policy std 0.2, 0.08 at 0.12), so the update takes its
+ratio against log-probs it recomputes itself (`behaviour_log_prob`). `auto` picks bf16 where the
+CPU has it.
 
 A non-finite loss or gradient raises `FloatingPointError` before the optimiser step, so the
 policy is never changed by it.
