@@ -77,6 +77,11 @@ def update_dtype(precision: str | None, device) -> torch.dtype | None:
     return torch.bfloat16 if precision == "bfloat16" else None
 
 
+def autocast(dtype: torch.dtype | None):
+    """The CPU autocast context of an update in `dtype` (`update_dtype`'s); None: plain float32."""
+    return torch.autocast("cpu", dtype=dtype or torch.bfloat16, enabled=dtype is not None)
+
+
 def check_finite(what: str, value: torch.Tensor) -> None:
     """FloatingPointError naming `what` if `value` (a scalar tensor) is NaN or inf."""
     if not torch.isfinite(value).all():
@@ -148,7 +153,7 @@ class PPO:
         against the collector's float32 value would be noise before any step; against this one
         it starts at 1 and measures the update's change (RLHF trainers recompute them likewise)."""
         key = self.loss.tensor_keys.sample_log_prob
-        with set_recurrent_mode(self.recurrent), torch.autocast("cpu", dtype=self.autocast):
+        with set_recurrent_mode(self.recurrent), autocast(self.autocast):
             dist = self.actor.get_dist(data.select(*self.actor.in_keys, strict=False))
             data[key] = dist.log_prob(data["action"]).to(data[key].dtype)
 
@@ -190,8 +195,7 @@ class PPO:
         kls = []
         for _ in range(algo["epochs"]):
             for minibatch in minibatches(data, rows):
-                with set_recurrent_mode(self.recurrent), torch.autocast(
-                        "cpu", dtype=self.autocast or torch.bfloat16, enabled=self.autocast is not None):
+                with set_recurrent_mode(self.recurrent), autocast(self.autocast):
                     out = self.loss(minibatch)
                     if not warming:  # extension losses train the actor, which a warm-up leaves alone
                         for ext in self.extensions:

@@ -12,22 +12,16 @@ frames/s are the runs' own (train_throughput.py measures the ratio on an idle ma
 from __future__ import annotations
 
 import argparse
-import csv
 from pathlib import Path
 
 from bezlab.envs.factory import compose_config
+from bezlab.report import read_scalar
 from bezlab.train import train
 
 PRECISIONS = ("float32", "bfloat16")
 
 
-def episode_returns(run: Path) -> list[tuple[int, float]]:
-    """(frames, episode return) rows of a run's CSV log."""
-    with open(run / "train" / "scalars" / "episode" / "return.csv") as f:
-        return [(int(float(r[0])), float(r[1])) for r in csv.reader(f) if r]
-
-
-def windows(rows: list[tuple[int, float]], frames: int, n: int = 4) -> list[float]:
+def windows(rows: list[tuple[float, float]], frames: int, n: int = 4) -> list[float]:
     """Mean return over each of `n` equal windows of frames."""
     out = []
     for k in range(n):
@@ -53,7 +47,7 @@ def main() -> None:
                                                "eval.episodes=0", "record.steps=0", *args.overrides])
                 run.mkdir(parents=True, exist_ok=True)
                 train(cfg, run)
-            curves[precision, seed] = windows(episode_returns(run), args.frames)
+            curves[precision, seed] = windows(read_scalar(run, "episode/return"), args.frames)
     edges = [f"{(k + 1) * args.frames / 4 / 1e6:.2f}M" for k in range(4)]
     print(f"mean episode return in windows of frames ending at {', '.join(edges)}")
     for (precision, seed), w in curves.items():

@@ -35,7 +35,7 @@ from torchrl.envs.utils import RandomPolicy
 
 from bezlab.envs.factory import compose_config, env_from_config
 from bezlab.nn.models import make_actor_critic, mlp
-from bezlab.objectives.ppo import update_dtype
+from bezlab.objectives.ppo import autocast, update_dtype
 from bezlab.train import torch_threads, train
 
 
@@ -62,10 +62,10 @@ def collector_frames_per_s(cfg, policy_kind: str, frames: int) -> float:
     return timed / elapsed
 
 
-def network_floor_s(cfg, obs_dim: int, act_dim: int, repeats: int = 5, autocast=None) -> float:
+def network_floor_s(cfg, obs_dim: int, act_dim: int, repeats: int = 5, dtype=None) -> float:
     """Seconds of one PPO update's arithmetic alone: epochs x minibatches of forward, backward
     and a fused Adam step of the actor's and the critic's MLPs on random inputs (best of `repeats`),
-    under CPU autocast to `autocast` (a dtype) if given."""
+    under CPU autocast to `dtype` if given (as a bf16 update runs them)."""
     actor, critic = mlp(obs_dim, act_dim, cfg.algo), mlp(obs_dim, 1, cfg.algo)
     optim = torch.optim.Adam([*actor.parameters(), *critic.parameters()], fused=True)
     per_batch = cfg.num_envs * cfg.algo.horizon
@@ -76,7 +76,7 @@ def network_floor_s(cfg, obs_dim: int, act_dim: int, repeats: int = 5, autocast=
         for _ in range(repeats + 1):  # the first is a warm-up
             start = time.perf_counter()
             for _ in range(steps):
-                with torch.autocast("cpu", dtype=autocast or torch.bfloat16, enabled=autocast is not None):
+                with autocast(dtype):
                     loss = actor(x).float().square().mean() + critic(x).float().square().mean()
                 optim.zero_grad()
                 loss.backward()
@@ -148,9 +148,10 @@ def main() -> None:
     trained = runs.get("all cores, bf16", runs["all cores"])
     ratio = trained["frames_per_s"] / actor_fps
     env = env_from_config(cfg)
+    floors = {}
     for label, run in runs.items():
-        floor = network_floor_s(cfg, env.obs_dim, env.action_spec.shape[-1],
-                                autocast=torch.bfloat16 if "bf16" in label else None)
+        floors[label] = floor = network_floor_s(cfg, env.obs_dim, env.action_spec.shape[-1],
+                                                dtype=torch.bfloat16 if "bf16" in label else None)
         print(f"(c) update on {label}: one PPO update {run['last_update_s']:.3f} s; the networks' forward, backward "
               f"and Adam alone (all cores) {floor:.3f} s ({100 * floor / run['last_update_s']:.0f} %); collecting its "
               f"{per_batch} frames with the actor: {per_batch / actor_fps:.3f} s")
@@ -163,7 +164,7 @@ def main() -> None:
                        "env_random_frames_per_s": random_fps, "env_actor_frames_per_s": actor_fps,
                        "env_actor_frames_per_s_before": actor_fps_before, "env_actor_frames_per_s_after": actor_fps_after,
                        "train": runs, "ratio_train_to_env_actor": ratio,
-                       "update_networks_alone_s": floor,
+                       "update_networks_alone_s": floors,
                        "ratio_train_to_env_random": trained["frames_per_s"] / random_fps}, f, indent=2)
 
 
