@@ -144,3 +144,14 @@ def test_fatigue_scales_gain_torque_and_speed_together():
     for scale in (gains, forces):
         assert np.allclose(scale, f.numpy()[:, None], rtol=1e-5)
     assert np.allclose(damping, 1.0, rtol=1e-5)  # back-EMF = stall / speed: both scaled alike
+
+
+def test_frictionloss_scales_the_joints_dry_friction_per_robot():
+    env = bezlab.make_env("walk", 16, ["randomization=worn_servos"], seed=0)
+    f = env.reset()["randomization"]["frictionloss"][:, 0]
+    assert 1.0 <= f.min() and f.max() <= 2.2 and f.std() > 0.1
+    dof, m = env.sim.idx.joint_dof, env.sim.model
+    per_robot = env.sim.batch.expanded("dof_frictionloss")
+    assert np.allclose(per_robot[:, dof] / m.dof_frictionloss[dof], f.numpy()[:, None], rtol=1e-5)
+    free = np.setdiff1d(np.arange(m.nv), dof)  # the floating base keeps none
+    assert np.all(per_robot[:, free] == m.dof_frictionloss[free])

@@ -31,6 +31,7 @@ PARAMS = {
     "torque": (1, 1.0),        # scale of servo stall torque
     "speed": (1, 1.0),         # scale of servo no-load speed (back-EMF damping = stall / speed)
     "fatigue": (1, 1.0),       # one scale of gain, stall torque and no-load speed together (times kp/torque/speed)
+    "frictionloss": (1, 1.0),  # scale of every servo joint's dry friction (gear wear, a cold gearbox)
     "latency": (1, 0.0),       # actuation delay, whole control steps (uniform integer draw)
     "imu_bias": (6, 0.0),      # gyro (3) and accelerometer (3) bias, held for the episode
     "push": (2, 0.0),          # xy velocity kick added every `push.interval_s`, m/s
@@ -67,7 +68,8 @@ class DomainRandomizer:
         self.nominal = {k: torch.as_tensor(v, dtype=sim.dtype, device=sim.device).clone() for k, v in (
             ("mass", m.body_mass), ("ipos", m.body_ipos), ("friction", m.geom_friction), ("solref", m.geom_solref),
             ("gravity", m.opt.gravity), ("gain", m.actuator_gainprm), ("bias", m.actuator_biasprm),
-            ("force", m.actuator_forcerange), ("damping", m.dof_damping))}
+            ("force", m.actuator_forcerange), ("damping", m.dof_damping),
+            ("frictionloss", m.dof_frictionloss))}
         self.max_latency = int(self.cfg.get("latency", {}).get("high", 0)) if "latency" in self.cfg else 0
         self.push_every = None
         if "push" in self.cfg:
@@ -124,6 +126,10 @@ class DomainRandomizer:
             damping = per_robot("damping")
             damping[:, dof] *= tq / sp
             b.expand("dof_damping")[ids] = damping
+        if "frictionloss" in v:
+            fl = per_robot("frictionloss")
+            fl[:, b.idx.joint_dof] *= v["frictionloss"]
+            b.expand("dof_frictionloss")[ids] = fl
         if {"mass", "com"} & v.keys():
             b.set_const(ids)
 
