@@ -14,7 +14,7 @@ experiment:
   parent: skills/walk_symmetric_steady
   init_from_parent: true
   change: "from walk_symmetric_steady's result: randomization=worn_servos (servos plus friction loss 1-2.2x), 2 M frames"
-  note: ""
+  note: "2 M frames, 12.2 min beside one training (one thread each, sim.nthread=1; AMD EPYC, 2 vCPU), from policy:walk (walk_symmetric_steady's result, its critic included; init_from=policy:walk): eval seed 1000 0.671 m/s straight, 0.423 toward random goals, fell 0/10 and 0/10; seed 7 0.659 / 0.419, fell 0 and 0; head pitch 6.4-6.7 degrees, leg |da| 0.086, 0.4-0.5 % saturated. Held out (seed 7; strict_servo inside every range drawn): strict_servo 0.535 / 0.316 (81 % / 76 %), fell 8/10 and 1/10 (policy:walk: 10 and 2); low_friction 0.575 / 0.360, fell 0 and 0; soft_contacts 0.770 / 0.411, fell 6/10 and 0/10 (policy:walk: 0 and 2). Drawing the friction loss too took two tired-servo falls in ten away and gave six soft-ground falls: 15 % slower than policy:walk straight, the straight walk still falls on tired servos; not kept"
   claim: ""
   changes: [randomization]
 init_from: null  # the parent's result (init_from_parent)
