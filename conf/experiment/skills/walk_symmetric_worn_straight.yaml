@@ -14,7 +14,7 @@ experiment:
   parent: skills/walk_symmetric_worn
   init_from_parent: true
   change: "from walk_symmetric_worn's result: half the goals straight (fixed_share 0.2 -> 0.5), 2 M frames"
-  note: ""
+  note: "2 M frames, 12.1 min beside one training (one thread each, sim.nthread=1; AMD EPYC, 2 vCPU), from walk_symmetric_worn's run (init_from=its checkpoint): eval seed 1000 0.682 m/s straight, 0.391 toward random goals, fell 0/10 and 0/10; seed 7 0.673 / 0.401, fell 0 and 0; leg |da| 0.083, 0.8 % saturated. Held out (seed 7, in-distribution): strict_servo 0.480 / 0.320 (71 % / 80 %), fell 2/10 and 4/10 (walk_symmetric_worn: 8 and 1); soft_contacts 0.757 / 0.378, fell 7/10 and 0/10. More straight goals moved the tired-servo falls from the straight attempts to the random ones (10 falls in 20 before, 6 now) and slowed the tired straight walk to 71 %; not kept"
   claim: ""
   changes: [task.params.fixed_share]
 init_from: null  # the parent's result (init_from_parent)
