@@ -1,0 +1,33 @@
+# @package _global_
+# Skill recipe: skills/walk_thesis_pd_symmetric_fast (the symmetric thesis-physics walk with the
+# velocity reward doubled) with the shorter horizon that took policy:walk_thesis_pd's chain over
+# 1.0 m/s (skills/walk_thesis_pd_clearance_short: gamma 0.99 -> 0.98, 0.83 s at 60 Hz).
+# Target (issue 12): >= 1.0 m/s straight, >= 0.55 m/s toward random goals, fell <= 2/10, leg
+# <= 14 % saturated.
+defaults:
+  - override /robot: thesis_pd
+  - override /sim: thesis
+  - _self_
+
+experiment:
+  name: skills/walk_thesis_pd_symmetric_short
+  parent: skills/walk_thesis_pd_symmetric_fast
+  init_from_parent: true
+  change: "from walk_thesis_pd_symmetric_fast's result: gamma 0.99 -> 0.98, 1.5 M frames"
+  note: ""
+  claim: ""
+  changes: [algo.gamma, frames]
+init_from: null  # the parent's result (init_from_parent)
+algo:
+  symmetry_coef: 1.0
+  gamma: 0.98
+frames: 1_500_000
+task:
+  params:
+    goal_mode: mixed
+    fixed_share: 0.5
+  rewards:
+    velocity_forward: {weight: 4.0, max_speed: 1.5}
+    fall: {weight: -30.0}
+  terminations:
+    goal_reached: {time_out: true}
