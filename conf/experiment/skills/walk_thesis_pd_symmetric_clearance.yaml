@@ -1,0 +1,36 @@
+# @package _global_
+# Skill recipe: skills/walk_thesis_pd_symmetric_short (the symmetric thesis-physics walk at gamma
+# 0.98) with the swing foot paid for lifting (foot_clearance 1.0: in single support the swing
+# sole's lowest corner up to 3 cm), the change that made policy:walk_thesis_pd's chain faster
+# (skills/walk_thesis_pd_clearance). A sibling of skills/walk_thesis_pd_symmetric_narrow, from
+# the same start.
+# Target (issue 12): >= 1.0 m/s straight, >= 0.55 m/s toward random goals, fell <= 2/10, leg
+# <= 14 % saturated.
+defaults:
+  - override /robot: thesis_pd
+  - override /sim: thesis
+  - _self_
+
+experiment:
+  name: skills/walk_thesis_pd_symmetric_clearance
+  parent: skills/walk_thesis_pd_symmetric_short
+  init_from_parent: true
+  change: "from walk_thesis_pd_symmetric_short's result: foot_clearance 1.0 (swing foot up to 3 cm), 1.5 M frames"
+  note: ""
+  claim: ""
+  changes: [task.rewards.foot_clearance.weight]
+init_from: null  # the parent's result (init_from_parent)
+algo:
+  symmetry_coef: 1.0
+  gamma: 0.98
+frames: 1_500_000
+task:
+  params:
+    goal_mode: mixed
+    fixed_share: 0.5
+  rewards:
+    velocity_forward: {weight: 4.0, max_speed: 1.5}
+    fall: {weight: -30.0}
+    foot_clearance: {weight: 1.0, height: 0.03}
+  terminations:
+    goal_reached: {time_out: true}
