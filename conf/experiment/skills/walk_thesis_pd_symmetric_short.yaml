@@ -14,7 +14,7 @@ experiment:
   parent: skills/walk_thesis_pd_symmetric_fast
   init_from_parent: true
   change: "from walk_thesis_pd_symmetric_fast's result: gamma 0.99 -> 0.98, 1.5 M frames"
-  note: ""
+  note: "1.5 M frames, 15.2 min beside one training (one thread each, sim.nthread=1; AMD EPYC, 2 vCPU), from walk_thesis_pd_symmetric_fast's run (init_from=its checkpoint, its critic included): eval seed 1000 0.951 m/s straight, 0.557 toward random goals, fell 1/10 and 0/10; seed 7 0.950 / 0.529, fell 0 and 0; head pitch 6.7-6.9 degrees, leg |da| 0.33, 2.8-2.9 % saturated. Held out (seed 7): low_friction 0.931 / 0.426 (98 % / 81 %), fell 0 and 2; soft_contacts 0.847 / 0.203, fell 8/10 and 6/10. 4-6 % faster than walk_thesis_pd_symmetric_fast, under 1.0 m/s straight"
   claim: ""
   changes: [algo.gamma, frames]
 init_from: null  # the parent's result (init_from_parent)
