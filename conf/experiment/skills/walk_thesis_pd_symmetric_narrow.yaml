@@ -15,7 +15,7 @@ experiment:
   parent: skills/walk_thesis_pd_symmetric_short
   init_from_parent: true
   change: "from walk_thesis_pd_symmetric_short's result: the policy's std reset to 0.12, 1.5 M frames"
-  note: ""
+  note: "1.5 M frames, 16.0 min beside one or two trainings (one thread each, sim.nthread=1; AMD EPYC, 2 vCPU), from walk_thesis_pd_symmetric_short's run (init_from=its checkpoint, its critic included): eval seed 1000 1.029 m/s straight, 0.585 toward random goals, fell 1/10 and 0/10; seed 7 1.031 / 0.549, fell 0 and 0; head pitch 7.2-8.0 degrees, leg |da| 0.33, 3.2-3.5 % saturated (policy:walk_thesis_pd until then, skills/walk_thesis_pd_clearance_short: 1.003 / 0.563 on seed 7, 18.3 % saturated). Held out (seed 7): low_friction 0.995 / 0.502 (97 % / 91 %), fell 1 and 0: met; soft_contacts 0.937 / 0.323 (91 % / 59 %), fell 10/10 and 4/10: not met. Over 1.0 m/s straight at a sixth of the saturation of the walk it replaces, in 9.5 M frames of four stages (the old chain: 14.5 M, seven); shipped as policy:walk_thesis_pd (2026-12-22)"
   claim: ""
   changes: [algo.init_from_std]
 init_from: null  # the parent's result (init_from_parent)
