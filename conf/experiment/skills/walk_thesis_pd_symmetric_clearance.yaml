@@ -16,7 +16,7 @@ experiment:
   parent: skills/walk_thesis_pd_symmetric_short
   init_from_parent: true
   change: "from walk_thesis_pd_symmetric_short's result: foot_clearance 1.0 (swing foot up to 3 cm), 1.5 M frames"
-  note: ""
+  note: "1.5 M frames, 16.1 min beside one or two trainings (one thread each, sim.nthread=1; AMD EPYC, 2 vCPU), from walk_thesis_pd_symmetric_short's run (init_from=its checkpoint, its critic included): eval seed 1000 0.969 m/s straight, 0.559 toward random goals, fell 0/10 and 0/10; pitch 6.0 degrees, leg |da| 0.32, 1.8 % saturated (its sibling walk_thesis_pd_symmetric_narrow, from the same start: 1.029 / 0.585): 2 % faster straight than its start, 6 % slower than the sibling; not kept (held out not measured)"
   claim: ""
   changes: [task.rewards.foot_clearance.weight]
 init_from: null  # the parent's result (init_from_parent)
