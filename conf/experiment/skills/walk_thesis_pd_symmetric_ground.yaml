@@ -1,0 +1,35 @@
+# @package _global_
+# Skill recipe: policy:walk_thesis_pd (skills/walk_thesis_pd_symmetric_narrow: 1.02-1.03 m/s
+# straight, 3 % saturated) trained on over randomised ground (randomization=ground: floor
+# friction and contact softness; physics=low_friction and soft_contacts lie inside its ranges, so
+# held out they are in-distribution: say so beside the numbers). Soft ground fells it 10/10.
+# Target (issue 12): held out >= 80 % of every speed and at most one extra fall in 10, the
+# training-physics walk >= 1.0 / 0.55 m/s.
+defaults:
+  - override /robot: thesis_pd
+  - override /sim: thesis
+  - override /randomization: ground
+  - _self_
+
+experiment:
+  name: skills/walk_thesis_pd_symmetric_ground
+  parent: skills/walk_thesis_pd_symmetric_narrow
+  init_from_parent: true
+  change: "from walk_thesis_pd_symmetric_narrow's result (policy:walk_thesis_pd): randomization=ground (floor friction 0.45-1.1x, contact time 0.8-3x), 1.5 M frames"
+  note: ""
+  claim: ""
+  changes: [randomization, algo.init_from_std]
+init_from: null  # the parent's result (init_from_parent)
+algo:
+  symmetry_coef: 1.0
+  gamma: 0.98
+frames: 1_500_000
+task:
+  params:
+    goal_mode: mixed
+    fixed_share: 0.5
+  rewards:
+    velocity_forward: {weight: 4.0, max_speed: 1.5}
+    fall: {weight: -30.0}
+  terminations:
+    goal_reached: {time_out: true}
