@@ -16,7 +16,7 @@ experiment:
   parent: skills/walk_thesis_pd_symmetric_narrow
   init_from_parent: true
   change: "from walk_thesis_pd_symmetric_narrow's result (policy:walk_thesis_pd): randomization=ground (floor friction 0.45-1.1x, contact time 0.8-3x), 1.5 M frames"
-  note: ""
+  note: "1.5 M frames, 17.5 min beside one training and a CI run (one thread each, sim.nthread=1; AMD EPYC, 2 vCPU), from policy:walk_thesis_pd (init_from=policy:walk_thesis_pd, its critic included): eval seed 1000 1.009 m/s straight, 0.570 toward random goals, fell 4/10 and 0/10, 4.7 % saturated; seed 7 1.034 / 0.478, fell 2/10 and 1/10. Held out (seed 7, in-distribution): soft_contacts 0.878 / 0.151, fell 7/10 and 7/10 (policy:walk_thesis_pd: 0.937 / 0.323, 10/10 and 4/10): three straight soft-ground falls fewer for more falls on the nominal ground and half the random-goal speed on soft ground; not kept"
   claim: ""
   changes: [randomization, algo.init_from_std]
 init_from: null  # the parent's result (init_from_parent)
