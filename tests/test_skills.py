@@ -15,7 +15,7 @@ from bezlab import policies
 from bezlab.cli import eval_main, run_scripted_eval, scripted_overrides
 from bezlab.envs.factory import compose_config, config_dir, env_config, env_from_config
 from bezlab.evaluation.episodes import BALL_MOVED, run_episodes
-from bezlab.evaluation.metrics import kick_metrics
+from bezlab.evaluation.metrics import kick_metrics, walk_metrics
 from bezlab.evaluation.policy import load_policy, profile_of
 from bezlab.motion.keyframes import KeyframePlayer, load_motion
 from bezlab.robot.mjcf import links
@@ -118,6 +118,24 @@ def test_a_kick_that_falls_after_its_follow_through_is_counted_by_fell_in_5s():
 
     r = kick_metrics(make_env, player)
     assert r["accuracy_of_2"] == 2 and r["fell_of_2"] == 0 and r["fell_in_5s_of_2"] == 2
+
+
+def test_a_walk_that_falls_past_its_goal_is_counted_by_fell_long():
+    # the straight goal sits 5 cm ahead, reached at once; walking on toward a goal 100 m ahead the
+    # whole 3 s episode, the robot is toppled 1 s in (every joint target at its bound)
+    envs = []
+
+    def make_env(extra):
+        envs.append(bezlab.make_env("walk", 2, ["task.params.distance=0.05", "task.episode_length_s=3", *extra]))
+        return envs[-1]
+
+    def topple_after_1s(td):
+        late = envs[-1].episode_step.float() * envs[-1].sim.control_dt > 1.0
+        return td.set("action", late[:, None].float().expand(2, 18).clone())
+
+    r = walk_metrics(make_env, topple_after_1s)
+    assert r["reached_goal_of_2"] == 2 and r["fell_of_2"] == 0 and r["episode_s"] < 0.1
+    assert r["fell_long_of_2"] == 2 and 1.0 < r["episode_long_s"] < 2.0
 
 
 @pytest.mark.parametrize("height, fell", [(0.6, True), (0.2, False)])

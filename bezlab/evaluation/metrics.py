@@ -36,16 +36,24 @@ STAND_S = 5.0
 KICK_TRAINING_ONLY = ("ball_in_goal", "ball_out_of_bound", "too_far")
 
 
+# The walk-on attempt's goal, straight ahead beyond reach in any episode: the thesis's goal 2 m
+# ahead ends an attempt after about 2 s, and policy:walk_thesis_pd of 2026-12-22 (1.03 m/s, no
+# fall in 10 there) fell forward in 10 of 10 within 6.2 m when its goal was farther
+LONG_GOAL_M = 100.0
+
+
 def walk_metrics(make_env: Callable, policy) -> dict[str, float]:
     """Walk: average velocity toward a straight goal and toward random goals (the mean of
     unit(goal - torso) . v_xy over the attempt, as the thesis's reward; progress_*: distance to
-    the goal closed per second), pitch, fell.
+    the goal closed per second), pitch, fell. *_long: the robot walks on toward a goal
+    LONG_GOAL_M ahead for the whole episode (episode_long_s: its mean length, shorter where it fell).
     Here and in every task, an attempt whose physics went unstable is counted (unstable_of_n)
     and left out of every other figure."""
     straight = run_episodes(make_env(["task.params.goal_mode=fixed"]), policy)
     random = run_episodes(make_env(["task.params.goal_mode=random"]), policy)
+    long = run_episodes(make_env(["task.params.goal_mode=fixed", f"task.params.distance={LONG_GOAL_M}"]), policy)
     n = len(straight["fell"])
-    ok, ok_random = ~straight["unstable"], ~random["unstable"]
+    ok, ok_random, ok_long = ~straight["unstable"], ~random["unstable"], ~long["unstable"]
     return {
         "velocity_straight_m_s": mean_of(straight["toward_goal_velocity"], ok),
         "velocity_random_m_s": mean_of(random["toward_goal_velocity"], ok_random),
@@ -56,9 +64,13 @@ def walk_metrics(make_env: Callable, policy) -> dict[str, float]:
         f"fell_random_of_{n}": count_of(random["fell"], ok_random),
         f"reached_goal_of_{n}": count_of(straight["reached_goal"], ok),
         "episode_s": mean_of(straight["duration_s"], ok),
+        "velocity_long_m_s": mean_of(long["toward_goal_velocity"], ok_long),
+        f"fell_long_of_{n}": count_of(long["fell"], ok_long),
+        "episode_long_s": mean_of(long["duration_s"], ok_long),
         **smoothness(straight, ok),
         f"unstable_of_{n}": int((~ok).sum()),
         f"unstable_random_of_{n}": int((~ok_random).sum()),
+        f"unstable_long_of_{n}": int((~ok_long).sum()),
     }
 
 

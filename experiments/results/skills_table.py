@@ -19,7 +19,7 @@ from bezlab.evaluation.transfer import physics_overrides
 
 COLUMNS = {  # task -> (metric keys to show, in order)
     "walk": ["velocity_straight_m_s", "velocity_random_m_s", "pitch_deg", "fell_of_{n}", "fell_random_of_{n}",
-             "action_delta", "saturated_pct", "unstable_of_{n}"],
+             "velocity_long_m_s", "fell_long_of_{n}", "action_delta", "saturated_pct", "unstable_of_{n}"],
     "kick": ["kick_velocity_m_s", "accuracy_of_{n}", "pitch_deg", "fell_of_{n}", f"fell_in_{STAND_S:g}s_of_{{n}}", "action_delta",
              "saturated_pct", "unstable_of_{n}"],
     "jump": ["jumps_in_a_row", "distance_z_m", "velocity_z_m_s", "distance_x_m", "velocity_x_m_s", "pitch_deg",
