@@ -1,0 +1,36 @@
+# @package _global_
+# Skill recipe: skills/walk_thesis_pd_symmetric_far (toward a goal 8 m ahead: 1.17 m/s straight but
+# fell 3/10 toward the 2 m goal and 4/10 walking on for the whole episode, seed 7) with the speed
+# its reward pays for capped lower, 1.5 -> 1.25 m/s, and falls costing twice as much. Its walk
+# keeps accelerating past 1.2 m/s and falls forward; 1.25 m/s still leaves the 2 m attempt's
+# average, which starts at rest, above 1.0 m/s.
+# Target (issue 12): >= 1.0 / 0.55 m/s, fell <= 2/10 toward the 2 m and the random goals, and no
+# fall walking on for the whole 10 s episode.
+defaults:
+  - override /robot: thesis_pd
+  - override /sim: thesis
+  - _self_
+
+experiment:
+  name: skills/walk_thesis_pd_symmetric_far_capped
+  parent: skills/walk_thesis_pd_symmetric_far
+  init_from_parent: true
+  change: "from walk_thesis_pd_symmetric_far's result: velocity_forward.max_speed 1.5 -> 1.25, fall -30 -> -60"
+  note: ""
+  claim: ""
+  changes: [task.rewards.velocity_forward.max_speed, task.rewards.fall.weight]
+init_from: null  # the parent's result (init_from_parent)
+algo:
+  symmetry_coef: 1.0
+  gamma: 0.98
+frames: 2_000_000
+task:
+  params:
+    goal_mode: mixed
+    fixed_share: 0.5
+    distance: 8.0
+  rewards:
+    velocity_forward: {weight: 4.0, max_speed: 1.25}
+    fall: {weight: -60.0}
+  terminations:
+    goal_reached: {time_out: true}
