@@ -16,7 +16,7 @@ experiment:
   parent: skills/walk_thesis_pd_symmetric_narrow
   init_from_parent: true
   change: "from walk_thesis_pd_symmetric_narrow's result (policy:walk_thesis_pd): the straight goal 8 m ahead instead of 2 m, 2 M frames"
-  note: ""
+  note: "2026-12-22, AMD EPYC 2 vCPU, 2.0 M frames, 22.8 min beside one other training, seed 0, from policy:walk_thesis_pd. Seed 7: 1.168 / 0.510 m/s, fell 3/10 and 1/10, walking on for the episode 1.194 m/s, fell 4/10 (policy:walk_thesis_pd: 1.031 / 0.549, fell 0 / 0, walking on 10/10); seed 1000: 1.163 / 0.536, fell 2 / 2, walking on 5/10. Faster and falls less walking on, but more toward the 2 m goal: not kept"
   claim: ""
   changes: [task.params.distance, frames, algo.init_from_std]
 init_from: null  # the parent's result (init_from_parent)
