@@ -1,0 +1,32 @@
+# @package _global_
+# Skill recipe: skills/walk_symmetric_worn_capped_steady (on worn servos, speed paid up to 0.6 m/s,
+# fall -200: on tired servos, physics=strict_servo, it fell 2/10 straight and 3/10 toward random
+# goals at 0.444 / 0.315 m/s) trained on with falls costing more again, -200 -> -300.
+# Target (issue 12): strict_servo >= 80 % of the speeds, at most one extra fall in 10, the
+# training-physics walk >= 0.6 / 0.4 m/s.
+defaults:
+  - override /randomization: worn_servos
+  - _self_
+
+experiment:
+  name: skills/walk_symmetric_worn_capped_steadier
+  parent: skills/walk_symmetric_worn_capped_steady
+  init_from_parent: true
+  change: "from walk_symmetric_worn_capped_steady's result: fall -200 -> -300"
+  note: ""
+  claim: ""
+  changes: [task.rewards.fall.weight]
+init_from: null  # the parent's result (init_from_parent)
+algo:
+  symmetry_coef: 1.0
+frames: 3_000_000
+task:
+  params:
+    goal_mode: mixed
+    fixed_share: 0.2
+  rewards:
+    velocity_forward: {max_speed: 0.6}
+    fall: {weight: -300.0}
+    action_rate: {weight: -0.5}
+  terminations:
+    goal_reached: {time_out: true}
