@@ -16,7 +16,7 @@ experiment:
   parent: skills/walk_thesis_pd_symmetric_far
   init_from_parent: true
   change: "from walk_thesis_pd_symmetric_far's result: velocity_forward.max_speed 1.5 -> 1.25, fall -30 -> -60"
-  note: ""
+  note: "2026-12-22, AMD EPYC 2 vCPU, 2.0 M frames, 22.0 min beside one other training, seed 0, from skills/walk_thesis_pd_symmetric_far's run. Seed 7: 1.157 / 0.492 m/s, fell 2/10 and 1/10, walking on for the episode 1.172 m/s, fell 5/10; seed 1000: 1.151 / 0.569, fell 5 / 0, walking on 7/10. The cap did not slow it (1.15-1.17 m/s, as before) and the falls did not come down: not kept"
   claim: ""
   changes: [task.rewards.velocity_forward.max_speed, task.rewards.fall.weight]
 init_from: null  # the parent's result (init_from_parent)
