@@ -1,0 +1,38 @@
+# @package _global_
+# Skill recipe: skills/walk_thesis_pd_symmetric_far_steady (toward a goal 8 m ahead, fall -300:
+# 1.15 m/s straight, fell 0/10, and walking on for the episode 0-2/10 falls where
+# policy:walk_thesis_pd falls 10/10; but 5/10 straight falls on low friction, 10/10 on soft ground)
+# trained on over randomised ground (randomization=ground: floor friction 0.45-1.1x, contact time
+# constant 0.8-3x).
+# Target (issue 12): the training physics' >= 1.0 / 0.55 m/s and fell <= 2/10 kept; low_friction
+# and soft_contacts >= 80 % of the speeds and at most one extra fall in 10.
+defaults:
+  - override /robot: thesis_pd
+  - override /sim: thesis
+  - override /randomization: ground
+  - _self_
+
+experiment:
+  name: skills/walk_thesis_pd_symmetric_far_steady_ground
+  parent: skills/walk_thesis_pd_symmetric_far_steady
+  init_from_parent: true
+  change: "from walk_thesis_pd_symmetric_far_steady's result: randomization=ground"
+  note: ""
+  claim: ""
+  changes: [randomization]
+init_from: null  # the parent's result (init_from_parent)
+algo:
+  symmetry_coef: 1.0
+  gamma: 0.98
+  init_from_std: 0.12
+frames: 2_000_000
+task:
+  params:
+    goal_mode: mixed
+    fixed_share: 0.5
+    distance: 8.0
+  rewards:
+    velocity_forward: {weight: 4.0, max_speed: 1.5}
+    fall: {weight: -300.0}
+  terminations:
+    goal_reached: {time_out: true}
