@@ -16,7 +16,7 @@ experiment:
   parent: skills/walk_thesis_pd_symmetric_narrow
   init_from_parent: true
   change: "from walk_thesis_pd_symmetric_narrow's result (policy:walk_thesis_pd): the straight goal 8 m ahead, fall -30 -> -300, 2 M frames"
-  note: ""
+  note: "2026-12-22, AMD EPYC 2 vCPU, 2.0 M frames, 22.8 min beside one other training, seed 0, from policy:walk_thesis_pd. Seed 7: 1.148 / 0.503 m/s, fell 0/10 and 1/10, walking on for the episode 1.174 m/s, fell 0/10 (policy:walk_thesis_pd: 1.031 / 0.549, fell 0 / 0, walking on 10/10); seed 1000: 1.151 / 0.559, fell 0 / 0, walking on 2/10; seed 2 (40): 1.149 / 0.634, fell 4/40 and 0/40, walking on 1/40 (policy:walk_thesis_pd: 1.020 / 0.672, 4 / 1, walking on 40/40); 3.3 % saturated, leg |da| 0.33. Held out (seed 7): low_friction 1.151 / 0.448, fell 5/10 and 0/10 (policy:walk_thesis_pd: 1/10); soft_contacts 0.970 / 0.328, fell 10/10 and 4/10. The first thesis-physics walk that keeps walking past its 2 m goal; random goals 0.503 on seed 7 and five low-friction falls"
   claim: ""
   changes: [task.params.distance, task.rewards.fall.weight, frames]
 init_from: null  # the parent's result (init_from_parent)
