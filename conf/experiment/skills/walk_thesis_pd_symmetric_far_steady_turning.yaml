@@ -13,7 +13,7 @@ experiment:
   parent: skills/walk_thesis_pd_symmetric_far_steady
   init_from_parent: true
   change: "from walk_thesis_pd_symmetric_far_steady's result: random goals on 70 % of the episodes (fixed_share 0.5 -> 0.3)"
-  note: ""
+  note: "2026-12-22, AMD EPYC 2 vCPU, 2.0 M frames, 23.2 min beside one other training, seed 0, from skills/walk_thesis_pd_symmetric_far_steady's run. Seed 7: 1.158 / 0.529 m/s, fell 2/10 and 1/10, walking on 4/10; seed 1000: 1.152 / 0.578, fell 4 / 0, walking on 2/10. Random goals 0.03 m/s faster, straight falls back: not kept"
   claim: ""
   changes: [task.params.fixed_share]
 init_from: null  # the parent's result (init_from_parent)
