@@ -31,7 +31,7 @@ from tqdm import tqdm
 from bezlab.curricula import Curriculum
 from bezlab.curricula.curriculum import rewards_it_sets
 from bezlab.envs.factory import compose_config, config_dir, env_from_config
-from bezlab.nn.models import lstm_of, make_actor_critic, recurrent_env, set_policy_std
+from bezlab.nn.models import lstm_of, make_actor_critic, recurrent_env, set_policy_std, widen_observation
 from bezlab.objectives.amp.extension import AMPStyle
 from bezlab.objectives.ppo import PPO
 from bezlab.objectives.symmetry import Symmetry, SymmetryLoss
@@ -131,6 +131,25 @@ def load_weights(module: torch.nn.Module, state: dict, source: str) -> None:
                          "keep algo.hidden, algo.lstm_hidden and task.observations as they were") from None
 
 
+def widened_start(start: dict, cfg: DictConfig, obs_dim: int, actor, critic) -> dict:
+    """The init_from checkpoint `start` as it is, or, where this config adds observation terms
+    after the ones it was trained with, with its networks widened to read them (each new input
+    at zero weight: the policy starts as it was). Other changes to the observation are refused
+    by `load_weights`, as before."""
+    old_dim = int(start.get("obs_dim", obs_dim))
+    old_terms = list(((start.get("config") or {}).get("task") or {}).get("observations") or [])
+    new_terms = list(cfg.task.observations)
+    if old_dim == obs_dim or not old_terms or new_terms[:len(old_terms)] != old_terms:
+        return start
+    start = dict(start)
+    start["actor"] = widen_observation(start["actor"], actor, old_dim, obs_dim)
+    if "critic" in start:
+        start["critic"] = widen_observation(start["critic"], critic, old_dim, obs_dim)
+    log.info("init_from=%s: observation terms %s added after its own; their inputs start at zero weight",
+             cfg.init_from, new_terms[len(old_terms):])
+    return start
+
+
 def fits(module: torch.nn.Module, state: dict) -> bool:
     """Whether `state` has exactly `module`'s tensors, each of its shape (load_state_dict would take it)."""
     own = module.state_dict()
@@ -169,7 +188,7 @@ def _train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None) -> dict:
     env = recurrent_env(base_env, actor)  # adds the LSTM's state to the env for an LSTM policy
     recurrent = lstm_of(actor) is not None
     if cfg.init_from and not resume:  # warm start: an earlier stage's policy and normalisation
-        start = checkpoint.load(init_source(cfg.init_from))
+        start = widened_start(checkpoint.load(init_source(cfg.init_from)), cfg, base_env.obs_dim, actor, critic)
         load_weights(actor, start["actor"], f"init_from={cfg.init_from}")
         if "critic" in start and fits(critic, start["critic"]):
             load_weights(critic, start["critic"], f"init_from={cfg.init_from}")

@@ -191,3 +191,41 @@ def test_episode_tracker_reports_which_termination_ended_the_episodes():
     assert out["episode/length"] == pytest.approx((1 + 2 + 2) / 3)
     assert out["episode/term_rate/fall"] == pytest.approx(1 / 3)
     assert out["episode/term_rate/goal_reached"] == pytest.approx(1 / 3)
+
+
+def test_a_policy_widened_for_added_observation_terms_acts_as_before_whatever_they_read():
+    from omegaconf import OmegaConf
+    from tensordict.nn import InteractionType, set_interaction_type
+
+    from bezlab import policies
+    from bezlab.envs.factory import env_from_config
+    from bezlab.nn.models import make_actor_critic
+    from bezlab.train import load_weights, widened_start
+
+    start = checkpoint.load(str(policies.path("walk")))
+    cfg = OmegaConf.create(start["config"])
+    cfg.task.observations["servo_error_history"] = {"steps": 2}
+    cfg.num_envs = 1
+    env = env_from_config(cfg)
+    assert env.obs_dim == start["obs_dim"] + 36
+    actor, critic, _ = make_actor_critic(env.obs_dim, env.action_spec, cfg.algo, env.privileged_dim)
+    old_actor, old_critic, _ = make_actor_critic(start["obs_dim"], env.action_spec, cfg.algo)
+    load_weights(old_actor, start["actor"], "walk")
+    load_weights(old_critic, start["critic"], "walk")
+    wide = widened_start(start, cfg, env.obs_dim, actor, critic)
+    load_weights(actor, wide["actor"], "walk widened")
+    load_weights(critic, wide["critic"], "walk widened")
+    obs = torch.randn(64, start["obs_dim"])
+    wide_obs = torch.cat([obs, 3 * torch.randn(64, 36)], dim=-1)  # any history at all
+    with torch.no_grad(), set_interaction_type(InteractionType.DETERMINISTIC):
+        old = old_actor(TensorDict(observation=obs, batch_size=[64]))
+        new = actor(TensorDict(observation=wide_obs, batch_size=[64]))
+        assert torch.allclose(new["loc"], old["loc"], atol=1e-6) and torch.allclose(new["action"], old["action"], atol=1e-6)
+        old_v = old_critic(TensorDict(observation=obs, batch_size=[64]))["state_value"]
+        assert torch.allclose(critic(TensorDict(observation=wide_obs, batch_size=[64]))["state_value"], old_v, atol=1e-5)
+    # a changed observation that is not an addition at the end is refused as before
+    cfg.task.observations = {k: v for k, v in cfg.task.observations.items() if k != "last_action"}
+    env = env_from_config(cfg)
+    actor, critic, _ = make_actor_critic(env.obs_dim, env.action_spec, cfg.algo, env.privileged_dim)
+    with pytest.raises(ValueError, match="do not fit this config"):
+        load_weights(actor, widened_start(start, cfg, env.obs_dim, actor, critic)["actor"], "walk")

@@ -31,15 +31,18 @@ TINY = ["num_envs=8", "frames=256", "algo.horizon=16", "algo.minibatch=64", "alg
         "algo.init_action_gain=1.0", "task.action_scale=1.0"]
 
 
-@pytest.fixture(scope="module")
-def exported(tmp_path_factory):
+def _train_and_export(tmp, overrides):
     from bezlab.train import train
 
-    tmp = tmp_path_factory.mktemp("export")
-    train(compose_config("train", TINY), tmp / "run")
+    train(compose_config("train", overrides), tmp / "run")
     out = tmp / "deploy" / "policy.onnx"
     export_main([f"checkpoint={tmp / 'run'}", f"out={out}"])
     return tmp / "run", out
+
+
+@pytest.fixture(scope="module")
+def exported(tmp_path_factory):
+    return _train_and_export(tmp_path_factory.mktemp("export"), TINY)
 
 
 def test_metadata_describes_the_env(exported):
@@ -78,11 +81,25 @@ def test_runner_reproduces_the_env_observation_and_targets(exported):
     """Closed loop over episodes with resets: the runner builds each observation from the raw
     sensor values (its own action history included) and its targets match the env's joint
     targets (MuJoCo ctrl) under the deterministic torch policy."""
+    closed_loop(*exported)
+
+
+def test_runner_keeps_the_servo_error_history_as_the_env_does(tmp_path):
+    """The same closed loop for a policy that reads servo_error_history: the runner keeps it
+    from the joint positions it is given and the targets it sent, across resets."""
+    run, onnx_path = _train_and_export(tmp_path, [*TINY, "+task.observations.servo_error_history={steps: 2}"])
+    layout = json.loads(Path(f"{onnx_path}.json").read_text())["observation"]
+    assert layout[-1]["name"] == "servo_error_history" and layout[-1]["size"] == 36
+    assert layout[-1]["params"] == {"steps": 2, "scale": 0.05}
+    closed_loop(run, onnx_path)
+
+
+def closed_loop(run, onnx_path):
     from torchrl.envs.utils import ExplorationType, set_exploration_type
 
-    run, onnx_path = exported
     cfg = checkpoint.load(run)["config"]
-    quiet = [f"task.observations.{name}.noise=0.0" for name in cfg["task"]["observations"]]
+    quiet = [f"task.observations.{name}.noise=0.0" for name, term in cfg["task"]["observations"].items()
+             if "noise" in (term or {})]
     env, actor, _ = load_policy(str(run), 2, [*quiet, "task.episode_length_s=0.1"], seed=1)
     runners = [PolicyRunner(str(onnx_path)) for _ in range(env.num_envs)]
     td, states = env.reset(), [env.state] * env.num_envs

@@ -63,8 +63,20 @@ def test_mirroring_twice_is_the_identity_and_a_term_without_a_rule_is_named():
     assert not torch.equal(mirror(x, env.mirror_maps()["observation"]), x)
     with pytest.raises(ValueError, match="physics.*no mirror rule.*MIRROR_RULES"):
         bezlab.make_env("walk", 1, ["+task.observations.physics={}", "randomization=ground"]).mirror_maps()
-    with pytest.raises(ValueError, match="'joints' is for 18 values, got a block of 3"):
+    with pytest.raises(ValueError, match=r"'joints' is for 18 values \(or a history of them\), got a block of 3"):
         mirror_columns([("joints", 3)])
+
+
+def test_a_history_of_joint_values_mirrors_each_entry_as_one_joint_vector():
+    one_index, one_sign = mirror_columns([("joints", 18)])
+    index, sign = mirror_columns([("vector", 3), ("joints", 36)])
+    assert index == [0, 1, 2] + [3 + i for i in one_index] + [21 + i for i in one_index]
+    assert sign == [1.0, -1.0, 1.0] + one_sign + one_sign
+    env = bezlab.make_env("walk", 1, ["+task.observations.servo_error_history={steps: 2}"])
+    index, sign = env.mirror_maps()["observation"]
+    x = torch.randn(4, env.obs_dim)
+    assert torch.equal(mirror(mirror(x, (index, sign)), (index, sign)), x)
+    assert len(index) == env.obs_dim == 65 + 36
 
 
 def linear_policy(weight: torch.Tensor) -> TensorDictModule:

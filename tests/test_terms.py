@@ -4,6 +4,7 @@ import math
 
 import pytest
 import torch
+from tensordict import TensorDict
 
 from bezlab.envs.state import BezState, quat_rotate, quat_rotate_inverse, rotation_matrix, to_body
 from bezlab.envs.terms import OBSERVATIONS, REWARDS, TERMINATIONS
@@ -212,3 +213,29 @@ def test_binding_leaves_zero_weight_rewards_out_but_still_checks_their_params():
     terms, time_out = binding.terminations({"terminations": {"fall": {"height": 0.2}, "goal_reached": {
         "distance": 0.1, "time_out": True}, "too_far": None}})
     assert [t.name for t in terms] == ["fall", "goal_reached"] and time_out == [False, True]
+
+
+def test_servo_error_history_keeps_one_entry_per_control_step_and_restarts_with_its_robot():
+    import bezlab
+
+    env = bezlab.make_env("walk", 2, overrides=["+task.observations.servo_error_history={steps: 3, scale: 0.05}"])
+    start = sum(env.obs_sizes[:-1])
+    history = lambda td: td["observation"][:, start:].view(2, 3, 18)  # noqa: E731  newest first
+    td = env.reset()
+    seen = []
+    for value in (0.5, -0.5):
+        td["action"] = torch.full((2, 18), value)
+        td = env.step_mdp(env.step(td))
+        s = env.state
+        now = (s.joint_target - s.joint_pos) / 0.05
+        assert torch.allclose(history(td)[:, 0], now)  # the newest entry is this step's error
+        seen.append(now)
+    assert torch.allclose(history(td)[:, 1], seen[0])  # and the one before moved down one place
+    before = history(td).clone()
+    # the env's own reset of robot 0 reads every robot's observation again in the same step
+    after = history(env._reset(TensorDict({"_reset": torch.tensor([[True], [False]])}, batch_size=[2])))
+    assert torch.equal(after[1], before[1])  # read again in the same step: robot 1's history stays
+    assert torch.allclose(after[0], after[0, :1].expand(3, 18))  # robot 0's refills with its new start
+    assert not torch.allclose(after[0], before[0])
+    with pytest.raises(ValueError, match="servo_error_history.steps must be an integer >= 1"):
+        bezlab.make_env("walk", 1, overrides=["+task.observations.servo_error_history={steps: 0}"])

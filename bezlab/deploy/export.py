@@ -56,6 +56,9 @@ TERM_INFO: dict[str, tuple[str, str]] = {
     "foot_contacts": ("+1 touching, -1 not; left then right foot, corners fl fr bl br",
                       "foot_contacts"),
     "last_action": ("policy action in [-1, 1] (the runner remembers it)", "last_action"),
+    "servo_error_history": ("(target - joint position) / params.scale rad, newest first, one entry per "
+                            "control step (the runner keeps it from joint_pos and the targets it sent)",
+                            "servo_error_history"),
 }
 
 
@@ -151,7 +154,7 @@ def observation_layout(env, cfg) -> list[dict]:
         doc = (term.fn.__doc__ or "").strip().splitlines()
         layout.append({
             "name": term.name, "size": size, "start": start, "stop": start + size, "units": units,
-            "argument": arg, "description": doc[0] if doc else "", "params": dict(term.params),
+            "argument": arg, "description": doc[0] if doc else "", "params": dict(term.settings or term.params),
             "training_noise_std": float((obs_cfg[term.name] or {}).get("noise", 0.0)),
         })
         start += size

@@ -65,7 +65,8 @@ def gravity_from_quaternion(quat_wxyz):
 
 class PolicyRunner(object):
     """An exported policy: `observation(...)` builds its input from raw sensor readings,
-    `step(obs)` gives the joint targets (rad). Holds the action history for `last_action`."""
+    `step(obs)` gives the joint targets (rad). Holds the action history for `last_action`, and
+    the servos' error history for `servo_error_history`."""
 
     # PolicyRunner.observation argument -> observation term names that read it
     ARGUMENTS = ("joint_pos", "joint_vel", "gyro", "accel", "gravity", "goal_dir", "ball_pos",
@@ -97,8 +98,23 @@ class PolicyRunner(object):
         self.reset()
 
     def reset(self):
-        """Start of an episode: the action history is zero, as after a reset in simulation."""
+        """Start of an episode: the action history is zero, as after a reset in simulation, the
+        servos' target the ready pose and their error history empty (the first reading fills it)."""
         self._actions = [np.zeros(self.num_joints, dtype=np.float32) for _ in range(self.lag)]
+        self._target = self.ready_pose.copy()
+        self._errors = None  # [steps, 18] newest first, for servo_error_history
+        self._pending = None  # this step's entry, kept by step()
+
+    def _servo_error_history(self, term, joint_pos):
+        """The servo_error_history term from the measured joint positions and the last targets
+        sent: as the env keeps it, one entry per control step, filled with the first at a reset."""
+        if joint_pos is None:
+            raise ValueError("the policy reads servo_error_history: pass joint_pos= (rad)")
+        steps, scale = int(term["size"]) // self.num_joints, float(term["params"]["scale"])
+        now = (self._target - np.asarray(joint_pos, dtype=np.float32).reshape(-1)) / np.float32(scale)
+        past = np.repeat(now[None], steps, axis=0) if self._errors is None else self._errors
+        self._pending = np.concatenate([now[None], past[:-1]])
+        return self._pending.reshape(-1)
 
     @property
     def last_action(self):
@@ -123,6 +139,9 @@ class PolicyRunner(object):
         given.update(extra)
         if given["last_action"] is None:
             given["last_action"] = self.last_action
+        for term in self.layout:
+            if term["name"] == "servo_error_history" and given.get(term["argument"]) is None:
+                given[term["argument"]] = self._servo_error_history(term, joint_pos)
         parts = []
         for term in self.layout:
             arg, size = term["argument"], int(term["size"])
@@ -161,6 +180,9 @@ class PolicyRunner(object):
             return self.run(obs)[0]
         targets, actions = self.run(obs[None])
         self._actions = self._actions[1:] + [actions[0]]
+        self._target = targets[0].astype(np.float32)
+        if self._pending is not None:
+            self._errors, self._pending = self._pending, None
         return targets[0]
 
     def act(self, **sensors):

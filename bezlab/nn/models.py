@@ -46,6 +46,25 @@ def mlp(obs_dim: int, out: int, algo: Mapping) -> MLP:
     return net
 
 
+def widen_observation(state: Mapping, module: nn.Module, old_dim: int, new_dim: int) -> dict:
+    """`state` (of a network that read an observation of `old_dim` values) fitted to `module`,
+    which reads `new_dim`: the observation terms added after the old ones get normaliser mean 0
+    and variance 1 and zero input weights, so the widened network computes what the old one did
+    and learns to use the new inputs from there. A tensor whose last axis held the observation
+    (the normaliser's statistics, the first layer's weights; a privileged critic's extra inputs
+    after it) gets the new columns at `old_dim`; the others must fit as they are."""
+    own, added, out = module.state_dict(), new_dim - old_dim, {}
+    for key, value in state.items():
+        target = own.get(key)
+        if (target is not None and target.shape != value.shape and value.dim() in (1, 2)
+                and value.shape[:-1] == target.shape[:-1] and value.shape[-1] >= old_dim
+                and target.shape[-1] - value.shape[-1] == added):
+            fill = torch.full((*value.shape[:-1], added), 1.0 if key.endswith(".var") else 0.0, dtype=value.dtype)
+            value = torch.cat([value[..., :old_dim], fill, value[..., old_dim:]], dim=-1)
+        out[key] = value
+    return out
+
+
 def set_policy_std(actor: nn.Module, std: float) -> None:
     """Set the std of a policy from `make_actor_critic` (its state-independent scale) to `std`
     on every action, e.g. to fine-tune a pretrained policy near its deterministic behaviour."""

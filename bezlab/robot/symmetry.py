@@ -46,16 +46,18 @@ RULES: dict[str, tuple[tuple[int, ...] | None, tuple[float, ...] | None]] = {
 
 def mirror_columns(rules: list[tuple[str, int]]) -> tuple[list[int], list[float]]:
     """The (index, sign) of a vector made of blocks, each `(rule, size)`: the mirrored vector is
-    `sign * v[index]`. A block's size must match its rule (18 for joints, 3 for vectors...)."""
+    `sign * v[index]`. A block's size must be its rule's (18 for joints, 3 for vectors...) or a
+    whole multiple of it: a history of such values, each entry mirrored alike."""
     index, sign, start = [], [], 0
     for rule, size in rules:
         if rule not in RULES:
             raise ValueError(f"unknown mirror rule {rule!r}; rules: {sorted(RULES)}")
         perm, signs = RULES[rule]
-        expected = len(perm) if perm is not None else len(signs) if signs is not None else size
-        if size != expected:
-            raise ValueError(f"mirror rule {rule!r} is for {expected} values, got a block of {size}")
-        index += [start + (perm[i] if perm is not None else i) for i in range(size)]
-        sign += list(signs) if signs is not None else [1.0] * size
-        start += size
+        part = len(perm) if perm is not None else len(signs) if signs is not None else size
+        if size == 0 or size % part:
+            raise ValueError(f"mirror rule {rule!r} is for {part} values (or a history of them), got a block of {size}")
+        for _ in range(size // part):
+            index += [start + (perm[i] if perm is not None else i) for i in range(part)]
+            sign += list(signs) if signs is not None else [1.0] * part
+            start += part
     return index, sign

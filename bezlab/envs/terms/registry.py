@@ -80,14 +80,18 @@ class Registry(dict):
             annotation = str(signature.parameters[key].annotation)  # a string: postponed annotations
             if annotation.startswith("float") and not (value is None and "None" in annotation):
                 params[key] = config_number(value, f"{field}.{name}.{key}")
-        return Term(name, fn(**params), {}) if stateful else Term(name, fn, params)
+        defaults = {n: p.default for n, p in signature.parameters.items()
+                    if n in accepted and p.default is not inspect.Parameter.empty}
+        settings = {**defaults, **params}  # every param the term runs with, its defaults included
+        return Term(name, fn(**params), {}, settings) if stateful else Term(name, fn, params, settings)
 
 
 @dataclass
 class Term:
     name: str
     fn: Callable
-    params: dict
+    params: dict  # passed at each call (a class term took its own when it was built)
+    settings: dict | None = None  # the params as configured, for both kinds (e.g. an export's metadata)
 
     def __call__(self, state):
         return self.fn(state, **self.params)
