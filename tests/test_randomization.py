@@ -155,3 +155,17 @@ def test_frictionloss_scales_the_joints_dry_friction_per_robot():
     assert np.allclose(per_robot[:, dof] / m.dof_frictionloss[dof], f.numpy()[:, None], rtol=1e-5)
     free = np.setdiff1d(np.arange(m.nv), dof)  # the floating base keeps none
     assert np.all(per_robot[:, free] == m.dof_frictionloss[free])
+
+
+def test_tired_worn_servos_reach_the_strict_servo_corner_that_worn_servos_almost_never_draws():
+    def corner_share(name: str) -> float:
+        env = bezlab.make_env("walk", 512, [f"randomization={name}"], seed=0)
+        r = env.reset()["randomization"]
+        one = torch.ones(512, 1)
+        tired = r.get("fatigue", one)
+        kp, torque, speed = (r.get(k, one) * tired for k in ("kp", "torque", "speed"))
+        weak = (kp <= 0.8) & (torque <= 0.85) & (speed <= 0.85) & (r["frictionloss"] >= 1.9)
+        return float(weak.float().mean())
+
+    # near the corner (gain 0.8, torque and speed 0.85, friction 1.9x or beyond): ~7 % and ~0.8 %
+    assert corner_share("tired_worn_servos") > 0.04 > 0.02 > corner_share("worn_servos")

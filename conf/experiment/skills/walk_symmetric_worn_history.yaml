@@ -16,7 +16,7 @@ experiment:
   parent: skills/walk_symmetric_worn
   init_from_parent: false
   change: "from policy:walk as walk_symmetric_worn, the servo error history observed, 3 M frames"
-  note: ""
+  note: "2026-12-22, AMD EPYC 2 vCPU, 3.0 M frames, 12.9 min on both cores with its evaluation (another run's evaluations beside it for about 2 min), seed 0, from policy:walk widened for the new term. Seed 7: 0.630 / 0.406 m/s, fell 0 / 0, walking on 0.694 m/s, fell 0/10; seed 1000: 0.643 / 0.420, fell 0 / 0; leg |da| 0.083, 0.0 % saturated. Held out (seed 7; strict_servo inside every range drawn): strict_servo 0.514 / 0.374 (82 % / 92 %), fell 7/10 and 4/10, walking on 8/10; low_friction 0.528 / 0.293 (84 % / 72 %), fell 0 / 2; soft_contacts 0.653 / 0.347 (104 % / 85 %), fell 0 / 1. Reading the servos' errors did not stop the tired-servo falls (walk_symmetric_worn, without them: 8 / 1); not kept"
   claim: ""
   changes: [frames, init_from, task.observations.servo_error_history]
 init_from: policy:walk  # walk_symmetric_steady's result, widened for the new observation term
