@@ -54,6 +54,8 @@ def mirror_columns(rules: list[tuple[str, int]]) -> tuple[list[int], list[float]
             raise ValueError(f"unknown mirror rule {rule!r}; rules: {sorted(RULES)}")
         perm, signs = RULES[rule]
         part = len(perm) if perm is not None else len(signs) if signs is not None else size
+        if part == 0:  # an empty block of a rule of any size mirrors to nothing
+            continue
         if size == 0 or size % part:
             raise ValueError(f"mirror rule {rule!r} is for {part} values (or a history of them), got a block of {size}")
         for _ in range(size // part):
