@@ -31,13 +31,14 @@ from tqdm import tqdm
 from bezlab.curricula import Curriculum
 from bezlab.curricula.curriculum import rewards_it_sets
 from bezlab.envs.factory import compose_config, config_dir, env_from_config
-from bezlab.nn.models import lstm_of, make_actor_critic, recurrent_env, set_policy_std, widen_observation
+from bezlab.nn.models import lstm_of, make_actor_critic, recurrent_env
 from bezlab.objectives.amp.extension import AMPStyle
 from bezlab.objectives.ppo import PPO
 from bezlab.objectives.symmetry import Symmetry, SymmetryLoss
 from bezlab.schema import check_train
 from bezlab.training import checkpoint, sweep
 from bezlab.training.episodes import EpisodeTracker
+from bezlab.training.warm_start import load_weights, warm_start
 from bezlab.training.run_dir import (RunLock, check_resume_source, drop_logged_after, resumed_config,
                                       run_overrides)
 
@@ -122,40 +123,6 @@ def init_source(init_from: str) -> str:
     return str(init_from)
 
 
-def load_weights(module: torch.nn.Module, state: dict, source: str) -> None:
-    """load_state_dict with an error that says what to keep when the shapes differ."""
-    try:
-        module.load_state_dict(state)
-    except RuntimeError as err:
-        raise ValueError(f"{source}: its networks do not fit this config ({str(err).splitlines()[0]}...); "
-                         "keep algo.hidden, algo.lstm_hidden and task.observations as they were") from None
-
-
-def widened_start(start: dict, cfg: DictConfig, obs_dim: int, actor, critic) -> dict:
-    """The init_from checkpoint `start` as it is, or, where this config adds observation terms
-    after the ones it was trained with, with its networks widened to read them (each new input
-    at zero weight: the policy starts as it was). Other changes to the observation are refused
-    by `load_weights`, as before."""
-    old_dim = int(start.get("obs_dim", obs_dim))
-    old_terms = list(((start.get("config") or {}).get("task") or {}).get("observations") or [])
-    new_terms = list(cfg.task.observations)
-    if old_dim == obs_dim or not old_terms or new_terms[:len(old_terms)] != old_terms:
-        return start
-    start = dict(start)
-    start["actor"] = widen_observation(start["actor"], actor, old_dim, obs_dim)
-    if "critic" in start:
-        start["critic"] = widen_observation(start["critic"], critic, old_dim, obs_dim)
-    log.info("init_from=%s: observation terms %s added after its own; their inputs start at zero weight",
-             cfg.init_from, new_terms[len(old_terms):])
-    return start
-
-
-def fits(module: torch.nn.Module, state: dict) -> bool:
-    """Whether `state` has exactly `module`'s tensors, each of its shape (load_state_dict would take it)."""
-    own = module.state_dict()
-    return own.keys() == state.keys() and all(own[k].shape == state[k].shape for k in own)
-
-
 @contextlib.contextmanager
 def torch_threads(n: int):
     """torch's intra-op thread count set to `n` inside the block, restored after it."""
@@ -188,18 +155,8 @@ def _train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None) -> dict:
     env = recurrent_env(base_env, actor)  # adds the LSTM's state to the env for an LSTM policy
     recurrent = lstm_of(actor) is not None
     if cfg.init_from and not resume:  # warm start: an earlier stage's policy and normalisation
-        start = widened_start(checkpoint.load(init_source(cfg.init_from)), cfg, base_env.obs_dim, actor, critic)
-        load_weights(actor, start["actor"], f"init_from={cfg.init_from}")
-        if "critic" in start and fits(critic, start["critic"]):
-            load_weights(critic, start["critic"], f"init_from={cfg.init_from}")
-        elif "critic" in start:  # e.g. a privileged critic group added: the critic's input changed
-            log.warning("init_from=%s: its critic does not fit this config (task.critic_observations "
-                        "changed?): the critic starts fresh", cfg.init_from)
-        else:  # policies shipped before 2026-12-21 kept their actor only
-            log.info("init_from=%s has no critic: the critic starts fresh (algo.critic_warmup trains it "
-                     "alone first)", cfg.init_from)
-        if cfg.algo.get("init_from_std") is not None:  # explore less around the policy it starts from
-            set_policy_std(actor, cfg.algo.init_from_std)
+        warm_start(actor, critic, checkpoint.load(init_source(cfg.init_from)), cfg, base_env.obs_dim,
+                   f"init_from={cfg.init_from}")
     amp = None
     if amp_cfg is not None:  # a discriminator to start from is read here, where the run dirs are
         judge = checkpoint.load(amp_cfg.discriminator_from) if amp_cfg.get("discriminator_from") else None

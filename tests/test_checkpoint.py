@@ -200,7 +200,7 @@ def test_a_policy_widened_for_added_observation_terms_acts_as_before_whatever_th
     from bezlab import policies
     from bezlab.envs.factory import env_from_config
     from bezlab.nn.models import make_actor_critic
-    from bezlab.train import load_weights, widened_start
+    from bezlab.training.warm_start import load_weights, widened_start
 
     start = checkpoint.load(str(policies.path("walk")))
     cfg = OmegaConf.create(start["config"])

@@ -139,13 +139,12 @@ class PolicyRunner(object):
         given.update(extra)
         if given["last_action"] is None:
             given["last_action"] = self.last_action
-        for term in self.layout:
-            if term["name"] == "servo_error_history" and given.get(term["argument"]) is None:
-                given[term["argument"]] = self._servo_error_history(term, joint_pos)
         parts = []
         for term in self.layout:
             arg, size = term["argument"], int(term["size"])
             value = given.get(arg)
+            if value is None and term["name"] == "servo_error_history":
+                value = self._servo_error_history(term, joint_pos)
             if value is None:
                 raise ValueError("the policy reads %s (%s): pass %s=" % (term["name"], term["units"], arg))
             value = np.asarray(value, dtype=np.float32).reshape(-1)

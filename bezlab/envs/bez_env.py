@@ -293,7 +293,7 @@ class BezEnv(EnvBase):
         for past in self._target_history:  # a reset robot's servos start from the ready pose
             past[ids] = self.ready_pose
         self.episode_step[ids] = 0
-        for term in (*self.obs_terms, *self.critic_terms, *self.reward_terms, *self.term_terms):  # stateful terms start afresh
+        for term in (*self.reward_terms, *self.term_terms):  # stateful terms start afresh
             term.reset(ids)
         if self.prev_lin_vel is not None:
             self.prev_lin_vel[ids] = 0.0

@@ -83,7 +83,8 @@ def last_action(s: BezState) -> torch.Tensor:
 class servo_error_history:
     """The servos' position error (target - joint position) over the last `steps` control steps,
     newest first, in units of `scale` rad (18 x steps): how the servos have been following, from
-    which a policy can tell tired or worn servos; stateful, each robot's history restarts at reset."""
+    which a policy can tell tired or worn servos; stateful, each robot's history refills with its
+    first reading of an episode (episode step 0)."""
 
     def __init__(self, steps: int = 3, scale: float = 0.05):
         if isinstance(steps, bool) or not isinstance(steps, int) or steps < 1:
@@ -93,30 +94,22 @@ class servo_error_history:
         self.steps, self.scale = steps, scale
         self.history: torch.Tensor | None = None  # [N, steps, 18], newest first
         self.seen_step: torch.Tensor | None = None  # each robot's episode step when last pushed
-        self.restart: torch.Tensor | None = None  # robots reset since, whose history refills
 
     def __call__(self, s: BezState) -> torch.Tensor:
         error = (s.joint_target - s.joint_pos) / self.scale
         if self.history is None or self.history.shape[0] != s.num_envs:
             self.history = error[:, None].repeat(1, self.steps, 1)
-            self.seen_step = s.episode_step.clone()
-            self.restart = torch.zeros(s.num_envs, dtype=torch.bool, device=error.device)
-            return self.history.flatten(1)
-        # the env observes twice in a step where some robots reset (the step's output, then the
-        # reset's): only a robot whose episode step moved on gets a new entry, so a history is
-        # one entry per control step however often it is read
-        moved = s.episode_step != self.seen_step
-        shifted = torch.cat([error[:, None], self.history[:, :-1]], dim=1)
-        self.history = torch.where(moved[:, None, None], shifted, self.history)
-        self.history = torch.where(self.restart[:, None, None], error[:, None].expand_as(self.history),
-                                   self.history)
+        else:
+            # the env observes twice in a step where some robots reset (the step's output, then
+            # the reset's): only a robot whose episode step moved on gets a new entry, so a history
+            # is one entry per control step however often it is read
+            moved = s.episode_step != self.seen_step
+            shifted = torch.cat([error[:, None], self.history[:, :-1]], dim=1)
+            self.history = torch.where(moved[:, None, None], shifted, self.history)
+            fresh = s.episode_step == 0  # a reset robot's history holds its new start only
+            self.history = torch.where(fresh[:, None, None], error[:, None].expand_as(self.history), self.history)
         self.seen_step = s.episode_step.clone()
-        self.restart.zero_()
         return self.history.flatten(1)
-
-    def reset(self, ids: torch.Tensor) -> None:
-        if self.restart is not None:
-            self.restart[ids] = True
 
 
 @observation
