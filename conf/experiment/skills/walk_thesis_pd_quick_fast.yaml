@@ -1,0 +1,32 @@
+# @package _global_
+# Skill recipe: skills/walk_thesis_pd_symmetric_fast in 1.5 M frames instead of 2 M, the first of
+# three shortened stages after walk_thesis_pd_symmetric_scratch: policy:walk_thesis_pd's chain
+# (9.5 M frames) took 68.3 min alone on this 2-core machine, over issue 12's 60; this one is 8 M.
+# Target (issue 12): >= 1.0 m/s straight, >= 0.55 m/s toward random goals, fell <= 2/10, leg
+# <= 14 % saturated.
+defaults:
+  - override /robot: thesis_pd
+  - override /sim: thesis
+  - _self_
+
+experiment:
+  name: skills/walk_thesis_pd_quick_fast
+  parent: skills/walk_thesis_pd_symmetric_scratch
+  init_from_parent: true
+  change: "from walk_thesis_pd_symmetric_scratch's result (its critic included): velocity_forward weight 2 -> 4, half random goals, 1.5 M frames (walk_thesis_pd_symmetric_fast: 2 M)"
+  note: ""
+  claim: ""
+  changes: [curriculum.stages, frames, task.params.goal_mode, task.rewards.velocity_forward.weight]
+init_from: null  # the parent's result (init_from_parent)
+algo:
+  symmetry_coef: 1.0
+frames: 1_500_000
+task:
+  params:
+    goal_mode: mixed
+    fixed_share: 0.5
+  rewards:
+    velocity_forward: {weight: 4.0, max_speed: 1.5}
+    fall: {weight: -30.0}
+  terminations:
+    goal_reached: {time_out: true}
