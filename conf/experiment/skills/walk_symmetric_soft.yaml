@@ -14,7 +14,7 @@ experiment:
   parent: skills/walk_symmetric_steady
   init_from_parent: true
   change: "from walk_symmetric_steady's result (policy:walk): randomization=soft_ground, 2 M frames"
-  note: ""
+  note: "2 M frames, 12.9 min beside one training (one thread each, sim.nthread=1; AMD EPYC Zen 3, 2 vCPU, 2026-12-23), from policy:walk (init_from=policy:walk, its critic included), seed 0: eval seed 7 0.738 / 0.425 m/s, fell 0/10 and 0/10; seed 1000 0.726 / 0.437, fell 0 and 1; leg |da| 0.071, 1.2 % saturated. Held out (seed 7): strict_servo 0.689 / 0.409 (93 % / 96 %), fell 7/10 and 2/10 (policy:walk 10 and 2); low_friction 0.705 / 0.356, fell 0 and 3; soft_contacts (in-distribution) 0.483 / 0.223 (65 % / 52 %), fell 6/10 and 5/10 (policy:walk there: 0.617 / 0.408, fell 0 and 2): worse on the soft ground it trained on; not kept"
   claim: ""
   changes: [randomization]
 init_from: null  # the parent's result (init_from_parent)

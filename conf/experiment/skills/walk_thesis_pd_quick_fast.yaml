@@ -14,7 +14,7 @@ experiment:
   parent: skills/walk_thesis_pd_symmetric_scratch
   init_from_parent: true
   change: "from walk_thesis_pd_symmetric_scratch's result (its critic included): velocity_forward weight 2 -> 4, half random goals, 1.5 M frames (walk_thesis_pd_symmetric_fast: 2 M)"
-  note: ""
+  note: "1.5 M frames, 9.3 min alone on both cores (2026-12-23, AMD EPYC (Zen 3: family 25, model 1), 2 vCPU, nothing else running), seed 0, from walk_thesis_pd_symmetric_scratch's run in the same chain (4.5 M frames, 27.3 min alone; eval seed 1000 0.756 / 0.457 m/s, fell 0/10 and 0/10, where the runs behind policy:walk_thesis_pd, one thread each beside other trainings, gave 0.855-0.865): eval seed 1000 0.865 m/s straight, 0.511 toward random goals, fell 7/10 and 0/10"
   claim: ""
   changes: [curriculum.stages, frames, task.params.goal_mode, task.rewards.velocity_forward.weight]
 init_from: null  # the parent's result (init_from_parent)

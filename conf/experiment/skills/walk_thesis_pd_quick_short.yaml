@@ -13,7 +13,7 @@ experiment:
   parent: skills/walk_thesis_pd_quick_fast
   init_from_parent: true
   change: "from walk_thesis_pd_quick_fast's result: gamma 0.99 -> 0.98, 1 M frames"
-  note: ""
+  note: "1 M frames, 6.4 min alone (2026-12-23, AMD EPYC (Zen 3: family 25, model 1), 2 vCPU, nothing else running), seed 0, from walk_thesis_pd_quick_fast's run: eval seed 1000 0.860 / 0.520 m/s, fell 0/10 and 0/10"
   claim: ""
   changes: [algo.gamma, frames]
 init_from: null  # the parent's result (init_from_parent)
