@@ -13,7 +13,7 @@ experiment:
   parent: skills/walk_symmetric_soft
   init_from_parent: false
   change: "from policy:walk as walk_symmetric_soft: 5 M frames instead of 2 M"
-  note: ""
+  note: "5 M frames, 19.2 min alone on both cores (19 min 22 s wall-clock with the evaluation; AMD EPYC Zen 3, 2 vCPU, 2026-12-23), from policy:walk (init_from=policy:walk, its critic included), seed 0: eval seed 7 0.747 / 0.408 m/s, fell 0/10 and 2/10; seed 1000 0.746 / 0.461, fell 0 and 0; walking on for the episode fell 8/10 (policy:walk 0/10); leg |da| 0.070, 0.2 % saturated. Held out (seed 7): strict_servo 0.621 / 0.381, fell 9/10 and 1/10; low_friction 0.676 / 0.368, fell 0 and 0; soft_contacts (in-distribution) 0.349 / 0.175 (47 % / 43 %), fell 6/10 and 8/10: worse on soft ground than after 2 M frames (walk_symmetric_soft: 0.483 / 0.223) and than policy:walk (0.617 / 0.408): the longer fine-tune moved further away; not kept"
   claim: ""
   changes: [frames, init_from]
 init_from: policy:walk  # walk_symmetric_steady's result
