@@ -169,3 +169,27 @@ def test_tired_worn_servos_reach_the_strict_servo_corner_that_worn_servos_almost
 
     # near the corner (gain 0.8, torque and speed 0.85, friction 1.9x or beyond): ~7 % and ~0.8 %
     assert corner_share("tired_worn_servos") > 0.04 > 0.02 > corner_share("worn_servos")
+
+
+def test_soft_ground_draws_only_the_contact_time_and_a_2_5x_draw_is_the_soft_contacts_profile():
+    from bezlab.evaluation.transfer import physics_overrides
+
+    r = bezlab.make_env("walk", 64, ["randomization=soft_ground"], seed=0).reset()["randomization"]
+    assert set(r.keys()) == {"contact_time"}
+    drawn = r["contact_time"][:, 0].numpy()
+    assert ((drawn >= 1.0) & (drawn <= 3.0)).all() and drawn.max() > 2.5  # soft_contacts (2.5x) inside
+    # a robot drawn at 2.5x runs the trajectory of physics=soft_contacts, not of the nominal floor
+    at = ["task.params.goal_mode=fixed"]
+    envs = [bezlab.make_env("walk", 2, at + extra, seed=3) for extra in (
+        ["randomization=soft_ground", "randomization.contact_time.low=2.5", "randomization.contact_time.high=2.5"],
+        physics_overrides("soft_contacts"), [])]
+    heights = []
+    for env in envs:
+        td = env.reset()
+        for t in range(120):
+            td["action"] = 0.3 * torch.sin(torch.full((2, 18), t / 10.0))
+            td = env.step(td)["next"]
+        heights.append(env.state.torso_pos[:, 2].clone())
+    drawn, profile, nominal = heights
+    torch.testing.assert_close(drawn, profile)
+    assert (drawn - nominal).abs().max() > 1e-4

@@ -41,3 +41,19 @@ def test_physics_profiles_are_a_hydra_group_to_train_in():
     env = env_from_config(cfg)
     assert cfg.sim.floor_friction == 0.5 and "physics" not in cfg  # merged into sim, not a key
     assert float(env.sim.model.geom_friction[0, 0]) == 0.5
+
+
+def test_contact_depth_script_finds_soft_ground_deeper_and_hard_ground_shallower():
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    script = Path(__file__).resolve().parents[1] / "experiments" / "results" / "contact_depth.py"
+    out = subprocess.run([sys.executable, str(script), "--physics", "none", "soft_contacts", "hard_contacts",
+                          "--seconds", "1"], capture_output=True, text=True, timeout=300, check=True).stdout
+    rows = [line.split("|")[1:-1] for line in out.splitlines() if line.startswith("| robot=")]
+    depth = {(p.strip(), physics.strip()): float(mean) for p, physics, _, _, mean, _ in rows}
+    assert len(depth) == 6
+    for profile in ("robot=bez sim=default", "robot=thesis_pd sim=thesis"):
+        none, soft, hard = (depth[profile, k] for k in ("none", "soft_contacts", "hard_contacts"))
+        assert soft > 2 * none > 0 and hard < none  # 1.1 / 0.3 / 0.1 mm measured
