@@ -10,7 +10,9 @@
     bezlab-record checkpoint=... out=hop.npz     # its best attempt as a reference clip, proved by playback
 Any other `a.b=c` argument overrides the run's config (e.g. task.params.goal_mode=random), and
 `robot=<profile>` / `sim=<profile>` / `randomization=<name>` swap a whole config group (e.g.
-`bezlab-eval checkpoint=... robot=thesis_pd sim=thesis`). `-h` or `--help` lists the keys.
+`bezlab-eval checkpoint=... robot=thesis_pd sim=thesis`). Evaluations, plays and exports run on the
+model without the run's domain randomisation unless an argument names it (`randomization=<name>`,
+`randomization.enabled=true`), so `physics=<profile>` is that profile alone. `-h` or `--help` lists the keys.
 """
 
 from __future__ import annotations

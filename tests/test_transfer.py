@@ -1,6 +1,7 @@
 """Held-out physics profiles change the physics they name."""
 
 import pytest
+import torch
 
 import bezlab
 from bezlab.evaluation.transfer import gap_table, physics_overrides
@@ -57,3 +58,39 @@ def test_contact_depth_script_finds_soft_ground_deeper_and_hard_ground_shallower
     for profile in ("robot=bez sim=default", "robot=thesis_pd sim=thesis"):
         none, soft, hard = (depth[profile, k] for k in ("none", "soft_contacts", "hard_contacts"))
         assert soft > 2 * none > 0 and hard < none  # 1.1 / 0.3 / 0.1 mm measured
+
+
+def _steps(env, actor, n=40):
+    """The torso's path over n control steps of the deterministic policy."""
+    from torchrl.envs.utils import ExplorationType, set_exploration_type
+
+    td, path = env.reset(), []
+    with set_exploration_type(ExplorationType.DETERMINISTIC), torch.no_grad():
+        for _ in range(n):
+            td["action"] = actor(td)["action"]
+            out = env.step(td)
+            path.append(env.state.torso_pos.clone())
+            td = env.step_mdp(out)
+    return torch.stack(path)
+
+
+def test_evaluation_runs_without_the_training_randomisation_unless_asked(tmp_path):
+    """A run trained on randomization=soft_ground is evaluated on the nominal model: its
+    trajectory is the unrandomised run's, step for step (a held-out profile would otherwise be
+    scaled again by each draw); an override naming the randomisation turns it back on."""
+    from bezlab import policies
+    from bezlab.evaluation.policy import checkpoint_config, load_policy, profile_of
+    from bezlab.training import checkpoint
+
+    ckpt = checkpoint.load(str(policies.path("kick")))
+    ckpt["config"]["randomization"] = {"enabled": True, "contact_time": {"dist": "uniform", "low": 2.0, "high": 3.0}}
+    ckpt["config"]["task"]["critic_observations"] = {"physics": {}}  # reads the draws: dropped with them
+    randomized = checkpoint.save_atomic(ckpt, tmp_path / "checkpoint.pt")
+    cfg = checkpoint_config(ckpt, 2)
+    assert not cfg.randomization.enabled and "physics" not in cfg.task.critic_observations
+    assert profile_of(cfg) == "robot=bez sim=default"
+    nominal = _steps(*load_policy(str(policies.path("kick")), 2, seed=3)[:2])
+    assert torch.equal(_steps(*load_policy(str(randomized), 2, seed=3)[:2]), nominal)
+    on = ["randomization.enabled=true"]
+    assert "randomization=" in profile_of(checkpoint_config(ckpt, 2, on))
+    assert not torch.allclose(_steps(*load_policy(str(randomized), 2, on, seed=3)[:2]), nominal, atol=1e-4)

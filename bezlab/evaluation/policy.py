@@ -19,11 +19,16 @@ def checkpoint_config(ckpt: dict, num_envs: int, overrides: Sequence[str] = ()) 
     """The run's config with `num_envs` robots and dotted overrides (e.g. task.params.goal_mode=random),
     checked like a training config: an unknown key or a bad value is a ValueError naming it.
     Evaluations run on MuJoCo's C engine whatever backend trained (`sim.backend` is not physics:
-    the same model; a few robots are fastest there); an override `sim.backend=warp` keeps warp."""
+    the same model; a few robots are fastest there); an override `sim.backend=warp` keeps warp.
+    They run without the run's domain randomisation unless an override names it
+    (evaluate_without_randomization)."""
     cfg = OmegaConf.create(ckpt["config"])
     cfg.num_envs = num_envs
     cfg.sim.backend = "c"
     groups = [o for o in overrides if o.split("=", 1)[0] in ENV_GROUPS]
+    # the training randomisation stays on only where an override asks for it (randomization=<name>
+    # or randomization.<key>=...)
+    names_randomization = any(o.lstrip("+~").split("=", 1)[0].split(".")[0] == "randomization" for o in overrides)
     overrides = [o for o in overrides if o not in groups]
     for o in groups:  # a whole group from conf/, e.g. robot=thesis_pd
         from bezlab.envs.factory import available, compose_config
@@ -32,9 +37,23 @@ def checkpoint_config(ckpt: dict, num_envs: int, overrides: Sequence[str] = ()) 
         if name not in available(group):
             raise ValueError(f"unknown {group} profile {name!r}; available: {available(group)}")
         cfg[group] = compose_config("env", [o])[group]
+    if not names_randomization:
+        evaluate_without_randomization(cfg)
     merge_dotted(cfg, overrides, "the checkpoint's config")  # a typo is an error, +key adds one
     check_train(cfg)
     return cfg
+
+
+def evaluate_without_randomization(cfg: DictConfig) -> None:
+    """Turn the run's domain randomisation off: an evaluation measures the model itself (or the
+    held-out profile asked for), not a fresh draw of the training ranges on top of it (a profile
+    such as physics=soft_contacts would be scaled again by each draw). The critic's privileged
+    `physics` term reads the draws; the critic is not evaluated, so it is dropped with them."""
+    if cfg.get("randomization") is not None:
+        cfg.randomization.enabled = False
+    critic = cfg.task.get("critic_observations")
+    if critic is not None and "physics" in critic:
+        critic.pop("physics")
 
 
 class _Overridden:
@@ -79,11 +98,13 @@ def load_policy(path: str, num_envs: int, overrides: Sequence[str] = (), seed: i
 
 def profile_of(cfg) -> str:
     """The physics profile a config runs, e.g. "robot=bez sim=default" or "robot=thesis_pd
-    sim=thesis"; a group whose values match none of its configs is shown as <closest>+changes."""
+    sim=thesis" (and "randomization=<name>" when its draws are on); a group whose values match none
+    of its configs is shown as <closest>+changes."""
     from bezlab.envs.factory import available, compose_config
 
     parts = []
-    for group in ("robot", "sim"):
+    randomized = bool(cfg.get("randomization") is not None and cfg.randomization.get("enabled", False))
+    for group in ("robot", "sim", "randomization") if randomized else ("robot", "sim"):
         mine = OmegaConf.to_container(cfg[group], resolve=True)
         best, fewest = None, None
         for name in available(group):
