@@ -16,7 +16,7 @@ experiment:
   parent: skills/kick_from_thesis_pd_steady
   init_from_parent: true
   change: "from kick_from_thesis_pd_steady's result (policy:kick): randomization=soft_ground"
-  note: "2 M frames, 9.0 min beside one training (one thread each, sim.nthread=1; AMD EPYC Zen 3, 2 vCPU, 2026-12-23), from policy:kick (init_from=policy:kick, its critic included), seed 0: eval seed 7 1.23 m/s, 10/10 accurate, fell 1/10; seed 1000 1.34, 9/10, fell 0/10; leg |da| 0.13. Held out (seed 7): strict_servo 1.07 m/s, 7/10, fell 3/10; low_friction 1.31, 9/10, fell 1/10; soft_contacts (in-distribution) 0.65 m/s, 1/10, fell 9/10 (policy:kick there: 1.40, 3/10, fell 8/10): slower everywhere and no steadier on the soft ground it trained on; not kept"
+  note: "Measured before 2026-12-23 with bezlab-eval keeping the run's randomisation on: the training-physics figures are on fresh draws of its ranges, the held-out ones on the profile scaled again by each draw (re-measure with today's bezlab-eval). 2 M frames, 9.0 min beside one training (one thread each, sim.nthread=1; AMD EPYC Zen 3, 2 vCPU, 2026-12-23), from policy:kick (init_from=policy:kick, its critic included), seed 0: eval seed 7 1.23 m/s, 10/10 accurate, fell 1/10; seed 1000 1.34, 9/10, fell 0/10; leg |da| 0.13. Held out (seed 7): strict_servo 1.07 m/s, 7/10, fell 3/10; low_friction 1.31, 9/10, fell 1/10; soft_contacts (in-distribution) 0.65 m/s, 1/10, fell 9/10 (policy:kick there: 1.40, 3/10, fell 8/10): slower everywhere and no steadier on the soft ground it trained on; not kept"
   claim: ""
   changes: [randomization]
 init_from: null  # the parent's result (init_from_parent)

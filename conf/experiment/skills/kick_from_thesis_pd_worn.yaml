@@ -17,7 +17,7 @@ experiment:
   parent: skills/kick_from_thesis_pd_steady
   init_from_parent: true
   change: "from kick_from_thesis_pd_steady's result (policy:kick): randomization=worn_servos"
-  note: "2 M frames, 8.5 min beside one training (one thread each, sim.nthread=1; AMD EPYC, 2 vCPU), from policy:kick (init_from=policy:kick, its critic included): eval seed 1000 1.43 m/s, 5/10 accurate, fell 2/10; seed 7 1.38, 2/10, fell 0/10; leg |da| 0.07, 3.7 % saturated. Held out (seed 7, in-distribution): strict_servo 1.11 m/s (80 %), 5/10, fell 2/10 (policy:kick: 1.37, 9/10, 3/10): one tired-servo fall fewer, bought with the kick's speed and aim in every physics; not kept"
+  note: "Measured before 2026-12-23 with bezlab-eval keeping the run's randomisation on: the training-physics figures are on fresh draws of its ranges, the held-out ones on the profile scaled again by each draw (re-measure with today's bezlab-eval). 2 M frames, 8.5 min beside one training (one thread each, sim.nthread=1; AMD EPYC, 2 vCPU), from policy:kick (init_from=policy:kick, its critic included): eval seed 1000 1.43 m/s, 5/10 accurate, fell 2/10; seed 7 1.38, 2/10, fell 0/10; leg |da| 0.07, 3.7 % saturated. Held out (seed 7, in-distribution): strict_servo 1.11 m/s (80 %), 5/10, fell 2/10 (policy:kick: 1.37, 9/10, 3/10): one tired-servo fall fewer, bought with the kick's speed and aim in every physics; not kept"
   claim: ""
   changes: [randomization]
 init_from: null  # the parent's result (init_from_parent)

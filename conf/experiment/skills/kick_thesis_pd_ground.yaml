@@ -16,7 +16,7 @@ experiment:
   parent: skills/kick_thesis_pd_smoother
   init_from_parent: true
   change: "from kick_thesis_pd_smoother's result: randomization=ground (floor friction and contact softness), 1.5 M frames"
-  note: "1.5 M frames, 33.5 min beside two or three trainings (AMD EPYC, one thread each), from kick_thesis_pd_smoother's run: eval seed 1000 1.85 m/s, 4/10 accurate, fell 1/10; seed 7 1.85, 3/10, fell 1/10, leg |da| 0.07; held out (seed 7): low_friction 1.24 m/s, 3/10, fell 3/10; soft_contacts 1.68, 0/10, fell 8/10 (in-distribution for this randomisation): the randomised ground cost the aim everywhere and did not stop the falls on soft ground; not kept"
+  note: "Measured before 2026-12-23 with bezlab-eval keeping the run's randomisation on: the training-physics figures are on fresh draws of its ranges, the held-out ones on the profile scaled again by each draw (re-measure with today's bezlab-eval). 1.5 M frames, 33.5 min beside two or three trainings (AMD EPYC, one thread each), from kick_thesis_pd_smoother's run: eval seed 1000 1.85 m/s, 4/10 accurate, fell 1/10; seed 7 1.85, 3/10, fell 1/10, leg |da| 0.07; held out (seed 7): low_friction 1.24 m/s, 3/10, fell 3/10; soft_contacts 1.68, 0/10, fell 8/10 (in-distribution for this randomisation): the randomised ground cost the aim everywhere and did not stop the falls on soft ground; not kept"
   claim: ""
   changes: [algo.critic_warmup, frames, randomization]
 init_from: null  # the parent's result (init_from_parent)

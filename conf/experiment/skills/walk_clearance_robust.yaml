@@ -15,7 +15,7 @@ experiment:
   parent: skills/walk_clearance
   init_from_parent: true
   change: "from walk_clearance's result: randomization=ground_and_servos, 2 M frames"
-  note: "2 M frames, 11.7 min beside two trainings (AMD EPYC, one thread each), from walk_clearance's run: eval seed 1000 0.538 m/s straight, 0.328 toward random goals, fell 0/10 and 1/10; seed 7 0.540 / 0.235, fell 0 and 2. Held out (seed 7, in-distribution): strict_servo 0.472 / 0.203, fell 3/10 and 3/10; soft_contacts 0.557 / 0.149, fell 8/10 and 5/10; low_friction 0.538 / 0.223, fell 0 and 1 (walk_clearance: 9/10 on tired servos, 2/10 on soft ground): the randomised servos halve the tired-servo falls as before, and the randomised ground brings the soft-ground falls back; slower everywhere; not kept"
+  note: "Measured before 2026-12-23 with bezlab-eval keeping the run's randomisation on: the training-physics figures are on fresh draws of its ranges, the held-out ones on the profile scaled again by each draw (re-measure with today's bezlab-eval). 2 M frames, 11.7 min beside two trainings (AMD EPYC, one thread each), from walk_clearance's run: eval seed 1000 0.538 m/s straight, 0.328 toward random goals, fell 0/10 and 1/10; seed 7 0.540 / 0.235, fell 0 and 2. Held out (seed 7, in-distribution): strict_servo 0.472 / 0.203, fell 3/10 and 3/10; soft_contacts 0.557 / 0.149, fell 8/10 and 5/10; low_friction 0.538 / 0.223, fell 0 and 1 (walk_clearance: 9/10 on tired servos, 2/10 on soft ground): the randomised servos halve the tired-servo falls as before, and the randomised ground brings the soft-ground falls back; slower everywhere; not kept"
   claim: ""
   changes: [init_from, randomization]
 init_from: null  # the parent's result (init_from_parent)

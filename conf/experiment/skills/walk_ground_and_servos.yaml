@@ -15,7 +15,7 @@ experiment:
   parent: skills/walk
   init_from_parent: false
   change: "from the shipped walk: randomization=ground_and_servos, straight goals, fall -60"
-  note: "3 M frames, 19.6 min beside one or two trainings and a helper: eval seed 1000 (training physics) 0.483 m/s straight, fell 6/10; random goals 0.335, fell 6/10 (the shipped walk there: 0.614 / 0.311, fell 0 and 1): the randomised ground and servos cost the nominal walk as randomization=robust did; not kept"
+  note: "Measured before 2026-12-23 with bezlab-eval keeping the run's randomisation on: the training-physics figures are on fresh draws of its ranges, the held-out ones on the profile scaled again by each draw (re-measure with today's bezlab-eval). 3 M frames, 19.6 min beside one or two trainings and a helper: eval seed 1000 (training physics) 0.483 m/s straight, fell 6/10; random goals 0.335, fell 6/10 (the shipped walk there: 0.614 / 0.311, fell 0 and 1): the randomised ground and servos cost the nominal walk as randomization=robust did; not kept"
   claim: ""
   changes: [algo.critic_warmup, curriculum.stages, init_from, randomization, frames, task.rewards]
 init_from: policy:walk

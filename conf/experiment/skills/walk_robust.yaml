@@ -14,7 +14,7 @@ experiment:
   parent: skills/walk
   init_from_parent: false
   change: "from the shipped walk: randomization=robust, half straight and half random goals"
-  note: "2 M frames, 26.5 min beside three trainings: 0.54 m/s straight, fell 6/10, random goals 0.24 m/s, fell 4/10, pitch 10.3 deg (eval seed 1000, training physics); the shipped walk: 0.61 / 0.25 m/s, fell 0/10, 1/10: not kept, the wide randomisation costs the nominal walk"
+  note: "Measured before 2026-12-23 with bezlab-eval keeping the run's randomisation on: the training-physics figures are on fresh draws of its ranges, the held-out ones on the profile scaled again by each draw (re-measure with today's bezlab-eval). 2 M frames, 26.5 min beside three trainings: 0.54 m/s straight, fell 6/10, random goals 0.24 m/s, fell 4/10, pitch 10.3 deg (eval seed 1000, training physics); the shipped walk: 0.61 / 0.25 m/s, fell 0/10, 1/10: not kept, the wide randomisation costs the nominal walk"
   claim: ""
   changes: [algo.critic_warmup, curriculum.stages, init_from, randomization, frames, task.params.goal_mode]
 init_from: policy:walk

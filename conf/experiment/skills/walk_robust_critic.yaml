@@ -17,7 +17,7 @@ experiment:
   parent: skills/walk_arrive_robust
   init_from_parent: false
   change: "walk_arrive_robust with a critic that reads the drawn physics, the true velocity and the sole contacts"
-  note: "2 M frames, 18.7 min beside two or three trainings (AMD EPYC, one thread each), from policy:walk: training physics, eval seed 1000 0.545 m/s straight, 0.356 toward random goals, fell 0/10 and 0/10; seed 7 0.558 / 0.350, fell 0 and 0 (walk_arrive_robust: 0.576 / 0.339). Held out (seed 7, in-distribution): strict_servo 0.464 / 0.264, fell 7/10 and 6/10; soft_contacts 0.431 / 0.232, fell 6/10 and 7/10; low_friction 0.611 / 0.325, fell 0 and 1 (walk_arrive_robust: 3/10 and 4/10, 8/10 and 5/10): the critic that knows the physics does not make the policy hold it; not kept"
+  note: "Measured before 2026-12-23 with bezlab-eval keeping the run's randomisation on: the training-physics figures are on fresh draws of its ranges, the held-out ones on the profile scaled again by each draw (re-measure with today's bezlab-eval). 2 M frames, 18.7 min beside two or three trainings (AMD EPYC, one thread each), from policy:walk: training physics, eval seed 1000 0.545 m/s straight, 0.356 toward random goals, fell 0/10 and 0/10; seed 7 0.558 / 0.350, fell 0 and 0 (walk_arrive_robust: 0.576 / 0.339). Held out (seed 7, in-distribution): strict_servo 0.464 / 0.264, fell 7/10 and 6/10; soft_contacts 0.431 / 0.232, fell 6/10 and 7/10; low_friction 0.611 / 0.325, fell 0 and 1 (walk_arrive_robust: 3/10 and 4/10, 8/10 and 5/10): the critic that knows the physics does not make the policy hold it; not kept"
   claim: ""
   changes: [init_from, algo.critic_warmup, task.critic_observations]
 init_from: policy:walk

@@ -16,7 +16,7 @@ experiment:
   parent: skills/walk_arrive_robust
   init_from_parent: false
   change: "walk_arrive_robust from policy:walk for 4 M frames instead of 2 M, servo kp drawn x 0.7-1.1"
-  note: "4 M frames, 34.7 min beside one or two trainings (AMD EPYC, one thread each), from policy:walk: training physics, eval seed 1000 0.562 m/s straight, 0.335 toward random goals, fell 1/10 and 2/10; seed 7 0.602 / 0.304, fell 0 and 3. Held out (seed 7, in-distribution): strict_servo 0.413 / 0.219, fell 7/10 and 7/10; soft_contacts 0.527 / 0.257, fell 8/10 and 3/10; low_friction 0.649 / 0.284, fell 0 and 2 (walk_arrive_robust, 2 M frames without the kp draw: 3/10 and 4/10, 8/10 and 5/10): longer and wider randomisation made the walk worse in every physics; not kept"
+  note: "Measured before 2026-12-23 with bezlab-eval keeping the run's randomisation on: the training-physics figures are on fresh draws of its ranges, the held-out ones on the profile scaled again by each draw (re-measure with today's bezlab-eval). 4 M frames, 34.7 min beside one or two trainings (AMD EPYC, one thread each), from policy:walk: training physics, eval seed 1000 0.562 m/s straight, 0.335 toward random goals, fell 1/10 and 2/10; seed 7 0.602 / 0.304, fell 0 and 3. Held out (seed 7, in-distribution): strict_servo 0.413 / 0.219, fell 7/10 and 7/10; soft_contacts 0.527 / 0.257, fell 8/10 and 3/10; low_friction 0.649 / 0.284, fell 0 and 2 (walk_arrive_robust, 2 M frames without the kp draw: 3/10 and 4/10, 8/10 and 5/10): longer and wider randomisation made the walk worse in every physics; not kept"
   claim: ""
   changes: [init_from, algo.critic_warmup, frames, randomization.kp]
 init_from: policy:walk

@@ -18,7 +18,7 @@ experiment:
   parent: skills/walk_thesis_pd_clearance
   init_from_parent: true
   change: "from walk_thesis_pd_clearance's result: randomization=ground, 2 M frames"
-  note: "2 M frames, 30.8 min beside one or two trainings (AMD EPYC, one thread each), from walk_thesis_pd_clearance's run: eval seed 1000 0.916 m/s straight, 0.429 toward random goals, fell 0/10 and 1/10; seed 7 0.904 / 0.440, fell 0 and 1; leg |da| 0.39, 22.5 % saturated. Held out (seed 7, in-distribution): soft_contacts 0.546 / 0.315, fell 6/10 and 5/10 (walk_thesis_pd_clearance: 0.172 / 0.106, 10/10 and 9/10); low_friction 0.804 / 0.371, fell 1 and 1: the randomised ground takes a few soft-ground falls away and costs 5 % of the straight speed and 15-20 % toward random goals; not kept"
+  note: "Measured before 2026-12-23 with bezlab-eval keeping the run's randomisation on: the training-physics figures are on fresh draws of its ranges, the held-out ones on the profile scaled again by each draw (re-measure with today's bezlab-eval). 2 M frames, 30.8 min beside one or two trainings (AMD EPYC, one thread each), from walk_thesis_pd_clearance's run: eval seed 1000 0.916 m/s straight, 0.429 toward random goals, fell 0/10 and 1/10; seed 7 0.904 / 0.440, fell 0 and 1; leg |da| 0.39, 22.5 % saturated. Held out (seed 7, in-distribution): soft_contacts 0.546 / 0.315, fell 6/10 and 5/10 (walk_thesis_pd_clearance: 0.172 / 0.106, 10/10 and 9/10); low_friction 0.804 / 0.371, fell 1 and 1: the randomised ground takes a few soft-ground falls away and costs 5 % of the straight speed and 15-20 % toward random goals; not kept"
   claim: ""
   changes: [randomization]
 init_from: null  # the parent's result (init_from_parent)

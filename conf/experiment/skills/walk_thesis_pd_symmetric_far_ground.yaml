@@ -19,7 +19,7 @@ experiment:
   parent: skills/walk_thesis_pd_symmetric_narrow
   init_from_parent: true
   change: "from walk_thesis_pd_symmetric_narrow's result (policy:walk_thesis_pd): the straight goal 8 m ahead instead of 2 m and randomization=ground (floor friction 0.45-1.1x, contact time 0.8-3x), 2 M frames"
-  note: "not trained: skills/walk_thesis_pd_symmetric_far_steady_ground (randomization=ground on top of far_steady, fall -300) fell 8/10 toward the 2 m goal (seed 7), so this one, the same ground with the cheaper fall -30, was left untried (2026-12-22)"
+  note: "Measured before 2026-12-23 with bezlab-eval keeping the run's randomisation on: the training-physics figures are on fresh draws of its ranges, the held-out ones on the profile scaled again by each draw (re-measure with today's bezlab-eval). not trained: skills/walk_thesis_pd_symmetric_far_steady_ground (randomization=ground on top of far_steady, fall -300) fell 8/10 toward the 2 m goal (seed 7), so this one, the same ground with the cheaper fall -30, was left untried (2026-12-22)"
   claim: ""
   changes: [task.params.distance, frames, algo.init_from_std, randomization]
 init_from: null  # the parent's result (init_from_parent)

@@ -17,7 +17,7 @@ experiment:
   parent: skills/walk_thesis_pd_symmetric_far_steady
   init_from_parent: true
   change: "from walk_thesis_pd_symmetric_far_steady's result: randomization=ground"
-  note: "2026-12-22, AMD EPYC 2 vCPU, 2.0 M frames, 24.0 min beside one other training, seed 0, from skills/walk_thesis_pd_symmetric_far_steady's run. Seed 7: 1.064 / 0.383 m/s, fell 8/10 and 3/10, walking on 8/10; seed 1000: 1.104 / 0.487, fell 8 / 0, walking on 8/10. Randomised ground fells it in the training physics, as before (walk_thesis_pd_symmetric_ground): not kept"
+  note: "Measured before 2026-12-23 with bezlab-eval keeping the run's randomisation on: the training-physics figures are on fresh draws of its ranges, the held-out ones on the profile scaled again by each draw (re-measure with today's bezlab-eval). 2026-12-22, AMD EPYC 2 vCPU, 2.0 M frames, 24.0 min beside one other training, seed 0, from skills/walk_thesis_pd_symmetric_far_steady's run. Seed 7: 1.064 / 0.383 m/s, fell 8/10 and 3/10, walking on 8/10; seed 1000: 1.104 / 0.487, fell 8 / 0, walking on 8/10. Randomised ground fells it in the training physics, as before (walk_thesis_pd_symmetric_ground): not kept"
   claim: ""
   changes: [randomization]
 init_from: null  # the parent's result (init_from_parent)
