@@ -15,7 +15,7 @@ experiment:
   parent: skills/kick_from_thesis_pd_steady
   init_from_parent: true
   change: "from kick_from_thesis_pd_steady's result (policy:kick): randomization=tired_worn_soft (tired, worn servos and soft ground)"
-  note: ""
+  note: "2026-12-23, AMD EPYC (Zen 3, family 25 model 1) 2 vCPU, 2.0 M frames, 16.9 min beside one training (one thread each), seed 0, from policy:kick (init_from=policy:kick). Evaluated without its randomisation (bezlab-eval's default). Seed 7: 1.47 m/s, 8/10 accurate, fell 2/10; seed 1000: 1.44, 9/10, fell 1/10; leg |da| 0.167-0.174, 2.4-3.0 % saturated. Held out (seed 7; strict_servo and soft_contacts inside its draws): strict_servo 1.13 (77 %), 8/10, fell 5/10; low_friction 1.47, 7/10, fell 0/10; soft_contacts 1.21 (83 %), 5/10, fell 4/10. Worse than the soft ground alone (kick_from_thesis_pd_soft: 1.53, 8/10, fell 0; soft 10/10 and no fall) on every profile, rougher than the 0.10 reference: not kept"
   claim: ""
   changes: [randomization]
 init_from: null  # the parent's result (init_from_parent)
