@@ -14,7 +14,7 @@ experiment:
   parent: skills/walk_symmetric_tired_worn_soft
   init_from_parent: false
   change: "walk_symmetric_tired_worn_soft on slippery ground too: randomization=tired_worn_ground"
-  note: ""
+  note: "2026-12-23, AMD EPYC (Zen 3, family 25 model 1) 2 vCPU, 4.0 M frames, 27.5 min beside one training (one thread each, sim.nthread=1), seed 0, from policy:walk; evaluated without its randomisation (bezlab-eval's default). Seed 7: 0.619 / 0.383 m/s, fell 0 / 0; seed 1000: 0.618 / 0.394, fell 0 / 0; walking on 0.651, fell 0/10; pitch 5.3 degrees; leg |da| 0.100, 0.1 % saturated. Held out (seed 7; every profile inside its draws): strict_servo 0.483 / 0.325 (78 % / 85 %), fell 0 / 0, walking on 0/10; low_friction 0.599 / 0.278 (97 % / 73 %), fell 0 / 1, walking on 0/10; soft_contacts 0.741 / 0.331 (120 % / 86 %), fell 0 / 1, walking on 0/10. No more than one fall in ten anywhere (the first walk here), but under 0.4 toward random goals in the training physics and under 80 % of two speeds held out (tired servos straight, slippery ground toward random goals): not shipped; it costs policy:walk 21 % of its straight speed"
   claim: ""
   changes: [randomization]
 init_from: policy:walk  # walk_symmetric_steady's result
