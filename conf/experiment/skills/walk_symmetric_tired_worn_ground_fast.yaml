@@ -13,7 +13,7 @@ experiment:
   parent: skills/walk_symmetric_tired_worn_ground
   init_from_parent: true
   change: "from walk_symmetric_tired_worn_ground's result: velocity_forward weight 2 -> 3, 1.5 M frames"
-  note: ""
+  note: "2026-12-23, AMD EPYC (Zen 3, family 25 model 1) 2 vCPU, 1.5 M frames, 10.5 min beside one training (one thread each, sim.nthread=1), seed 0, from walk_symmetric_tired_worn_ground's run (init_from=its checkpoint; 5.5 M frames from policy:walk in all); evaluated without its randomisation (bezlab-eval's default). Seed 7: 0.660 / 0.408 m/s, fell 0 / 0; seed 1000: 0.666 / 0.436, fell 0 / 0; seed 2, 40 attempts: 0.664 / 0.491, fell 0 / 0; walking on 0.707, fell 0/10; pitch 4.3 degrees; leg |da| 0.103, 0.7 % saturated. Held out (seed 7; every profile inside its draws): strict_servo 0.565 / 0.365 (86 % / 89 %), fell 0 / 0; low_friction 0.625 / 0.346 (95 % / 85 %), fell 0 / 0; soft_contacts 0.820 / 0.430 (124 % / 105 %), fell 0 / 0 (walking on 10/10). Seed 2, 40 attempts: strict_servo 0.568 / 0.426, fell 0 / 3; low_friction 0.625 / 0.412, fell 0 / 4; soft_contacts 0.816 / 0.521, fell 0 / 1 (walking on 40/40). Every default-servo walk target of issue 12 met, training and held-out physics, on seeds 7 and 2; it costs policy:walk 15 % of its straight speed and 12 % toward random goals, and its |da| is 0.003 over the 0.10 reference. Shipped as policy:walk_sturdy"
   claim: ""
   changes: [frames, init_from, task.rewards.velocity_forward.weight]
 init_from: null  # the parent's result (init_from_parent)
