@@ -61,17 +61,11 @@ def test_contact_depth_script_finds_soft_ground_deeper_and_hard_ground_shallower
 
 
 def _steps(env, actor, n=40):
-    """The torso's path over n control steps of the deterministic policy."""
+    """The observations over n control steps of the deterministic policy (TorchRL's rollout)."""
     from torchrl.envs.utils import ExplorationType, set_exploration_type
 
-    td, path = env.reset(), []
     with set_exploration_type(ExplorationType.DETERMINISTIC), torch.no_grad():
-        for _ in range(n):
-            td["action"] = actor(td)["action"]
-            out = env.step(td)
-            path.append(env.state.torso_pos.clone())
-            td = env.step_mdp(out)
-    return torch.stack(path)
+        return env.rollout(n, actor, break_when_any_done=False)["next", "observation"]
 
 
 def test_evaluation_runs_without_the_training_randomisation_unless_asked(tmp_path):
