@@ -15,7 +15,7 @@ experiment:
   parent: skills/kick_from_thesis_pd_soft
   init_from_parent: true
   change: "from kick_from_thesis_pd_soft's result: randomization=tired_worn_ground"
-  note: ""
+  note: "2026-12-23, AMD EPYC (Zen 3, family 25 model 1) 2 vCPU, 2.0 M frames, 11.9 min beside one training (one thread each, sim.nthread=1), seed 0, from kick_from_thesis_pd_soft's run (init_from=its checkpoint: 4 M frames from policy:kick in all); evaluated without its randomisation. Seed 1000 (the end-of-run evaluation): 1.27 m/s, 3/10 accurate, fell 0/10; leg |da| 0.173, 1.6 % saturated. The servos drawn after the ground lost the aim (kick_from_thesis_pd_soft: 8/10 there) and a sixth of the speed: not kept, the held-out profiles not measured"
   claim: ""
   changes: [randomization]
 init_from: null  # the parent's result (init_from_parent)
