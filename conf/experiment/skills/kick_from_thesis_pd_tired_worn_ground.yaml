@@ -17,7 +17,7 @@ experiment:
   change: "kick_from_thesis_pd_tired_worn_soft on slippery ground too (randomization=tired_worn_ground), 4 M frames"
   note: "2026-12-23, AMD EPYC (Zen 3, family 25 model 1) 2 vCPU, 4.0 M frames, 23.4 min beside one training (one thread each, sim.nthread=1), seed 0, from policy:kick; evaluated without its randomisation. Seed 7: 1.55 m/s, 9/10 accurate, fell 2/10; seed 1000: 1.60, 10/10, fell 1/10; leg |da| 0.075-0.076 (smoother than policy:kick), 5.9-6.4 % saturated. Held out (seed 7; every profile inside its draws): strict_servo 1.35 (87 %), 8/10, fell 6/10; low_friction 1.62, 10/10, fell 1/10; soft_contacts 1.55 (100 %), 2/10, fell 6/10. In training a quarter to a third of the episodes still ended in a fall at the end (term_rate/fall 0.22-0.35 over the run, 0.51 in its first eighth): the kick does not learn to stay up on the drawn servos and ground from its state alone; not kept"
   claim: ""
-  changes: [randomization, frames]
+  changes: [randomization, frames, init_from]
 init_from: policy:kick  # kick_from_thesis_pd_steady's result
 algo:
   critic_warmup: 10
