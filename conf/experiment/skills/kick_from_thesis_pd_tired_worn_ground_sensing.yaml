@@ -17,7 +17,7 @@ experiment:
   parent: skills/kick_from_thesis_pd_tired_worn_ground
   init_from_parent: false
   change: "kick_from_thesis_pd_tired_worn_ground with the servo error history observed and the drawn physics in the critic"
-  note: ""
+  note: "2026-12-23, AMD EPYC (Zen 3, family 25 model 1) 2 vCPU, 4.0 M frames, 16.6 min alone on both cores with its evaluation (/usr/bin/time), seed 0, from policy:kick widened for the new term, its critic fresh; evaluated without its randomisation. Seed 1000: 1.22 m/s, 4/10 accurate, fell 2/10; seed 7: 1.26, fell 5/10; leg |da| 0.068. Held out (seed 7): strict_servo 1.15, fell 1/10; soft_contacts 1.05, fell 6/10. With the fresh critic the kick fell in 87-95 % of its training episodes for the first half of the run (term_rate/fall; 36 % at the end) and never won back its aim or speed: not kept. The observation and the critic changed together, so which of the two cost it is not separated"
   claim: ""
   changes: [algo.critic_warmup, task.observations.servo_error_history, task.critic_observations.physics]
 init_from: policy:kick  # kick_from_thesis_pd_steady's result
