@@ -16,7 +16,7 @@ experiment:
   parent: skills/kick_from_thesis_pd_tired_worn_ground
   init_from_parent: false
   change: "kick_from_thesis_pd_tired_worn_ground with the servo error history observed"
-  note: ""
+  note: "2026-12-23, AMD EPYC (Zen 3, family 25 model 1) 2 vCPU, 4.0 M frames, 15.2 min alone on both cores with its evaluation (/usr/bin/time), seed 0, from policy:kick widened for the new term (its critic kept); evaluated without its randomisation. Seed 7: 0.87 m/s, 5/10 accurate, fell 5/10; seed 1000: 0.84, 6/10, fell 5/10; leg |da| 0.133. Held out (seed 7): strict_servo 0.77, 7/10, fell 7/10; low_friction 1.07, 9/10, fell 1/10; soft_contacts 0.90, 7/10, fell 3/10. Training episodes fell 22-63 % of the time over the run (term_rate/fall, 36 % at the end), as without the history; the kick lost half its speed: not kept"
   claim: ""
   changes: [task.observations.servo_error_history]
 init_from: policy:kick  # kick_from_thesis_pd_steady's result
