@@ -46,23 +46,39 @@ def mlp(obs_dim: int, out: int, algo: Mapping) -> MLP:
     return net
 
 
-def widen_observation(state: Mapping, module: nn.Module, old_dim: int, new_dim: int) -> dict:
+def widen_observation(state: Mapping, module: nn.Module, old_dim: int, new_dim: int,
+                      privileged: tuple[int, int] | None = None) -> dict:
     """`state` (of a network that read an observation of `old_dim` values) fitted to `module`,
     which reads `new_dim`: the observation terms added after the old ones get normaliser mean 0
     and variance 1 and zero input weights, so the widened network computes what the old one did
-    and learns to use the new inputs from there. A tensor whose last axis held the observation
-    (the normaliser's statistics, the first layer's weights; a privileged critic's extra inputs
-    after it) gets the new columns at `old_dim`; the others must fit as they are."""
-    own, added, out = module.state_dict(), new_dim - old_dim, {}
+    and learns to use the new inputs from there. A privileged critic reads the observation, then
+    its own inputs: `privileged` (old, new) widens those the same way, its added terms appended
+    after its old ones. A tensor whose last axis held one of the two inputs or both (a
+    normaliser's statistics, the first layer's weights) gets the new columns at the end of each
+    block; the others must fit as they are."""
+    blocks = [(old_dim, new_dim)] + ([privileged] if privileged else [])
+    layouts = [blocks] + [[block] for block in blocks]  # the first layer reads both, a normaliser one
+    own, out = module.state_dict(), {}
     for key, value in state.items():
         target = own.get(key)
-        if (target is not None and target.shape != value.shape and value.dim() in (1, 2)
-                and value.shape[:-1] == target.shape[:-1] and value.shape[-1] >= old_dim
-                and target.shape[-1] - value.shape[-1] == added):
-            fill = torch.full((*value.shape[:-1], added), 1.0 if key.endswith(".var") else 0.0, dtype=value.dtype)
-            value = torch.cat([value[..., :old_dim], fill, value[..., old_dim:]], dim=-1)
+        if target is not None and target.shape != value.shape and value.dim() in (1, 2) \
+                and value.shape[:-1] == target.shape[:-1]:
+            layout = next((lay for lay in layouts if sum(o for o, _ in lay) == value.shape[-1]
+                           and sum(n for _, n in lay) == target.shape[-1]), None)
+            if layout is not None:
+                value = _with_new_columns(value, layout, 1.0 if key.endswith(".var") else 0.0)
         out[key] = value
     return out
+
+
+def _with_new_columns(value: torch.Tensor, layout: list[tuple[int, int]], fill: float) -> torch.Tensor:
+    """`value`'s last axis, read as blocks of the layout's old sizes, each block padded with
+    `fill` to its new size."""
+    parts, start = [], 0
+    for old, new in layout:
+        parts += [value[..., start:start + old], torch.full((*value.shape[:-1], new - old), fill, dtype=value.dtype)]
+        start += old
+    return torch.cat(parts, dim=-1)
 
 
 def set_policy_std(actor: nn.Module, std: float) -> None:

@@ -24,21 +24,46 @@ def load_weights(module: torch.nn.Module, state: dict, source: str) -> None:
 
 def widened_start(start: dict, cfg: DictConfig, obs_dim: int, actor, critic) -> dict:
     """The init_from checkpoint `start` as it is, or, where this config adds observation terms
-    after the ones it was trained with, with its networks widened to read them (each new input
-    at zero weight: the policy starts as it was). Other changes to the observation are refused
-    by `load_weights`, as before."""
+    after the ones it was trained with (the policy's, or the privileged critic's), with its
+    networks widened to read them (each new input at zero weight: the policy and its values
+    start as they were). Other changes to the observation are refused by `load_weights`, as before."""
     old_dim = int(start.get("obs_dim", obs_dim))
-    old_terms = list(((start.get("config") or {}).get("task") or {}).get("observations") or [])
-    new_terms = list(cfg.task.observations)
-    if old_dim == obs_dim or not old_terms or new_terms[:len(old_terms)] != old_terms:
+    old_cfg = (start.get("config") or {}).get("task") or {}
+    added = _appended(old_cfg.get("observations"), cfg.task.observations) and old_dim != obs_dim
+    privileged = _privileged_dims(start.get("critic"), critic)
+    added_privileged = (privileged is not None and privileged[0] != privileged[1]
+                        and _appended(old_cfg.get("critic_observations"), cfg.task.get("critic_observations")))
+    if not added and not added_privileged:
         return start
     start = dict(start)
-    start["actor"] = widen_observation(start["actor"], actor, old_dim, obs_dim)
-    if "critic" in start:
-        start["critic"] = widen_observation(start["critic"], critic, old_dim, obs_dim)
-    log.info("init_from=%s: observation terms %s added after its own; their inputs start at zero weight",
-             cfg.init_from, new_terms[len(old_terms):])
+    if added:
+        start["actor"] = widen_observation(start["actor"], actor, old_dim, obs_dim)
+        log.info("init_from=%s: observation terms %s added after its own; their inputs start at zero weight",
+                 cfg.init_from, list(cfg.task.observations)[len(old_cfg["observations"]):])
+    if "critic" in start and (added or added_privileged):
+        new_dim = obs_dim if added else old_dim
+        start["critic"] = widen_observation(start["critic"], critic, old_dim, new_dim, privileged)
+        if added_privileged:
+            log.info("init_from=%s: critic observation terms %s added after its own; their inputs start at zero weight",
+                     cfg.init_from, list(cfg.task.critic_observations)[len(old_cfg["critic_observations"]):])
     return start
+
+
+def _appended(old_terms, new_terms) -> bool:
+    """Whether `new_terms` are `old_terms` with more after them."""
+    old_terms, new_terms = list(old_terms or []), list(new_terms or [])
+    return bool(old_terms) and len(new_terms) > len(old_terms) and new_terms[:len(old_terms)] == old_terms
+
+
+def _privileged_dims(start_critic: dict | None, critic) -> tuple[int, int] | None:
+    """(old, new) input sizes of a privileged critic's own inputs, read from its normaliser in the
+    checkpoint and in this run's critic; None where either critic has none."""
+    norm = getattr(critic, "extra_norms", {}).get("critic_observation")
+    if norm is None or not start_critic:
+        return None
+    prefix = next(name for name, module in critic.named_modules() if module is norm)
+    old = start_critic.get(f"{prefix}.mean")
+    return None if old is None else (old.shape[-1], norm.mean.shape[-1])
 
 
 def fits(module: torch.nn.Module, state: dict) -> bool:
