@@ -193,7 +193,8 @@ def test_episode_tracker_reports_which_termination_ended_the_episodes():
     assert out["episode/term_rate/goal_reached"] == pytest.approx(1 / 3)
 
 
-def test_a_privileged_critic_widened_for_added_critic_terms_values_as_before():
+@pytest.mark.parametrize("skill", ["kick", "walk"])  # a privileged critic (lin_vel, foot_contacts) / a plain one
+def test_a_critic_widened_for_added_critic_terms_values_as_before(skill):
     from omegaconf import OmegaConf
     from tensordict.nn import InteractionType, set_interaction_type
 
@@ -202,29 +203,30 @@ def test_a_privileged_critic_widened_for_added_critic_terms_values_as_before():
     from bezlab.nn.models import make_actor_critic
     from bezlab.training.warm_start import load_weights, widened_start
 
-    start = checkpoint.load(str(policies.path("kick")))  # its critic reads lin_vel and foot_contacts too
+    start = checkpoint.load(str(policies.path(skill)))
     cfg = OmegaConf.create(start["config"])
     cfg.num_envs = 1
     old_privileged = env_from_config(cfg).privileged_dim
-    cfg.task.critic_observations["imu_accel"] = {}
+    cfg.task.critic_observations = dict(cfg.task.get("critic_observations") or {}, imu_accel={})
     env = env_from_config(cfg)
     assert env.privileged_dim == old_privileged + 3 and env.obs_dim == start["obs_dim"]
     actor, critic, _ = make_actor_critic(env.obs_dim, env.action_spec, cfg.algo, env.privileged_dim)
     old_actor, old_critic, _ = make_actor_critic(env.obs_dim, env.action_spec, cfg.algo, old_privileged)
-    load_weights(old_critic, start["critic"], "kick")
+    load_weights(old_critic, start["critic"], skill)
     wide = widened_start(start, cfg, env.obs_dim, actor, critic)
-    load_weights(actor, wide["actor"], "kick widened")
-    load_weights(critic, wide["critic"], "kick widened")
+    load_weights(actor, wide["actor"], f"{skill} widened")
+    load_weights(critic, wide["critic"], f"{skill} widened")
     obs, privileged = torch.randn(64, env.obs_dim), torch.randn(64, old_privileged)
+    old_in = TensorDict(observation=obs, batch_size=[64], **({"critic_observation": privileged} if old_privileged else {}))
+    new_in = TensorDict(observation=obs, batch_size=[64],  # any acceleration at all
+                        critic_observation=torch.cat([privileged, 5 * torch.randn(64, 3)], dim=-1))
     with torch.no_grad(), set_interaction_type(InteractionType.DETERMINISTIC):
-        old_v = old_critic(TensorDict(observation=obs, critic_observation=privileged, batch_size=[64]))["state_value"]
-        new_v = critic(TensorDict(observation=obs, batch_size=[64],  # any acceleration at all
-                                  critic_observation=torch.cat([privileged, 5 * torch.randn(64, 3)], dim=-1)))["state_value"]
+        old_v, new_v = old_critic(old_in)["state_value"], critic(new_in)["state_value"]
     assert torch.allclose(new_v, old_v, atol=1e-5)
     assert not torch.allclose(old_v, old_v.mean())  # the values vary: the comparison reads them
-    # a critic term put before the old ones is no addition: the critic starts fresh, as before
-    cfg.task.critic_observations = {"imu_accel": {}, "lin_vel": {}, "foot_contacts": {}}
-    assert widened_start(start, cfg, env.obs_dim, actor, critic) is start
+    if old_privileged:  # a critic term put before the old ones is no addition: the critic starts fresh, as before
+        cfg.task.critic_observations = {"imu_accel": {}, "lin_vel": {}, "foot_contacts": {}}
+        assert widened_start(start, cfg, env.obs_dim, actor, critic) is start
 
 
 def test_a_policy_widened_for_added_observation_terms_acts_as_before_whatever_they_read():

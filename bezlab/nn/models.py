@@ -71,6 +71,22 @@ def widen_observation(state: Mapping, module: nn.Module, old_dim: int, new_dim: 
     return out
 
 
+def privileged_from_plain(state: Mapping, critic: nn.Module) -> dict:
+    """The state of a plain critic from `make_actor_critic` (normaliser, value network) fitted to
+    the privileged `critic` made there, which reads its own inputs after the observation: the
+    value network moves one place on, reads the new inputs at zero weight (it values every state
+    as before), and the privileged normaliser starts as `critic` has it (mean 0, variance 1)."""
+    own = critic.state_dict()
+    plain, privileged, value = "module.1.", "module.1.", "module.2."  # the layout make_actor_critic builds
+    out = {key: v for key, v in own.items() if key.startswith(privileged)}
+    for key, v in state.items():
+        out[value + key[len(plain):] if key.startswith(plain) else key] = v
+    first = value + "module.0.weight"
+    added = critic.extra_norms["critic_observation"].mean.shape[-1]
+    out[first] = torch.cat([out[first], out[first].new_zeros(out[first].shape[0], added)], dim=-1)
+    return out
+
+
 def _with_new_columns(value: torch.Tensor, layout: list[tuple[int, int]], fill: float) -> torch.Tensor:
     """`value`'s last axis, read as blocks of the layout's old sizes, each block padded with
     `fill` to its new size."""

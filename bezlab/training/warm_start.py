@@ -8,7 +8,7 @@ import logging
 import torch
 from omegaconf import DictConfig
 
-from bezlab.nn.models import set_policy_std, widen_observation
+from bezlab.nn.models import privileged_from_plain, set_policy_std, widen_observation
 
 log = logging.getLogger("bezlab.train")
 
@@ -31,6 +31,12 @@ def widened_start(start: dict, cfg: DictConfig, obs_dim: int, actor, critic) -> 
     old_cfg = (start.get("config") or {}).get("task") or {}
     added = _appended(old_cfg.get("observations"), cfg.task.observations) and old_dim != obs_dim
     privileged = _privileged_dims(start.get("critic"), critic)
+    if privileged is not None and privileged[0] == 0 and not old_cfg.get("critic_observations"):
+        # a plain critic given privileged inputs: the same values, the new inputs at zero weight
+        start = dict(start, critic=privileged_from_plain(start["critic"], critic))
+        log.info("init_from=%s: its critic now reads %s too, at zero weight", cfg.init_from,
+                 list(cfg.task.critic_observations))
+        privileged = (privileged[1], privileged[1])
     added_privileged = (privileged is not None and privileged[0] != privileged[1]
                         and _appended(old_cfg.get("critic_observations"), cfg.task.get("critic_observations")))
     if not added and not added_privileged:
@@ -57,13 +63,13 @@ def _appended(old_terms, new_terms) -> bool:
 
 def _privileged_dims(start_critic: dict | None, critic) -> tuple[int, int] | None:
     """(old, new) input sizes of a privileged critic's own inputs, read from its normaliser in the
-    checkpoint and in this run's critic; None where either critic has none."""
+    checkpoint (0 where it had none) and in this run's critic; None where this one has none."""
     norm = getattr(critic, "extra_norms", {}).get("critic_observation")
     if norm is None or not start_critic:
         return None
     prefix = next(name for name, module in critic.named_modules() if module is norm)
     old = start_critic.get(f"{prefix}.mean")
-    return None if old is None else (old.shape[-1], norm.mean.shape[-1])
+    return (0 if old is None else old.shape[-1]), norm.mean.shape[-1]
 
 
 def fits(module: torch.nn.Module, state: dict) -> bool:
