@@ -18,7 +18,7 @@ experiment:
   parent: skills/kick_from_thesis_pd_tired_worn_ground
   init_from_parent: false
   change: "kick_from_thesis_pd_tired_worn_ground with the drawn physics in its critic (widened from policy:kick's)"
-  note: ""
+  note: "2026-12-23, AMD EPYC (Zen 3, family 25 model 1) 2 vCPU, 4.0 M frames, 23.2 min beside one training (one thread each, sim.nthread=1; 23.5 min with its evaluation, /usr/bin/time), seed 0, from policy:kick, its critic widened for the draws; evaluated without its randomisation. Seed 7: 1.79 m/s, 10/10 accurate, fell 2/10; seed 1000: 1.83, 10/10, fell 1/10; seed 2, 40 attempts: 1.78, 40/40, fell 4/40; leg |da| 0.117-0.119 (policy:kick 0.087), 7.0-8.0 % saturated. Held out (seed 7; every profile inside its draws): strict_servo 1.45 (81 %), 9/10, fell 4/10; low_friction 1.70, 10/10, fell 1/10; soft_contacts 1.71 (96 %), 10/10, fell 3/10. Seed 2, 40 attempts: strict_servo 1.48 (83 %), 37/40, fell 12/40 (37/40 within 5 s); low_friction 1.70, 40/40, fell 0/40; soft_contacts 1.73, 39/40, fell 8/40: soft and slippery ground held (at most one extra fall in 10), tired servos not (two extra). In training term_rate/fall 0.17-0.22 over its last fifth (kick_from_thesis_pd_tired_worn_ground, the same without the draws in its critic: 0.23-0.39). Training seed 1 (26.9 min beside one): seed 7 1.57, 6/10 accurate, fell 0/10 (1000: 1.54, 6/10, fell 1/10); strict_servo 1.42 (91 %), 6/10, fell 1/10; low_friction 1.55, 7/10, fell 1/10; soft_contacts 1.39 (89 %), 6/10, fell 2/10: steadier on tired servos, its aim lost. Rougher than the 0.10 reference and neither seed meets every target: not kept"
   claim: ""
   changes: [task.critic_observations.physics]
 init_from: policy:kick  # kick_from_thesis_pd_steady's result

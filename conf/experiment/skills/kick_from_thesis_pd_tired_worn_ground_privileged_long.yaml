@@ -17,7 +17,7 @@ experiment:
   parent: skills/kick_from_thesis_pd_tired_worn_ground_privileged
   init_from_parent: true
   change: "from kick_from_thesis_pd_tired_worn_ground_privileged's result, 4 M frames more in the same draws"
-  note: ""
+  note: "2026-12-23, AMD EPYC (Zen 3, family 25 model 1) 2 vCPU, 4.0 M frames more (8 M from policy:kick), 27.2 min beside one training (one thread each, sim.nthread=1), seed 0, from kick_from_thesis_pd_tired_worn_ground_privileged's run (init_from=<its checkpoint.pt>); evaluated without its randomisation. Seed 7: 1.30 m/s, 4/10 accurate, fell 1/10; seed 1000: 1.24, 1/10, fell 0/10; leg |da| 0.098-0.099. Its training episodes fell more than where it started for its first half (term_rate/fall 0.48-0.71, from 0.17-0.22 at its parent's end; 0.24 at its end), and the kick lost its speed and aim: not kept"
   claim: ""
   changes: [init_from]
 init_from: null  # the parent's result (init_from_parent)

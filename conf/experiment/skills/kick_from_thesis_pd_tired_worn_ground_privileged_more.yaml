@@ -16,7 +16,7 @@ experiment:
   parent: skills/kick_from_thesis_pd_tired_worn_ground
   init_from_parent: true
   change: "from kick_from_thesis_pd_tired_worn_ground's result, 4 M frames more, the drawn physics in its critic"
-  note: ""
+  note: "2026-12-23, AMD EPYC (Zen 3, family 25 model 1) 2 vCPU, 4.0 M frames more (8 M from policy:kick), 23.6 min beside one training (one thread each, sim.nthread=1), seed 0, from kick_from_thesis_pd_tired_worn_ground's run (init_from=<its checkpoint.pt>), its critic widened for the draws; evaluated without its randomisation. Seed 7: 1.39 m/s, 8/10 accurate, fell 3/10; seed 1000: 1.61, 10/10, fell 2/10; leg |da| 0.125-0.129. Held out (seed 7): strict_servo 1.11 (80 %), 7/10, fell 7/10; low_friction 1.46, 8/10, fell 1/10; soft_contacts 1.46, 5/10, fell 6/10. Its training episodes fell in 30-57 % (term_rate/fall; its parent ended at 0.26-0.39): slower and no steadier than its parent; not kept"
   claim: ""
   changes: [task.critic_observations.physics, init_from]
 init_from: null  # the parent's result (init_from_parent)
