@@ -19,7 +19,7 @@ experiment:
   parent: skills/walk_thesis_pd_symmetric_ground
   init_from_parent: false
   change: "walk_thesis_pd_symmetric_ground with the drawn ground in its critic (policy:walk_thesis_pd's critic widened for it)"
-  note: ""
+  note: "2026-12-23, AMD EPYC (Zen 3, family 25 model 1) 2 vCPU, 1.5 M frames, 19.4 min beside one training (one thread each, sim.nthread=1), seed 0, from policy:walk_thesis_pd, its plain critic given the draws at zero weight; evaluated without its randomisation. Seed 7: 0.999 / 0.553 m/s, fell 0 / 0; seed 1000: 0.998 / 0.585, fell 0 / 1; leg |da| 0.34; walking on 1.19 m/s, fell 10/10 as its parent. Held out (seed 7, both inside its draws): low_friction 0.923 / 0.482 (92 % / 87 %), fell 2 / 1; soft_contacts 1.065 / 0.480 (107 % / 87 %), fell 4 / 1. Against walk_thesis_pd_symmetric_ground (the same without the draws in its critic: soft_contacts fell 6 / 3, low_friction 0 / 1): two straight falls fewer on soft ground and its random-goal speed kept there, two more on slippery ground; neither held: not kept"
   claim: ""
   changes: [task.critic_observations, init_from]
 init_from: policy:walk_thesis_pd  # walk_thesis_pd_symmetric_narrow's result, as the parent's
