@@ -18,7 +18,7 @@ experiment:
   parent: skills/kick_from_thesis_pd_tired_worn_ground_privileged
   init_from_parent: false
   change: "kick_from_thesis_pd_tired_worn_ground_privileged in one run of 6 M frames from policy:kick"
-  note: ""
+  note: "2026-12-23, AMD EPYC (Zen 3, family 25 model 1) 2 vCPU, 6.0 M frames, 33.1 min beside one training (one thread each, sim.nthread=1), seed 0, from policy:kick, its critic widened for the draws; evaluated without its randomisation. Its first 4 M frames retrace kick_from_thesis_pd_tired_worn_ground_privileged's run update for update (the same seed; term_rate/fall identical), then its training episodes fell more (0.35-0.45 from 0.17-0.22). Seed 7: 1.57 m/s, 10/10 accurate, fell 1/10; seed 1000: 1.67, 10/10, fell 3/10; leg |da| 0.114-0.127. Held out (seed 7): strict_servo 1.29 (82 %), 9/10, fell 4/10; low_friction 1.54, 10/10, fell 0/10; soft_contacts 1.54 (98 %), 9/10, fell 3/10: no steadier than at 4 M frames, and slower: not kept"
   claim: ""
   changes: [frames]
 init_from: policy:kick  # kick_from_thesis_pd_steady's result
