@@ -18,7 +18,7 @@ experiment:
   parent: skills/kick_from_thesis_pd_tired_worn_ground_privileged
   init_from_parent: false
   change: "kick_from_thesis_pd_tired_worn_ground_privileged with the ball's speed paid up to 1.6 m/s (from 1.8)"
-  note: ""
+  note: "2026-12-23, AMD EPYC (Zen 3, family 25 model 1) 2 vCPU, 4.0 M frames, 20.9 min (beside one training for its first 15 min, one thread each, sim.nthread=1), seed 0, from policy:kick, its critic widened for the draws; evaluated without its randomisation. Seed 7: 1.15 m/s, 0/10 accurate, fell 2/10; seed 1000: 1.24, 0/10, fell 2/10; leg |da| 0.047. Held out (seed 7): strict_servo 1.04, 0/10, fell 0/10; low_friction 1.19, 0/10, fell 7/10; soft_contacts 1.03, 3/10, fell 3/10. Its training episodes fell as often as its parent's (term_rate/fall 0.18-0.23 over the last half), but with the ball paid up to 1.6 m/s the kick gave up its speed and its aim altogether: not kept"
   claim: ""
   changes: [task.rewards.ball_velocity_forward.max_speed]
 init_from: policy:kick  # kick_from_thesis_pd_steady's result
