@@ -211,7 +211,7 @@ def test_a_critic_widened_for_added_critic_terms_values_as_before(skill):
     env = env_from_config(cfg)
     assert env.privileged_dim == old_privileged + 3 and env.obs_dim == start["obs_dim"]
     actor, critic, _ = make_actor_critic(env.obs_dim, env.action_spec, cfg.algo, env.privileged_dim)
-    old_actor, old_critic, _ = make_actor_critic(env.obs_dim, env.action_spec, cfg.algo, old_privileged)
+    _, old_critic, _ = make_actor_critic(env.obs_dim, env.action_spec, cfg.algo, old_privileged)
     load_weights(old_critic, start["critic"], skill)
     wide = widened_start(start, cfg, env.obs_dim, actor, critic)
     load_weights(actor, wide["actor"], f"{skill} widened")
@@ -229,7 +229,8 @@ def test_a_critic_widened_for_added_critic_terms_values_as_before(skill):
         assert widened_start(start, cfg, env.obs_dim, actor, critic) is start
 
 
-def test_a_policy_widened_for_added_observation_terms_acts_as_before_whatever_they_read():
+@pytest.mark.parametrize("skill", ["walk", "kick"])  # a plain critic / a privileged one, its own inputs after the observation
+def test_a_policy_widened_for_added_observation_terms_acts_as_before_whatever_they_read(skill):
     from omegaconf import OmegaConf
     from tensordict.nn import InteractionType, set_interaction_type
 
@@ -238,30 +239,32 @@ def test_a_policy_widened_for_added_observation_terms_acts_as_before_whatever_th
     from bezlab.nn.models import make_actor_critic
     from bezlab.training.warm_start import load_weights, widened_start
 
-    start = checkpoint.load(str(policies.path("walk")))
+    start = checkpoint.load(str(policies.path(skill)))
     cfg = OmegaConf.create(start["config"])
     cfg.task.observations["servo_error_history"] = {"steps": 2}
     cfg.num_envs = 1
     env = env_from_config(cfg)
     assert env.obs_dim == start["obs_dim"] + 36
     actor, critic, _ = make_actor_critic(env.obs_dim, env.action_spec, cfg.algo, env.privileged_dim)
-    old_actor, old_critic, _ = make_actor_critic(start["obs_dim"], env.action_spec, cfg.algo)
-    load_weights(old_actor, start["actor"], "walk")
-    load_weights(old_critic, start["critic"], "walk")
+    old_actor, old_critic, _ = make_actor_critic(start["obs_dim"], env.action_spec, cfg.algo, env.privileged_dim)
+    load_weights(old_actor, start["actor"], skill)
+    load_weights(old_critic, start["critic"], skill)
     wide = widened_start(start, cfg, env.obs_dim, actor, critic)
-    load_weights(actor, wide["actor"], "walk widened")
-    load_weights(critic, wide["critic"], "walk widened")
+    load_weights(actor, wide["actor"], f"{skill} widened")
+    load_weights(critic, wide["critic"], f"{skill} widened")
     obs = torch.randn(64, start["obs_dim"])
     wide_obs = torch.cat([obs, 3 * torch.randn(64, 36)], dim=-1)  # any history at all
+    privileged = {"critic_observation": torch.randn(64, env.privileged_dim)} if env.privileged_dim else {}
     with torch.no_grad(), set_interaction_type(InteractionType.DETERMINISTIC):
         old = old_actor(TensorDict(observation=obs, batch_size=[64]))
         new = actor(TensorDict(observation=wide_obs, batch_size=[64]))
         assert torch.allclose(new["loc"], old["loc"], atol=1e-6) and torch.allclose(new["action"], old["action"], atol=1e-6)
-        old_v = old_critic(TensorDict(observation=obs, batch_size=[64]))["state_value"]
-        assert torch.allclose(critic(TensorDict(observation=wide_obs, batch_size=[64]))["state_value"], old_v, atol=1e-5)
+        old_v = old_critic(TensorDict(observation=obs, batch_size=[64], **privileged))["state_value"]
+        new_v = critic(TensorDict(observation=wide_obs, batch_size=[64], **privileged))["state_value"]
+        assert torch.allclose(new_v, old_v, atol=1e-5) and not torch.allclose(old_v, old_v.mean())
     # a changed observation that is not an addition at the end is refused as before
-    cfg.task.observations = {k: v for k, v in cfg.task.observations.items() if k != "last_action"}
+    cfg.task.observations = {k: v for k, v in cfg.task.observations.items() if k != "ang_vel"}  # a term in the middle
     env = env_from_config(cfg)
     actor, critic, _ = make_actor_critic(env.obs_dim, env.action_spec, cfg.algo, env.privileged_dim)
     with pytest.raises(ValueError, match="do not fit this config"):
-        load_weights(actor, widened_start(start, cfg, env.obs_dim, actor, critic)["actor"], "walk")
+        load_weights(actor, widened_start(start, cfg, env.obs_dim, actor, critic)["actor"], skill)

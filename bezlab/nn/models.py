@@ -71,18 +71,29 @@ def widen_observation(state: Mapping, module: nn.Module, old_dim: int, new_dim: 
     return out
 
 
+def privileged_prefix(critic: nn.Module) -> str | None:
+    """Where a privileged critic from `make_actor_critic` keeps its own inputs' normaliser in its
+    state ("<prefix>mean", ...); None for a plain critic."""
+    norm = getattr(critic, "extra_norms", {}).get("critic_observation")
+    return None if norm is None else next(name for name, m in critic.named_modules() if m is norm) + "."
+
+
 def privileged_from_plain(state: Mapping, critic: nn.Module) -> dict:
     """The state of a plain critic from `make_actor_critic` (normaliser, value network) fitted to
     the privileged `critic` made there, which reads its own inputs after the observation: the
     value network moves one place on, reads the new inputs at zero weight (it values every state
     as before), and the privileged normaliser starts as `critic` has it (mean 0, variance 1)."""
     own = critic.state_dict()
-    plain, privileged, value = "module.1.", "module.1.", "module.2."  # the layout make_actor_critic builds
-    out = {key: v for key, v in own.items() if key.startswith(privileged)}
+    norm_prefix = privileged_prefix(critic)
+    value_op = next(m for m in critic.modules() if isinstance(m, ValueOperator))
+    value = next(name for name, m in critic.named_modules() if m is value_op) + "."
+    # the plain critic's value network sits where the privileged one has its normaliser's wrapper
+    plain = norm_prefix.rsplit("module.", 1)[0]
+    out = {key: v for key, v in own.items() if key.startswith(norm_prefix)}
     for key, v in state.items():
         out[value + key[len(plain):] if key.startswith(plain) else key] = v
     first = value + "module.0.weight"
-    added = critic.extra_norms["critic_observation"].mean.shape[-1]
+    added = own[first].shape[-1] - out[first].shape[-1]
     out[first] = torch.cat([out[first], out[first].new_zeros(out[first].shape[0], added)], dim=-1)
     return out
 

@@ -8,7 +8,7 @@ import logging
 import torch
 from omegaconf import DictConfig
 
-from bezlab.nn.models import privileged_from_plain, set_policy_std, widen_observation
+from bezlab.nn.models import privileged_from_plain, privileged_prefix, set_policy_std, widen_observation
 
 log = logging.getLogger("bezlab.train")
 
@@ -46,7 +46,7 @@ def widened_start(start: dict, cfg: DictConfig, obs_dim: int, actor, critic) -> 
         start["actor"] = widen_observation(start["actor"], actor, old_dim, obs_dim)
         log.info("init_from=%s: observation terms %s added after its own; their inputs start at zero weight",
                  cfg.init_from, list(cfg.task.observations)[len(old_cfg["observations"]):])
-    if "critic" in start and (added or added_privileged):
+    if "critic" in start:
         new_dim = obs_dim if added else old_dim
         start["critic"] = widen_observation(start["critic"], critic, old_dim, new_dim, privileged)
         if added_privileged:
@@ -64,12 +64,11 @@ def _appended(old_terms, new_terms) -> bool:
 def _privileged_dims(start_critic: dict | None, critic) -> tuple[int, int] | None:
     """(old, new) input sizes of a privileged critic's own inputs, read from its normaliser in the
     checkpoint (0 where it had none) and in this run's critic; None where this one has none."""
-    norm = getattr(critic, "extra_norms", {}).get("critic_observation")
-    if norm is None or not start_critic:
+    prefix = privileged_prefix(critic)
+    if prefix is None or not start_critic:
         return None
-    prefix = next(name for name, module in critic.named_modules() if module is norm)
-    old = start_critic.get(f"{prefix}.mean")
-    return (0 if old is None else old.shape[-1]), norm.mean.shape[-1]
+    old = start_critic.get(f"{prefix}mean")
+    return (0 if old is None else old.shape[-1]), critic.extra_norms["critic_observation"].mean.shape[-1]
 
 
 def fits(module: torch.nn.Module, state: dict) -> bool:
