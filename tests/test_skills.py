@@ -160,6 +160,26 @@ def test_smoothness_of_a_bang_bang_policy():
     assert still["action_delta"].tolist() == [0.0, 0.0] and still["saturated"].tolist() == [0.0, 0.0]
 
 
+def test_smoothness_is_measured_on_the_filtered_action_the_servos_get():
+    env = bezlab.make_env("walk", 2, ["task.episode_length_s=0.1", "+task.action_filter_hz=4.0"])
+    sign = {"s": -1.0}
+
+    def bang_bang(td):
+        sign["s"] = -sign["s"]
+        return td.set("action", torch.full((2, 18), sign["s"]))
+
+    alpha = 1 - math.exp(-2 * math.pi * 4.0 * env.control_dt)
+    filtered, deltas, s = 0.0, [], -1.0
+    for _ in range(env.max_steps):  # the low-pass by hand: f += alpha (a - f), from f = 0
+        s = -s
+        new = filtered + alpha * (s - filtered)
+        deltas.append(abs(new - filtered))
+        filtered = new
+    r = run_episodes(env, bang_bang)
+    assert r["action_delta"].tolist() == pytest.approx([sum(deltas) / len(deltas)] * 2, rel=1e-5)
+    assert r["action_delta"][0] < 0.5 and r["saturated"].tolist() == [0.0, 0.0]  # unfiltered: 1.9, all saturated
+
+
 # ---------------------------------------------------------------- pretrained skills
 def test_an_unknown_policy_names_the_shipped_ones():
     with pytest.raises(SystemExit, match="shipped policies"):

@@ -127,6 +127,12 @@ class BezEnv(EnvBase):
         return self.task.ball_start_xy
 
     @property
+    def applied_action(self) -> torch.Tensor:
+        """The action the last step set the joint targets from, [N, 18]: the policy's own, or its
+        low-passed copy where `task.action_filter_hz` is set (what the servos were commanded)."""
+        return self.action if self.filter_alpha is None else self.filtered_action
+
+    @property
     def fall_height(self) -> float:
         """The torso height below which Bez has fallen, as configured (its `fall` termination,
         else its `fall` reward), else the thesis's 0.275 m."""

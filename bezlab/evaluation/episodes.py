@@ -39,7 +39,8 @@ def run_episodes(env, policy=None, follow_through_s: float | None = None,
     anywhere in the attempt),
     reached_goal, unstable (the env reset the robot because its physics blew up), return, the torso's x distance, highest rise, top x/z speeds and number of
     flight phases (all sole corners off the floor), action smoothness (action_delta: mean |a_t -
-    a_t-1| of the leg actions per control step; saturated: share of leg actions at the bound),
+    a_t-1| of the leg actions the joint targets were set from (after `task.action_filter_hz`'s
+    low-pass, where set) per control step; saturated: share of them at the bound),
     the torso path's end and, with a ball, the ball's start and end, its top speed, its closest
     approach to the goal (ball_goal_min_dist, m) and when it first moved (kick_time_s, NaN if never)."""
     n = env.num_envs
@@ -76,8 +77,8 @@ def run_episodes(env, policy=None, follow_through_s: float | None = None,
     with set_exploration_type(ExplorationType.DETERMINISTIC):
         for step in range(env.max_steps):
             td["action"] = torch.zeros(n, 18) if policy is None else policy(td)["action"]
-            legs = td["action"][:, LEG_JOINTS].clamp(-1, 1)
             out = env.step(td)
+            legs = env.applied_action[:, LEG_JOINTS]  # clamped, and low-passed where the task filters it
             nxt, s = out["next"], env.state
             live = active.clone()
             steps += live.float()
