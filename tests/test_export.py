@@ -3,6 +3,7 @@ readings, gives the joint targets the simulated robot gets from the torch policy
 
 import ast
 import json
+import math
 import shutil
 import subprocess
 import sys
@@ -94,7 +95,16 @@ def test_runner_keeps_the_servo_error_history_as_the_env_does(tmp_path):
     closed_loop(run, onnx_path)
 
 
-def closed_loop(run, onnx_path):
+def test_runner_low_passes_the_actions_as_the_env_does(tmp_path):
+    """A policy trained with task.action_filter_hz: the runner filters its actions before the
+    targets, as the env does, so the closed loop's targets still match MuJoCo's ctrl."""
+    run, onnx_path = _train_and_export(tmp_path, [*TINY, "+task.action_filter_hz=5.0"])
+    meta = json.loads(Path(f"{onnx_path}.json").read_text())
+    assert meta["action_filter_alpha"] == pytest.approx(1 - math.exp(-2 * math.pi * 5.0 * meta["control_dt"]))
+    closed_loop(run, onnx_path, batch=False)  # the graph's batch targets are the unfiltered ones
+
+
+def closed_loop(run, onnx_path, batch=True):
     from torchrl.envs.utils import ExplorationType, set_exploration_type
 
     cfg = checkpoint.load(run)["config"]
@@ -128,6 +138,8 @@ def closed_loop(run, onnx_path):
     assert resets >= 4
     moved = max(float(np.abs(c - np.array(C.ready_pose_vector())).max()) for _, c in recorded)
     assert moved > 0.1  # the policy's targets are far from the ready pose, not near-zero actions
+    if not batch:
+        return
     # the recorded observations as one batch: ONNX and the plain torch module agree with the env
     obs = torch.cat([o for o, _ in recorded]).numpy()
     ctrl = np.concatenate([c for _, c in recorded])

@@ -190,10 +190,13 @@ def policy_from_checkpoint(path: str, overrides: Sequence[str] = ()) -> tuple[De
         "joint_axes": joint_axes(env),
         "control_hz": float(cfg.sim.control_hz), "control_dt": float(env.sim.control_dt),
         "last_action_lag": None,
+        "action_filter_alpha": None if env.filter_alpha is None else float(env.filter_alpha),
         "normalization": {"eps": policy.norm.eps, "clip": policy.norm.clip,
                           "count": float(policy.norm.count)},
         "units": {"joint_targets": "rad, JOINT_NAMES order, URDF joint axes",
-                  "action": "[-1, 1]; joint target = ready_pose + action_scale * action"},
+                  "action": "[-1, 1]; joint target = ready_pose + action_scale * action",
+                  "action_filter_alpha": "per control step: filtered += alpha * (action - filtered), "
+                                         "the target set from filtered (robot_runner applies it); null: none"},
         "torch_version": torch.__version__,
     }
     names = [t["name"] for t in layout]

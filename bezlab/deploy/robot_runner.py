@@ -92,6 +92,12 @@ class PolicyRunner(object):
         self.upper = np.asarray(self.meta["joint_upper"], dtype=np.float32)
         self.control_hz = float(self.meta["control_hz"])
         self.lag = int(self.meta.get("last_action_lag") or 1)
+        # task.action_filter_hz: the targets follow a first-order low-pass of the actions, as in
+        # BezEnv._step (alpha per control step; None: the ONNX graph's targets as they are)
+        self.filter_alpha = self.meta.get("action_filter_alpha")
+        frozen = set(self.meta["frozen_joints"])
+        self.gain = np.array([0.0 if n in frozen else float(self.meta["action_scale"]) for n in self.joint_names],
+                             dtype=np.float32)
         self.terms = [t["name"] for t in self.layout]
         if sum(int(t["size"]) for t in self.layout) != self.obs_dim:
             raise ValueError("the metadata's observation sizes do not add up to obs_dim")
@@ -104,6 +110,7 @@ class PolicyRunner(object):
         self._target = self.ready_pose.copy()
         self._errors = None  # [steps, 18] newest first, for servo_error_history
         self._pending = None  # this step's entry, kept by step()
+        self._filtered = np.zeros(self.num_joints, dtype=np.float32)  # the low-passed action
 
     def _servo_error_history(self, term, joint_pos):
         """The servo_error_history term from the measured joint positions and the last targets
@@ -172,13 +179,17 @@ class PolicyRunner(object):
 
     def step(self, obs):
         """Joint targets (18,) rad in joint_names order for one observation (obs_dim,); the
-        action is remembered for the next observation's last_action. A batch [B, obs_dim]
-        gives [B, 18] and leaves the history alone."""
+        action is remembered for the next observation's last_action, and low-passed where the
+        policy was trained with a filter. A batch [B, obs_dim] gives [B, 18] unfiltered and
+        leaves the history alone."""
         obs = np.asarray(obs, dtype=np.float32)
         if obs.ndim == 2:
             return self.run(obs)[0]
         targets, actions = self.run(obs[None])
         self._actions = self._actions[1:] + [actions[0]]
+        if self.filter_alpha is not None:
+            self._filtered = self._filtered + np.float32(self.filter_alpha) * (actions[0] - self._filtered)
+            targets = np.clip(self.ready_pose + self.gain * self._filtered, self.lower, self.upper)[None]
         self._target = targets[0].astype(np.float32)
         if self._pending is not None:
             self._errors, self._pending = self._pending, None
