@@ -19,7 +19,7 @@ experiment:
   parent: skills/walk_thesis_pd_symmetric_narrow
   init_from_parent: false
   change: "from policy:walk_thesis_pd (the parent's result): its actions low-passed at 6 Hz (task.action_filter_hz), 1.5 M frames"
-  note: ""
+  note: "2026-12-24, AMD EPYC (Zen 3, family 25 model 1) 2 vCPU, 1.5 M frames, 17.1 min beside one training (one thread each, sim.nthread=1; /usr/bin/time), seed 0, from policy:walk_thesis_pd. Eval seed 1000 (the run's own evaluation): 0.860 m/s straight, 0.496 toward random goals, fell 5/10 and 1/10; leg |da| 0.21 on the filtered actions, 2.5 % saturated (policy:walk_thesis_pd, seed 7: 1.031 / 0.549, fell 0 and 0, |da| 0.33, 3.2 %; the same policy filtered at 6 Hz untrained: 0.878 / 0.474, fell 10/10 and 1/10, |da| 0.20): the walk did not learn to walk through the filter in 1.5 M frames, and its targets move no less than the untrained filter's; not kept"
   claim: ""
   changes: [task.action_filter_hz, init_from]
 init_from: policy:walk_thesis_pd  # the parent's result
