@@ -18,7 +18,7 @@ experiment:
   parent: skills/kick_from_thesis_pd_tired_worn_ground_privileged
   init_from_parent: false
   change: "kick_from_thesis_pd_tired_worn_ground_privileged with the fatigue drawn from 0.65-1.0 (from 0.7-1.05)"
-  note: "2026-12-24, AMD EPYC (Zen 3, family 25 model 1) 2 vCPU, 4.0 M frames, 20.7 min beside one training (one thread each, sim.nthread=1; /usr/bin/time), seed 0, from policy:kick, its critic widened for the draws; evaluated without its randomisation. Seed 7: 1.30 m/s, 7/10 accurate, fell 4/10; seed 1000: 1.36, 8/10, fell 2/10; leg |da| 0.095-0.098. Held out (seed 7; every profile inside its draws): strict_servo 1.11 (85 %), 6/10, fell 3/10; low_friction 1.36, 6/10, fell 2/10; soft_contacts 0.95 (73 %), 5/10, fell 4/10. Its training episodes fell 0.19-0.39 of the time to the end (the parent: 0.19-0.28): more tired servos in the draws made a weaker kick that falls more on every profile; not kept"
+  note: "2026-12-24, AMD EPYC (Zen 3, family 25 model 1) 2 vCPU, 4.0 M frames, 20.7 min beside one training (one thread each, sim.nthread=1; /usr/bin/time), seed 0, from policy:kick, its critic widened for the draws; evaluated without its randomisation. Seed 7: 1.30 m/s, 7/10 accurate, fell 4/10; seed 1000: 1.36, 8/10, fell 2/10; leg |da| 0.095-0.098. Held out (seed 7; every profile inside its draws): strict_servo 1.11 (85 %), 6/10, fell 3/10; low_friction 1.36, 6/10, fell 2/10; soft_contacts 0.95 (73 %), 5/10, fell 4/10. Its training episodes fell 0.19-0.39 of the time after its first tenth (the parent: 0.19-0.45): more tired servos in the draws made a weaker kick that falls more on every profile; not kept"
   claim: ""
   changes: [randomization.fatigue]
 init_from: policy:kick  # kick_from_thesis_pd_steady's result
