@@ -1,0 +1,39 @@
+# @package _global_
+# Skill recipe: walk_thesis_pd_symmetric_ground_privileged (policy:walk_thesis_pd on randomised
+# ground with the draws in its critic: soft_contacts fell it 4/10 straight, low_friction 2/10) with
+# the learning rate never above its start (algo.lr_max 3e-4), the change that made the default-servo
+# kick hold every held-out profile (skills/kick_from_thesis_pd_tired_worn_ground_privileged_slow).
+# physics=low_friction and soft_contacts lie inside the draws: say so beside their numbers.
+# Target (issue 12): held out >= 80 % of every speed and at most one extra fall in 10, the
+# training-physics walk >= 1.0 / 0.55 m/s.
+defaults:
+  - override /robot: thesis_pd
+  - override /sim: thesis
+  - override /randomization: ground
+  - _self_
+
+experiment:
+  name: skills/walk_thesis_pd_symmetric_ground_privileged_slow
+  parent: skills/walk_thesis_pd_symmetric_ground_privileged
+  init_from_parent: false
+  change: "walk_thesis_pd_symmetric_ground_privileged with the learning rate capped at its start (lr_max 3e-4)"
+  note: ""
+  claim: ""
+  changes: [algo.lr_max]
+init_from: policy:walk_thesis_pd  # walk_thesis_pd_symmetric_narrow's result, as the parent's
+algo:
+  lr_max: 3.0e-4  # the adaptive rate never above its start: a fine-tune moves by small steps
+  symmetry_coef: 1.0
+  gamma: 0.98
+frames: 1_500_000
+task:
+  critic_observations:
+    physics: {}  # the episode's drawn friction and softness; the critic widened for them, at zero weight
+  params:
+    goal_mode: mixed
+    fixed_share: 0.5
+  rewards:
+    velocity_forward: {weight: 4.0, max_speed: 1.5}
+    fall: {weight: -30.0}
+  terminations:
+    goal_reached: {time_out: true}
