@@ -19,7 +19,7 @@ experiment:
   parent: skills/kick_thesis_pd_ground
   init_from_parent: false
   change: "kick_thesis_pd_ground from policy:kick_thesis_pd with the drawn ground in a fresh critic (10 critic-only updates) and the learning rate capped at its start (lr_max 3e-4)"
-  note: ""
+  note: "2026-12-24, AMD EPYC (Zen 3, family 25 model 1) 2 vCPU, 1.5 M frames, 18.4 min beside one training (one thread each, sim.nthread=1; /usr/bin/time), seed 0, from policy:kick_thesis_pd under a fresh critic with the draws; evaluated without its randomisation. Seed 7: 2.08 m/s, 10/10 accurate, fell 0/10; seed 1000: 1.95, 10/10, fell 1/10; leg |da| 0.056-0.065. Held out (seed 7, both inside its draws): low_friction 1.54 (74 %), 10/10, fell 3/10 (policy:kick_thesis_pd: 9/10; kick_thesis_pd_ground: 3/10 over its own 3); soft_contacts 1.97 (95 %), 7/10, fell 7/10 (policy:kick_thesis_pd: 6/10): steadier on the nominal floor than kick_thesis_pd_ground (0/10 against 3/10), the soft ground not held at all; not kept"
   claim: ""
   changes: [task.critic_observations.physics, algo.lr_max, algo.critic_warmup, init_from]
 init_from: policy:kick_thesis_pd  # the parent's start
