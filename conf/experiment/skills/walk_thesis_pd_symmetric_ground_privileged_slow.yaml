@@ -17,7 +17,7 @@ experiment:
   parent: skills/walk_thesis_pd_symmetric_ground_privileged
   init_from_parent: false
   change: "walk_thesis_pd_symmetric_ground_privileged with the learning rate capped at its start (lr_max 3e-4)"
-  note: ""
+  note: "2026-12-24, AMD EPYC (Zen 3, family 25 model 1) 2 vCPU, 1.5 M frames, 22.6 min beside one training (one thread each, sim.nthread=1; /usr/bin/time), seed 0, from policy:walk_thesis_pd, its critic given the draws at zero weight; evaluated without its randomisation. Seed 7: 0.982 m/s straight, 0.539 toward random goals, fell 0/10 and 1/10; seed 1000: 0.969 / 0.582, fell 2 / 0; leg |da| 0.31. Held out (seed 7, both inside its draws): low_friction 0.937 / 0.496, fell 0 / 0; soft_contacts 1.036 / 0.456 (85 % toward random goals), fell 5 / 2 (the parent: 4 / 1): slippery ground held, soft ground not, and the walk 2 % under 1.0 m/s; not kept"
   claim: ""
   changes: [algo.lr_max]
 init_from: policy:walk_thesis_pd  # walk_thesis_pd_symmetric_narrow's result, as the parent's
