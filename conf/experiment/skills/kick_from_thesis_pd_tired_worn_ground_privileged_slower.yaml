@@ -18,7 +18,7 @@ experiment:
   parent: skills/kick_from_thesis_pd_tired_worn_ground_privileged_slow
   init_from_parent: false
   change: "kick_from_thesis_pd_tired_worn_ground_privileged_slow with the learning rate started and capped at 1.5e-4 (from 3e-4)"
-  note: ""
+  note: "2026-12-24, AMD EPYC (Zen 3, family 25 model 1) 2 vCPU, 4.0 M frames, 23.6 and 20.9 min beside one training (one thread each, sim.nthread=1; /usr/bin/time), from policy:kick, its critic widened for the draws; evaluated without its randomisation; run on the two training seeds the parent did not reproduce on. Training seed 1: seed 7 1.45 m/s, 10/10 accurate, fell 0/10 (1000: 1.39, 10/10, fell 0/10); leg |da| 0.13; strict_servo 1.31 (90 %), 10/10, fell 0/10; low_friction 1.41 (98 %), 10/10, fell 1/10; soft_contacts 1.08 (75 %), 4/10, fell 2/10. Training seed 2: seed 7 1.46, 9/10, fell 0/10 (1000: 1.51, 10/10, fell 0/10); leg |da| 0.14; strict_servo 1.30 (89 %), 10/10, fell 0/10; low_friction 1.50 (102 %), 10/10, fell 0/10; soft_contacts 1.19 (81 %), 4/10, fell 1/10. (The parent from the same seeds: 1.58 and 1.44 m/s, fell 2/10 and 5/10.) The smaller steps keep both seeds on their feet on the nominal floor and on tired servos, at 1.39-1.51 m/s (under the 1.5 target on seed 7 both times), rougher than the 0.10 reference, and aiming 4/10 on soft ground; not kept"
   claim: ""
   changes: [algo.lr, algo.lr_max]
 init_from: policy:kick  # kick_from_thesis_pd_steady's result
