@@ -144,15 +144,20 @@ def test_fell_uses_the_configured_fall_height(height, fell):
     assert run_episodes(env)["fell"].tolist() == [fell] * 3
 
 
-def test_smoothness_of_a_bang_bang_policy():
-    env = bezlab.make_env("walk", 2, ["task.episode_length_s=0.1"])  # 12 control steps
+def bang_bang(n: int):
+    """A policy whose every action flips between +1 and -1 each step, +1 first."""
     sign = {"s": -1.0}
 
-    def bang_bang(td):
+    def policy(td):
         sign["s"] = -sign["s"]
-        return td.set("action", torch.full((2, 18), sign["s"]))
+        return td.set("action", torch.full((n, 18), sign["s"]))
 
-    r = run_episodes(env, bang_bang)
+    return policy
+
+
+def test_smoothness_of_a_bang_bang_policy():
+    env = bezlab.make_env("walk", 2, ["task.episode_length_s=0.1"])  # 12 control steps
+    r = run_episodes(env, bang_bang(2))
     t = env.max_steps
     assert r["action_delta"].tolist() == pytest.approx([(1 + 2 * (t - 1)) / t] * 2)
     assert r["saturated"].tolist() == [1.0, 1.0]
@@ -162,12 +167,6 @@ def test_smoothness_of_a_bang_bang_policy():
 
 def test_smoothness_is_measured_on_the_filtered_action_the_servos_get():
     env = bezlab.make_env("walk", 2, ["task.episode_length_s=0.1", "+task.action_filter_hz=4.0"])
-    sign = {"s": -1.0}
-
-    def bang_bang(td):
-        sign["s"] = -sign["s"]
-        return td.set("action", torch.full((2, 18), sign["s"]))
-
     alpha = 1 - math.exp(-2 * math.pi * 4.0 * env.control_dt)
     filtered, deltas, s = 0.0, [], -1.0
     for _ in range(env.max_steps):  # the low-pass by hand: f += alpha (a - f), from f = 0
@@ -175,7 +174,7 @@ def test_smoothness_is_measured_on_the_filtered_action_the_servos_get():
         new = filtered + alpha * (s - filtered)
         deltas.append(abs(new - filtered))
         filtered = new
-    r = run_episodes(env, bang_bang)
+    r = run_episodes(env, bang_bang(2))
     assert r["action_delta"].tolist() == pytest.approx([sum(deltas) / len(deltas)] * 2, rel=1e-5)
     assert r["action_delta"][0] < 0.5 and r["saturated"].tolist() == [0.0, 0.0]  # unfiltered: 1.9, all saturated
 
