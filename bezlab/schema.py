@@ -28,6 +28,7 @@ CHOICES = {  # field -> allowed values, for fields that no later layer checks be
     "algo.activation": ACTIVATIONS,
     "algo.loss_critic_type": ("l1", "l2", "smooth_l1"),
     "algo.clip_grad": ("joint", "per_network"),
+    "algo.lr_schedule": ("constant", "linear"),
     "algo.update_precision": ("float32", "bfloat16", "auto"),
     "algo.amp.loss_type": ("lsq", "bce"),
     "robot.feet": ("flat", "cleats"),
@@ -149,6 +150,7 @@ class Algo:
     kl_target: Optional[float] = None
     lr_min: float = MISSING
     lr_max: float = MISSING
+    lr_schedule: str = "constant"  # linear: the ceiling (lr_max, or lr without kl_target) falls to lr_min by the last frame
     critic_coef: float = MISSING
     critic_warmup: int = 0  # first updates that train the critic only (e.g. under a pretrained actor)
     entropy_coef: float = MISSING

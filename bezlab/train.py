@@ -247,6 +247,7 @@ def _train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None) -> dict:
 
             # PPO update: extensions shape the reward (AMP's style), normaliser, GAE, minibatch epochs
             try:
+                ppo.progress = frames_done / int(cfg.frames)  # lr_schedule's clock (frames, so a resume keeps it)
                 with torch_threads(update_threads):  # the update has the cores MuJoCo used for collecting
                     update = ppo.update(batch)
             except FloatingPointError as err:

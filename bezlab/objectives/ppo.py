@@ -4,7 +4,8 @@ One update on a collected batch [N, T]: each extension shapes the reward (AMP's 
 RND's curiosity...), the observation normaliser takes the batch's statistics, the critic values
 every step in one pass and TorchRL's `GAE` writes advantages and value targets from them, then
 `epochs` of shuffled minibatches of `ClipPPOLoss` (its `loss_*` entries summed), gradient
-clipping, one `Adam` step each, and after each epoch rl_games' KL-adaptive learning rate. An
+clipping, one `Adam` step each, and after each epoch rl_games' KL-adaptive learning rate, under
+a ceiling that `algo.lr_schedule: linear` lowers to lr_min as `ppo.progress` goes to 1. An
 extension is any object with
 
     shape_reward(batch) -> dict of metrics   # before GAE: may rewrite ("next", "reward")
@@ -41,17 +42,35 @@ from torchrl.objectives.value import GAE
 from bezlab.schema import CHOICES
 
 
-def adapt_lr(optim: torch.optim.Optimizer, kl: float, algo: Mapping) -> float:
-    """rl_games' adaptive rule: shrink lr when KL overshoots 2x the target, grow it below half."""
+def adapt_lr(optim: torch.optim.Optimizer, kl: float, algo: Mapping, ceiling: float | None = None) -> float:
+    """rl_games' adaptive rule: shrink lr when KL overshoots 2x the target, grow it below half,
+    never above `ceiling` (default lr_max). Without a KL target lr is fixed, at `ceiling` if given."""
     lr = optim.param_groups[0]["lr"]
+    top = algo["lr_max"] if ceiling is None else ceiling
     if algo["kl_target"] is not None:
         if kl > 2.0 * algo["kl_target"]:
             lr = max(lr / 1.5, algo["lr_min"])
         elif kl < 0.5 * algo["kl_target"]:
-            lr = min(lr * 1.5, algo["lr_max"])
-        for group in optim.param_groups:
-            group["lr"] = lr
+            lr = min(lr * 1.5, top)
+        lr = min(lr, top)  # a falling ceiling (lr_schedule=linear) pulls it down
+    elif ceiling is not None:
+        lr = ceiling
+    for group in optim.param_groups:
+        group["lr"] = lr
     return lr
+
+
+def lr_ceiling(algo: Mapping, progress: float) -> float | None:
+    """The learning rate's ceiling at `progress` (the run's share of frames done, 0-1):
+    `lr_schedule` linear falls from lr_max (lr without a KL target) to lr_min by the last frame
+    (CleanRL's anneal_lr), so a run's last updates only polish; constant: None (no schedule)."""
+    schedule = algo.get("lr_schedule", "constant")
+    if schedule not in CHOICES["algo.lr_schedule"]:
+        raise ValueError(f"algo.lr_schedule must be one of {list(CHOICES['algo.lr_schedule'])}, got {schedule!r}")
+    if schedule == "constant":
+        return None
+    top = algo["lr_max"] if algo["kl_target"] is not None else algo["lr"]
+    return top + (algo["lr_min"] - top) * min(max(progress, 0.0), 1.0)
 
 
 def native_bf16() -> bool:
@@ -109,6 +128,8 @@ class PPO:
         # updates that train the critic alone (a fresh critic under a pretrained actor would
         # otherwise push the actor with advantages that mean nothing yet)
         self.critic_warmup, self.updates = int(algo.get("critic_warmup", 0) or 0), 0
+        self.progress = 0.0  # the run's share of frames done, set by the loop: lr_schedule reads it
+        lr_ceiling(algo, 0.0)  # a bad lr_schedule fails here, before any simulation
         # without an entropy bonus the loss skips the TanhNormal's sampled entropy estimate (a
         # zero-weighted term still cost a sample, a log-prob and their backward every minibatch)
         self.loss = ClipPPOLoss(actor, critic, clip_epsilon=algo["clip_epsilon"],
@@ -211,7 +232,7 @@ class PPO:
                 for ext in self.extensions:
                     metrics |= ext.update()
             lr = (self.optim.param_groups[0]["lr"] if warming  # the actor did not move: no KL to adapt to
-                  else adapt_lr(self.optim, sum(kls[-3:]) / len(kls[-3:]), algo))
+                  else adapt_lr(self.optim, sum(kls[-3:]) / len(kls[-3:]), algo, lr_ceiling(algo, self.progress)))
         self.updates += 1
         return {**metrics, "loss/objective": float(out["loss_objective"].detach()),
                 "loss/critic": float(out["loss_critic"].detach()), "kl": sum(kls) / len(kls), "lr": lr,

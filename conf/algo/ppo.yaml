@@ -17,6 +17,7 @@ lr: 3.0e-4
 kl_target: 0.008          # adaptive learning rate (rl_games' rule); null keeps lr fixed
 lr_min: 1.0e-5
 lr_max: 1.0e-2
+lr_schedule: constant     # linear: lr's ceiling (lr_max; lr itself without kl_target) falls to lr_min by the run's last frame
 critic_coef: 1.0
 critic_warmup: 0           # first updates that train the critic only (init_from a policy without one)
 entropy_coef: 0.0
