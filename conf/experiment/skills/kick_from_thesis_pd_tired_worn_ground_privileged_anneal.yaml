@@ -18,7 +18,7 @@ experiment:
   parent: skills/kick_from_thesis_pd_tired_worn_ground_privileged_slow
   init_from_parent: false
   change: "kick_from_thesis_pd_tired_worn_ground_privileged_slow with the learning rate's ceiling falling linearly to lr_min over the run (lr_schedule linear)"
-  note: "not yet run"
+  note: "2026-12-24, AMD EPYC (Zen 3, family 25 model 1) 2 vCPU, 4.0 M frames, 20.3-20.5 min beside one training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), from policy:kick, its critic widened for the draws; evaluated without its randomisation; the ceiling fell 3e-4 -> 1e-5; the training episodes' falls still rose over the last million frames (seed 1: 0.19-0.24 -> 0.29-0.38; seed 2: 0.24-0.31 -> 0.26-0.38). Training seed 1: seed 7 1.59 m/s, 2/10 accurate, fell 0/10 (1000: 1.62, 1/10, fell 0/10; the ball 9.5 deg off the goal line on average, pitch 16 deg); leg |da| 0.128, 2.8 % saturated; strict_servo 1.37 (86 %), 6/10, fell 3/10; low_friction 1.55 (98 %), 2/10, fell 0/10; soft_contacts 1.46 (92 %), 9/10, fell 1/10. Training seed 2: seed 7 1.72, 10/10, fell 0/10 (1000: 1.68-1.71, 10/10, fell 1/10; 1.9 deg off the line); leg |da| 0.091, 10.3 % saturated; strict_servo 1.57 (91 %), 8/10, fell 1/10; low_friction 1.67 (97 %), 10/10, fell 1/10; soft_contacts 1.55 (90 %), 5/10, fell 2/10 (within 5 s 7/10). Against the parent's seeds 1 and 2 (fell 2/10 and 5/10 on seed 7): neither falls on the nominal floor, seed 2 kicks faster (1.72 against 1.44) and keeps 90 % or more of it held out; seed 1 lost its aim (2/10)"
   claim: ""
   changes: [algo.lr_schedule]
 init_from: policy:kick  # kick_from_thesis_pd_steady's result
