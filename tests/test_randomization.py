@@ -193,3 +193,24 @@ def test_soft_ground_draws_only_the_contact_time_and_a_2_5x_draw_is_the_soft_con
     drawn, profile, nominal = heights
     torch.testing.assert_close(drawn, profile)
     assert (drawn - nominal).abs().max() > 1e-4
+
+
+def test_a_nominal_share_of_the_robots_runs_the_nominal_physics_the_rest_their_draws():
+    env = bezlab.make_env("walk", 256, ["randomization=tired_worn_ground", "+randomization.nominal_share=0.25"],
+                          seed=0)
+    r = env.reset()["randomization"]
+    nominal = (r["fatigue"][:, 0] == 1.0) & (r["frictionloss"][:, 0] == 1.0) & (r["contact_time"][:, 0] == 1.0)
+    assert 0.15 < float(nominal.float().mean()) < 0.35  # a quarter of 256, and all values at once
+    drawn = ~nominal
+    assert (r["friction"][drawn, 0] != 1.0).all() and (r["friction"][nominal, 0] == 1.0).all()
+    # the model fields of a nominal robot are the nominal model's
+    model = env.sim.model
+    friction = env.sim.batch.expanded("geom_friction")[:, 0, 0]
+    gains = env.sim.batch.expanded("actuator_gainprm")[:, :, 0]
+    assert np.allclose(friction[nominal.numpy()], model.geom_friction[0, 0])
+    assert np.allclose(gains[nominal.numpy()], model.actuator_gainprm[:, 0])
+    assert not np.allclose(gains[drawn.numpy()], model.actuator_gainprm[:, 0])
+    plain = bezlab.make_env("walk", 256, ["randomization=tired_worn_ground"], seed=0).reset()["randomization"]
+    assert not (plain["friction"][:, 0] == 1.0).any()  # without it no robot draws exactly nominal
+    with pytest.raises(ValueError, match=r"randomization.nominal_share must be in \[0, 1\], got 1.5"):
+        bezlab.make_env("walk", 2, ["randomization=tired_worn_ground", "+randomization.nominal_share=1.5"])

@@ -4,6 +4,7 @@ Configured under `randomization:` (conf/randomization/). Each entry names a dist
 
     mass: {dist: gaussian, mean: 1.0, std: 0.1}     # scale of every body's mass
     friction: {dist: uniform, low: 0.7, high: 1.3}  # scale of the floor/foot friction
+    nominal_share: 0.25    # a quarter of the resets keep the nominal physics (every value unchanged)
 
 Physics values go into the batch's per-simulation model fields (`sim.expand`, torch views of
 MuJoCo's `mujoco.batch.Batch.expand` or of MuJoCo Warp's per-world model arrays, on their device),
@@ -56,6 +57,11 @@ class DomainRandomizer:
     def __init__(self, cfg: Mapping | None, sim, gen: torch.Generator):
         cfg = dict(cfg or {})
         self.enabled = bool(cfg.pop("enabled", False))
+        # the draws' corner where every value is at its nominal end (the profile a policy is
+        # evaluated in) is otherwise almost never trained: a fine-tune on the draws forgets it
+        self.nominal_share = float(cfg.pop("nominal_share", 0.0) or 0.0)
+        if not 0.0 <= self.nominal_share <= 1.0:
+            raise ValueError(f"randomization.nominal_share must be in [0, 1], got {self.nominal_share}")
         unknown = set(cfg) - set(PARAMS)
         if unknown:
             raise ValueError(f"randomization has unknown entries {sorted(unknown)}; allowed: {sorted(PARAMS)}")
@@ -79,11 +85,16 @@ class DomainRandomizer:
         """New parameters for robots `ids` (called at their reset)."""
         if not self.cfg or len(ids) == 0:
             return
+        nominal = (torch.rand(len(ids), generator=self.gen, device=self.gen.device) < self.nominal_share
+                   if self.nominal_share else None)
         for k, spec in self.cfg.items():
-            if k == "push":
+            if k == "push":  # drawn at each push, not at the reset
                 continue
             v = draw(spec, (len(ids), PARAMS[k][0]), self.gen, k)
-            self.values[k][ids] = v.round() if k == "latency" else v
+            v = v.round() if k == "latency" else v
+            if nominal is not None:
+                v[nominal] = PARAMS[k][1]
+            self.values[k][ids] = v
         self._write(ids)
 
     def _write(self, ids: torch.Tensor) -> None:
