@@ -18,7 +18,7 @@ experiment:
   parent: skills/kick_from_thesis_pd_tired_worn_ground_privileged_anneal
   init_from_parent: false
   change: "kick_from_thesis_pd_tired_worn_ground_privileged_anneal with -0.1 a step while the ball's path points more than 0.1 rad off the goal (ball_out_of_bound)"
-  note: "not yet run"
+  note: "2026-12-24, AMD EPYC (Zen 3, family 25 model 1) 2 vCPU, 4.0 M frames, 20.8-20.9 min beside one training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), from policy:kick, its critic widened for the draws; evaluated without its randomisation. Training seed 1: seed 7 1.67 m/s, 10/10 accurate, fell 4/10 (1000: 1.62, 10/10, fell 0/10; 3.0 deg off the line against the parent's 9.5); leg |da| 0.14; strict_servo 1.47 (88 %), 9/10, fell 0/10; low_friction 1.57 (94 %), 10/10, fell 0/10; soft_contacts 1.34 (80 %), 5/10, fell 1/10. Training seed 3: seed 7 1.32, 10/10, fell 3/10 (1000: 1.43, 10/10, fell 3/10); leg |da| 0.145; strict_servo 1.32, 10/10, fell 3/10; low_friction 1.35, 9/10, fell 2/10; soft_contacts 1.04 (78 %), 6/10, fell 1/10. The penalty gives the aim back (seed 1: 2/10 -> 10/10) but not the nominal floor: both seeds fall 3-4/10 there, more than on the held-out profiles inside the draws; not kept"
   claim: ""
   changes: [task.rewards.ball_out_of_bound]
 init_from: policy:kick  # kick_from_thesis_pd_steady's result
