@@ -51,8 +51,8 @@ def adapt_lr(optim: torch.optim.Optimizer, kl: float, algo: Mapping, ceiling: fl
         if kl > 2.0 * algo["kl_target"]:
             lr = max(lr / 1.5, algo["lr_min"])
         elif kl < 0.5 * algo["kl_target"]:
-            lr = min(lr * 1.5, top)
-        lr = min(lr, top)  # a falling ceiling (lr_schedule=linear) pulls it down
+            lr = lr * 1.5
+        lr = min(lr, top)  # grown or not: a falling ceiling (lr_schedule=linear) pulls it down too
     elif ceiling is not None:
         lr = ceiling
     for group in optim.param_groups:
