@@ -1,0 +1,44 @@
+# @package _global_
+# Skill recipe: walk_thesis_pd_symmetric_ground_privileged_slow (policy:walk_thesis_pd on
+# randomised ground, the draws in its widened critic, lr_max 3e-4: soft_contacts fell it 5/10
+# straight) with the changes that took the default-servo kick's nominal falls away
+# (skills/kick_from_thesis_pd_tired_worn_ground_privileged_anneal_nominal): the ceiling annealed to
+# lr_min, a quarter of the resets on the nominal physics; a fall twice as dear (-60: -120 cost a
+# fifth of the speed in walk_thesis_pd_symmetric_ground_careful), and 2.5 M frames.
+# physics=low_friction and soft_contacts lie inside the draws: say so beside their numbers.
+# Target (issue 12): held out >= 80 % of every speed and at most one extra fall in 10, the
+# training-physics walk >= 1.0 / 0.55 m/s.
+defaults:
+  - override /robot: thesis_pd
+  - override /sim: thesis
+  - override /randomization: ground
+  - _self_
+
+experiment:
+  name: skills/walk_thesis_pd_symmetric_ground_privileged_anneal_nominal
+  parent: skills/walk_thesis_pd_symmetric_ground_privileged_slow
+  init_from_parent: false
+  change: "walk_thesis_pd_symmetric_ground_privileged_slow with the ceiling annealed (algo.lr_schedule linear), a quarter of the resets on the nominal physics (randomization.nominal_share 0.25), fall -30 -> -60, 2.5 M frames"
+  note: ""
+  claim: ""
+  changes: [algo.lr_schedule, randomization.nominal_share, task.rewards.fall.weight, frames]
+randomization:
+  nominal_share: 0.25  # a quarter of the resets keep the nominal physics, the rest draw
+init_from: policy:walk_thesis_pd  # walk_thesis_pd_symmetric_narrow's result, as the parent's
+algo:
+  lr_max: 3.0e-4  # the adaptive rate never above its start: a fine-tune moves by small steps
+  lr_schedule: linear  # that ceiling falls to lr_min (1e-5) by the last frame
+  symmetry_coef: 1.0
+  gamma: 0.98
+frames: 2_500_000
+task:
+  critic_observations:
+    physics: {}  # the episode's drawn friction and softness; the critic widened for them, at zero weight
+  params:
+    goal_mode: mixed
+    fixed_share: 0.5
+  rewards:
+    velocity_forward: {weight: 4.0, max_speed: 1.5}
+    fall: {weight: -60.0}
+  terminations:
+    goal_reached: {time_out: true}
