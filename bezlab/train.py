@@ -192,6 +192,7 @@ def _train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None) -> dict:
     curriculum = Curriculum(cfg.curriculum, base_env)
     if resume and "curriculum" in resume:
         curriculum.load_state_dict(resume["curriculum"])
+    curriculum.apply_schedules(frames_done)  # a bad path fails here; a resumed run starts where it was
     collector = make_collector(cfg, env, actor, remaining)
     plain_cfg = OmegaConf.to_container(cfg, resolve=True)  # plain containers: loads with weights_only
     if overrides is None and resume is not None:

@@ -214,3 +214,24 @@ def test_a_nominal_share_of_the_robots_runs_the_nominal_physics_the_rest_their_d
     assert not (plain["friction"][:, 0] == 1.0).any()  # without it no robot draws exactly nominal
     with pytest.raises(ValueError, match=r"randomization.nominal_share must be in \[0, 1\], got 1.5"):
         bezlab.make_env("walk", 2, ["randomization=tired_worn_ground", "+randomization.nominal_share=1.5"])
+
+
+def test_a_curriculum_widens_a_drawn_range_and_the_next_resets_draw_from_it():
+    from bezlab.curricula import Curriculum
+
+    env = bezlab.make_env("walk", 64, ["randomization=soft_ground"], seed=0)  # contact time 1-3x
+    cur = Curriculum({"schedules": [{"param": "randomization.contact_time.high", "start": 1.2, "end": 3.0,
+                                     "frames": [0, 1000]}]}, env)
+    cur.update(0, {})
+    early = env.reset()["randomization"]["contact_time"][:, 0]
+    assert ((early >= 1.0) & (early <= 1.2)).all()  # the narrow range at the start
+    solref = env.sim.batch.expanded("geom_solref")[:, 0, 0]  # the floor's time constant follows each draw
+    assert np.allclose(solref / env.sim.model.geom_solref[0, 0], early.numpy(), rtol=1e-5)
+    cur.update(1000, {})
+    late = env.reset()["randomization"]["contact_time"][:, 0]
+    assert late.max() > 2.5 and (late <= 3.0).all()  # the whole range by the schedule's end
+    env.set_param("randomization.nominal_share", 1.0)
+    assert (env.reset()["randomization"]["contact_time"] == 1.0).all()
+    for bad in ("randomization.friction.high", "randomization.contact_time.std", "randomization.nominal_share"):
+        with pytest.raises(ValueError, match="randomization"):
+            env.set_param(bad, 2.0)

@@ -212,7 +212,8 @@ class BezEnv(EnvBase):
     def set_param(self, path: str, value) -> None:
         """Change a task parameter while running (curricula, schedules): `task.params.<key>`,
         `task.rewards.<term>.weight` or `.<param>`, `task.terminations.<term>.<param>`,
-        `task.action_scale`. Takes effect at the next step or reset."""
+        `task.action_scale`, `randomization.<entry>.<low|high|mean|std>` (or `.nominal_share`). Takes
+        effect at the next step or reset."""
         parts = path.split(".")
         if parts[:2] == ["task", "params"] and len(parts) == 3:
             if parts[2] not in self.task.params:
@@ -236,9 +237,11 @@ class BezEnv(EnvBase):
                 terms[i] = registry.bind(parts[2], {**terms[i].params, parts[3]: value}, f"task.{parts[1]}")
         elif path == "task.action_scale":
             self.action_scale = config_number(value, path)
+        elif parts[0] == "randomization" and len(parts) > 1:
+            self.randomizer.set(".".join(parts[1:]), config_number(value, path))
         else:
             raise ValueError(f"cannot set {path!r}: use task.params.<key>, task.rewards.<term>.<weight|param>, "
-                             "task.terminations.<term>.<param> or task.action_scale")
+                             "task.terminations.<term>.<param>, task.action_scale or randomization.<entry>.<bound>")
 
     # ---------------------------------------------------------------- state
     def _keep(self, **values) -> None:

@@ -6,6 +6,8 @@ Configured under `randomization:` (conf/randomization/). Each entry names a dist
     friction: {dist: uniform, low: 0.7, high: 1.3}  # scale of the floor/foot friction
     nominal_share: 0.25    # a quarter of the resets keep the nominal physics (every value unchanged)
 
+A curriculum can move a range while training (`randomization.contact_time.high`, see `set`).
+
 Physics values go into the batch's per-simulation model fields (`sim.expand`, torch views of
 MuJoCo's `mujoco.batch.Batch.expand` or of MuJoCo Warp's per-world model arrays, on their device),
 so robot i runs on its own masses, friction, gravity and servos. The values drawn are in the
@@ -80,6 +82,25 @@ class DomainRandomizer:
         self.push_every = None
         if "push" in self.cfg:
             self.push_every = max(1, int(round(float(self.cfg["push"].pop("interval_s", 4.0)) / sim.control_dt)))
+
+    def set(self, path: str, value: float) -> None:
+        """Move one configured range while training (curricula): `<param>.<low|high|mean|std>` or
+        `nominal_share`. Robots draw from it at their next reset, so a schedule widens the draws
+        as the policy copes (a ground curriculum) without touching the episodes under way."""
+        key = path.split(".")
+        if key == ["nominal_share"]:
+            if not 0.0 <= float(value) <= 1.0:
+                raise ValueError(f"randomization.nominal_share must be in [0, 1], got {value}")
+            self.nominal_share = float(value)
+            return
+        if len(key) != 2 or key[0] not in self.cfg:
+            raise ValueError(f"cannot set randomization.{path}: the configured entries are {sorted(self.cfg)} "
+                             "(each <entry>.<low|high|mean|std>) and nominal_share")
+        bounds = {"uniform": ("low", "high"), "gaussian": ("mean", "std")}[self.cfg[key[0]].get("dist", "gaussian")]
+        if key[1] not in bounds:
+            raise ValueError(f"randomization.{path}: a {self.cfg[key[0]].get('dist', 'gaussian')} entry has "
+                             f"{list(bounds)}")
+        self.cfg[key[0]][key[1]] = float(value)
 
     def resample(self, ids: torch.Tensor) -> None:
         """New parameters for robots `ids` (called at their reset)."""
