@@ -20,7 +20,7 @@ experiment:
   parent: skills/kick_thesis_pd_ground_privileged_slow
   init_from_parent: false
   change: "kick_thesis_pd_ground_privileged_slow with the ceiling annealed (algo.lr_schedule linear), a quarter of the resets on the nominal physics (randomization.nominal_share 0.25), fall -600 -> -1000, 3 M frames"
-  note: ""
+  note: "2026-12-24, AMD EPYC (Zen 3, family 25 model 1) 2 vCPU, 3.0 M frames, 35.5 min with its evaluation beside one training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from policy:kick_thesis_pd under a fresh critic with the draws; evaluated without its randomisation. Seed 7: 1.73 m/s, 10/10 accurate, fell 0/10 (within 5 s 1/10); seed 1000: 1.56, 10/10, fell 1/10; leg |da| 0.073-0.075, 4.7 % saturated. Held out (seed 7, both inside its draws): low_friction 1.33 (77 %), 9/10, fell 1/10 (policy:kick_thesis_pd: 9/10; kick_thesis_pd_ground_privileged_slow: 3/10); soft_contacts 1.79 (103 %), 9/10, fell 8/10 (within 5 s 10/10; policy:kick_thesis_pd: 6/10), every fall 0.5-3.2 s after a kick at 0.05 s. Slippery ground nearly held (one fall, 3 % of the speed short), soft ground not at all; the training episodes fell 70-75 % of the time for the first 1.5 M frames, 43-55 % at the end: not kept"
   claim: ""
   changes: [algo.lr_schedule, randomization.nominal_share, task.rewards.fall.weight, frames]
 randomization:

@@ -19,7 +19,7 @@ experiment:
   parent: skills/walk_thesis_pd_symmetric_ground_privileged_slow
   init_from_parent: false
   change: "walk_thesis_pd_symmetric_ground_privileged_slow with the ceiling annealed (algo.lr_schedule linear), a quarter of the resets on the nominal physics (randomization.nominal_share 0.25), fall -30 -> -60, 2.5 M frames"
-  note: ""
+  note: "2026-12-24, AMD EPYC (Zen 3, family 25 model 1) 2 vCPU, 2.5 M frames, 33.5 min with its evaluation beside one training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from policy:walk_thesis_pd, its critic widened for the draws; evaluated without its randomisation. Seed 7: 0.983 m/s straight, 0.504 toward random goals, fell 0/10 and 1/10; seed 1000: 0.990 / 0.598, fell 0 and 0; walking on 1.20 m/s, fell 10/10; leg |da| 0.35, 2.6 % saturated. Held out (seed 7, both inside its draws): low_friction 0.952 / 0.456 (97 % / 90 %), fell 2 and 2; soft_contacts 1.070 / 0.386 (109 % / 77 %), fell 5/10 and 3/10 (policy:walk_thesis_pd: 10 and 4; _privileged_slow: 5 and 2). Soft ground's straight falls as _privileged_slow's, slippery ground one fall worse, the walk under 1.0 m/s: not kept"
   claim: ""
   changes: [algo.lr_schedule, randomization.nominal_share, task.rewards.fall.weight, frames]
 randomization:
