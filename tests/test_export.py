@@ -272,6 +272,19 @@ def test_evaluation_runs_in_the_saved_curriculum_state_unless_overridden(exporte
     assert load_policy(str(tmp_path), 2, ["task.action_scale=0.3"])[0].action_scale == pytest.approx(0.3)
 
 
+def test_a_policy_trained_under_a_schedule_of_its_draws_is_evaluated_with_or_without_them(exported, tmp_path):
+    # the drawn ranges' schedule is applied at the saved frames where the randomisation stays on,
+    # and skipped where the evaluation turns it off (bezlab-eval's default)
+    ckpt = checkpoint.load(exported[0])
+    ckpt["config"]["randomization"] = {"enabled": True, "contact_time": {"dist": "uniform", "low": 1.0, "high": 3.0}}
+    ckpt["config"]["curriculum"] = {"stages": [], "schedules": [
+        {"param": "randomization.contact_time.high", "start": 1.0, "end": 3.0, "frames": [0, 2 * ckpt["frames"]]}]}
+    checkpoint.save_atomic(ckpt, tmp_path / "checkpoint.pt")
+    assert not load_policy(str(tmp_path), 2)[0].randomizer.cfg
+    kept = load_policy(str(tmp_path), 2, ["randomization.enabled=true"])[0].randomizer
+    assert kept.cfg["contact_time"]["high"] == pytest.approx(2.0)
+
+
 def test_gravity_from_quaternion_matches_the_env():
     from bezlab.deploy.robot_runner import gravity_from_quaternion
     from bezlab.envs.state import quat_rotate_inverse

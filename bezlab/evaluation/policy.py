@@ -63,7 +63,9 @@ class _Overridden:
         self.env, self.kept = env, kept
 
     def set_param(self, path: str, value) -> None:
-        if path not in self.kept:
+        # evaluated without the randomisation, a schedule of its ranges has nothing to move
+        off = path.startswith("randomization.") and not self.env.randomizer.cfg
+        if path not in self.kept and not off:
             self.env.set_param(path, value)
 
 
