@@ -1,0 +1,61 @@
+# @package _global_
+# Diagnostic, not a deployable kick: kick_thesis_pd_ground_privileged_anneal_nominal_gradual with
+# the episode's drawn ground (friction, contact time) in the policy's observation as well as the
+# critic's. The robot cannot measure either; the question is whether a kick that knows the floor
+# holds soft ground in thesis physics at all (then an estimate from the joints is the way), or
+# falls there whatever it knows (then the kick itself must change).
+# Evaluate it with its randomisation on and the draw pinned to the profile, e.g. soft ground:
+#   bezlab-eval checkpoint=<run>/checkpoint.pt randomization.nominal_share=0
+#     randomization.contact_time.low=2.5 randomization.contact_time.high=2.5
+#     randomization.friction.low=1 randomization.friction.high=1
+# (a 2.5x draw is physics=soft_contacts: tests/test_randomization.py).
+defaults:
+  - override /task: kick
+  - override /robot: thesis_pd
+  - override /sim: thesis
+  - override /randomization: ground
+  - _self_
+
+experiment:
+  name: skills/kick_thesis_pd_ground_oracle
+  parent: skills/kick_thesis_pd_ground_privileged_anneal_nominal_gradual
+  init_from_parent: false
+  change: "kick_thesis_pd_ground_privileged_anneal_nominal_gradual with the drawn ground in the policy's observation too (task.observations.physics: an oracle, not a deployable kick)"
+  note: ""
+  claim: ""
+  changes: [task.observations.physics, eval.episodes]
+curriculum:
+  schedules:  # the ground's ranges widen from the nominal floor to the whole draw
+    - {param: randomization.contact_time.high, start: 1.0, end: 3.0, frames: [0, 2_000_000]}
+    - {param: randomization.friction.low, start: 1.0, end: 0.45, frames: [0, 2_000_000]}
+randomization:
+  nominal_share: 0.25  # a quarter of the resets keep the nominal physics, the rest draw
+init_from: policy:kick_thesis_pd  # the parent's start
+algo:
+  lr_max: 3.0e-4  # the adaptive rate never above its start: a fine-tune moves by small steps
+  lr_schedule: linear  # that ceiling falls to lr_min (1e-5) by the last frame
+  critic_warmup: 10  # a fresh critic learns the policy's values before the policy moves
+frames: 3_000_000
+eval:
+  episodes: 0  # the run's own evaluation turns the draws off, which the policy reads: evaluate as above
+task:
+  episode_length_s: 4.0
+  observations:
+    physics: {}  # the oracle: the episode's drawn friction and softness, appended at zero weight
+  critic_observations:
+    lin_vel: {}
+    foot_contacts: {}
+    physics: {}  # the episode's drawn ground; the critic widened for it, at zero weight
+  rewards:
+    velocity_to_ball: {weight: 1.0, max_speed: 0.5, until_kicked: 0.05}
+    ball_velocity_forward: {weight: 3.0, min_speed: 0.0, max_speed: 1.5}
+    win: {weight: 0.2, bonus: 100.0, time_scaled: false}
+    velocity_after_kick: {weight: -0.5, distance: 0.1}
+    height_after_kick: {weight: -5.0, target: 0.32, distance: 0.1}
+    alive: {weight: 0.3}
+    upright: {weight: 0.2}
+    fall: {weight: -1000.0}
+    action_rate: {weight: -0.4}
+  terminations:
+    ball_in_goal: null
+    too_far: null
