@@ -19,7 +19,7 @@ experiment:
   parent: skills/kick_thesis_pd_ground_privileged_anneal_nominal
   init_from_parent: false
   change: "kick_thesis_pd_ground_privileged_anneal_nominal with the ground's ranges widened over the first 2 M frames (curriculum.schedules: contact time's high end 1 -> 3x, friction's low end 1 -> 0.45x)"
-  note: ""
+  note: "2026-12-24, AMD EPYC (Zen 3, family 25 model 1) 2 vCPU, 3.0 M frames, 34.0 min beside one training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from policy:kick_thesis_pd under a fresh critic with the draws; evaluated without its randomisation (the run's own evaluation stopped on the schedule, mended in bezlab-eval the same day). Seed 7: 2.10 m/s, 10/10 accurate, fell 0/10 (within 5 s 0/10); seed 1000: 1.96, 10/10, fell 1/10; leg |da| 0.053-0.059, 14-15 % saturated. Held out (seed 7, both inside the final draws): low_friction 1.65 (79 %), 9/10, fell 3/10; soft_contacts 1.85 (88 %), 8/10, fell 6/10 (within 5 s 8/10). The training episodes fell 54-60 % of the time on the narrow ranges at first, 29-38 % on the whole range at the end (_anneal_nominal: 43-55 %): the widening kept the speed (2.10 m/s against 1.73) and took two soft-ground falls off, slippery ground two falls worse; neither held: not kept"
   claim: ""
   changes: [curriculum.schedules]
 curriculum:

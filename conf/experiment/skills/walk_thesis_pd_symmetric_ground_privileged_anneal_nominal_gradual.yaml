@@ -18,7 +18,7 @@ experiment:
   parent: skills/walk_thesis_pd_symmetric_ground_privileged_anneal_nominal
   init_from_parent: false
   change: "walk_thesis_pd_symmetric_ground_privileged_anneal_nominal with the ground's ranges widened over the first 1.5 M frames (curriculum.schedules: contact time's high end 1 -> 3x, friction's low end 1 -> 0.45x)"
-  note: ""
+  note: "2026-12-24, AMD EPYC (Zen 3, family 25 model 1) 2 vCPU, 2.5 M frames, 30.9 min beside one training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from policy:walk_thesis_pd, its critic widened for the draws; evaluated without its randomisation (the run's own evaluation stopped on the schedule, mended in bezlab-eval the same day). Seed 7: 0.958 m/s straight, 0.548 toward random goals, fell 0/10 and 0/10; seed 1000: 0.946 / 0.586, fell 0 and 0; walking on 1.19 m/s, fell 10/10; leg |da| 0.35, 1.7 % saturated. Held out (seed 7, both inside the final draws): low_friction 0.928 / 0.509 (97 % / 93 %), fell 0 and 0 (met); soft_contacts 0.973 / 0.499 (102 % / 91 %), fell 6/10 and 1/10 (not met). The training episodes fell 5 % of the time on the narrow ranges at first, 19-28 % as they widened: slippery ground held, soft ground's straight falls as before, the walk 4 % under 1.0 m/s: not kept"
   claim: ""
   changes: [curriculum.schedules]
 curriculum:
