@@ -235,3 +235,7 @@ def test_a_curriculum_widens_a_drawn_range_and_the_next_resets_draw_from_it():
     for bad in ("randomization.friction.high", "randomization.contact_time.std", "randomization.nominal_share"):
         with pytest.raises(ValueError, match="randomization"):
             env.set_param(bad, 2.0)
+    lagged = dr_env(2)  # randomization=thesis: latency 0-2 steps, a buffer of 2
+    lagged.set_param("randomization.latency.high", 1.0)
+    with pytest.raises(ValueError, match="latency.high"):
+        lagged.set_param("randomization.latency.high", 3.0)

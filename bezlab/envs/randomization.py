@@ -100,6 +100,9 @@ class DomainRandomizer:
         if key[1] not in bounds:
             raise ValueError(f"randomization.{path}: a {self.cfg[key[0]].get('dist', 'gaussian')} entry has "
                              f"{list(bounds)}")
+        if key == ["latency", "high"] and float(value) > self.max_latency:
+            raise ValueError(f"randomization.latency.high: the delay buffer holds {self.max_latency} steps, "
+                             "sized at the start; configure latency.high at its largest and schedule below it")
         self.cfg[key[0]][key[1]] = float(value)
 
     def resample(self, ids: torch.Tensor) -> None:
