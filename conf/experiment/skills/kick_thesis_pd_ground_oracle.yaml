@@ -21,7 +21,7 @@ experiment:
   parent: skills/kick_thesis_pd_ground_privileged_anneal_nominal_gradual
   init_from_parent: false
   change: "kick_thesis_pd_ground_privileged_anneal_nominal_gradual with the drawn ground in the policy's observation too (task.observations.physics: an oracle, not a deployable kick)"
-  note: ""
+  note: "2026-12-24, AMD EPYC (Zen 3, family 25 model 1) 2 vCPU, 3.0 M frames, 31.2 min beside one training (seeds 0 and 1 side by side; one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), from policy:kick_thesis_pd, its actor widened for the draws at zero weight, a fresh critic with them. Evaluated with the draw pinned (10 attempts; nominal: randomization.nominal_share=1; slippery: friction 0.5x on every geom, contact time 1x; soft: contact time 2.5x, friction 1x, the soft_contacts profile). Training seed 1: seed 7 2.23 m/s, 10/10 accurate, fell 1/10 (seed 1000: 2.07, 10/10, fell 0/10); slippery 1.88 (85 %), 10/10, fell 1/10; soft 1.92 (86 %), 7/10, fell 1/10 (within 5 s 5/10); leg |da| 0.07-0.09. Training seed 0: seed 7 2.03, 10/10, fell 7/10 (1000: 2.01, 9/10, fell 7/10); slippery 1.84, 10/10, fell 7/10; soft 1.85, 8/10, fell 3/10; its training episodes' falls rose from 35-38 % to 65 % over the last 300 k frames. The kick that knows the floor held soft ground on one training seed of two (1 fall in 10 against 6-8 for every kick that does not), the other lost its footing everywhere: the soft-ground falls are mostly what the policy cannot see, so an estimate of the floor from the joints' history is the next thing to try; not a deployable kick (the robot cannot measure either factor)"
   claim: ""
   changes: [task.observations.physics, eval.episodes]
 curriculum:
