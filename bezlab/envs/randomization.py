@@ -53,6 +53,14 @@ def draw(spec: Mapping, shape: tuple, gen: torch.Generator, field: str) -> torch
     raise ValueError(f"randomization.{field}.dist must be one of {list(DISTRIBUTIONS)}, got {dist!r}")
 
 
+def checked_share(value) -> float:
+    """`randomization.nominal_share` as a float in [0, 1], else a ValueError naming it."""
+    share = float(value)
+    if not 0.0 <= share <= 1.0:
+        raise ValueError(f"randomization.nominal_share must be in [0, 1], got {value}")
+    return share
+
+
 class DomainRandomizer:
     """Draws and applies the configured parameters for the robots being reset."""
 
@@ -61,9 +69,7 @@ class DomainRandomizer:
         self.enabled = bool(cfg.pop("enabled", False))
         # the draws' corner where every value is at its nominal end (the profile a policy is
         # evaluated in) is otherwise almost never trained: a fine-tune on the draws forgets it
-        self.nominal_share = float(cfg.pop("nominal_share", 0.0) or 0.0)
-        if not 0.0 <= self.nominal_share <= 1.0:
-            raise ValueError(f"randomization.nominal_share must be in [0, 1], got {self.nominal_share}")
+        self.nominal_share = checked_share(cfg.pop("nominal_share", 0.0) or 0.0)
         unknown = set(cfg) - set(PARAMS)
         if unknown:
             raise ValueError(f"randomization has unknown entries {sorted(unknown)}; allowed: {sorted(PARAMS)}")
@@ -89,9 +95,7 @@ class DomainRandomizer:
         as the policy copes (a ground curriculum) without touching the episodes under way."""
         key = path.split(".")
         if key == ["nominal_share"]:
-            if not 0.0 <= float(value) <= 1.0:
-                raise ValueError(f"randomization.nominal_share must be in [0, 1], got {value}")
-            self.nominal_share = float(value)
+            self.nominal_share = checked_share(value)
             return
         if len(key) != 2 or key[0] not in self.cfg:
             raise ValueError(f"cannot set randomization.{path}: the configured entries are {sorted(self.cfg)} "
