@@ -22,7 +22,9 @@ from collections.abc import Mapping
 import torch
 
 
-DISTRIBUTIONS = ("gaussian", "uniform")
+# each distribution's two numbers, the bounds a curriculum may move (DomainRandomizer.set)
+BOUNDS = {"gaussian": ("mean", "std"), "uniform": ("low", "high")}
+DISTRIBUTIONS = tuple(BOUNDS)
 # name -> (number of values per robot, the value that means "unchanged")
 PARAMS = {
     "mass": (1, 1.0),          # scale of all body masses
@@ -100,10 +102,9 @@ class DomainRandomizer:
         if len(key) != 2 or key[0] not in self.cfg:
             raise ValueError(f"cannot set randomization.{path}: the configured entries are {sorted(self.cfg)} "
                              "(each <entry>.<low|high|mean|std>) and nominal_share")
-        bounds = {"uniform": ("low", "high"), "gaussian": ("mean", "std")}[self.cfg[key[0]].get("dist", "gaussian")]
-        if key[1] not in bounds:
-            raise ValueError(f"randomization.{path}: a {self.cfg[key[0]].get('dist', 'gaussian')} entry has "
-                             f"{list(bounds)}")
+        dist = self.cfg[key[0]].get("dist", "gaussian")  # draw's default
+        if key[1] not in BOUNDS[dist]:
+            raise ValueError(f"randomization.{path}: a {dist} entry has {list(BOUNDS[dist])}")
         if key == ["latency", "high"] and float(value) > self.max_latency:
             raise ValueError(f"randomization.latency.high: the delay buffer holds {self.max_latency} steps, "
                              "sized at the start; configure latency.high at its largest and schedule below it")
