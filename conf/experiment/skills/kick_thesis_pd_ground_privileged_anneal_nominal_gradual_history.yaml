@@ -19,7 +19,7 @@ experiment:
   parent: skills/kick_thesis_pd_ground_privileged_anneal_nominal_gradual
   init_from_parent: false
   change: "kick_thesis_pd_ground_privileged_anneal_nominal_gradual with the servo error history observed (4 steps, scale 0.05 rad)"
-  note: ""
+  note: "2026-12-24, AMD EPYC (Zen 3, family 25 model 1) 2 vCPU, 3.0 M frames, 35.1 min beside one training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from policy:kick_thesis_pd, its actor widened for the history at zero weight, a fresh critic with the draws; evaluated without its randomisation. Seed 7: 1.89 m/s, 8/10 accurate, fell 4/10 (within 5 s 4/10); seed 1000: 1.82, 6/10, fell 4/10; leg |da| 0.069-0.075, 14 % saturated. Held out (seed 7, both inside the final draws): low_friction 1.69 (90 %), 8/10, fell 8/10; soft_contacts 1.67 (89 %), 0/10, fell 6/10 (within 5 s 10/10). The training episodes fell 40-74 % of the time (_gradual: 29-60 %): the history cost the kick its balance on the nominal floor and gained nothing on soft ground; not kept"
   claim: ""
   changes: [task.observations.servo_error_history]
 curriculum:

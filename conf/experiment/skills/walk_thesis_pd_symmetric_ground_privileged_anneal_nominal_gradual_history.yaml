@@ -18,7 +18,7 @@ experiment:
   parent: skills/walk_thesis_pd_symmetric_ground_privileged_anneal_nominal_gradual
   init_from_parent: false
   change: "walk_thesis_pd_symmetric_ground_privileged_anneal_nominal_gradual with the servo error history observed (4 steps, scale 0.05 rad)"
-  note: ""
+  note: "2026-12-24, AMD EPYC (Zen 3, family 25 model 1) 2 vCPU, 2.5 M frames, 33.2 min with its evaluation beside one training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from policy:walk_thesis_pd, its actor widened for the history at zero weight, its critic for the draws; evaluated without its randomisation. Seed 7: 0.980 m/s straight, 0.542 toward random goals, fell 0/10 and 1/10; seed 1000: 0.975 / 0.599, fell 0 and 0; walking on 1.22 m/s, fell 10/10; leg |da| 0.34, 2.6 % saturated. Held out (seed 7, both inside the final draws): low_friction 0.948 / 0.478 (97 % / 88 %), fell 0 and 2; soft_contacts 1.055 / 0.380 (108 % / 70 %), fell 7/10 and 4/10. The training episodes fell 10-27 % of the time (_gradual: 5-28 %): the servos' lag did not tell the walk the floor is soft, it walks as fast there and falls as often; not kept"
   claim: ""
   changes: [task.observations.servo_error_history]
 curriculum:
