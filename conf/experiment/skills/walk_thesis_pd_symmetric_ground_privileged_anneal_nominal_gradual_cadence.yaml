@@ -1,0 +1,49 @@
+# @package _global_
+# Skill recipe: walk_thesis_pd_symmetric_ground_privileged_anneal_nominal_gradual (soft_contacts
+# still fell it 6/10 straight) paid for fewer, longer steps (feet_air_time: each landing pays
+# its foot's air time minus 0.15 s). That walk steps 5.8 times a second with each foot, 23 % of
+# the time on both feet; on the 2.5x soft floor (a 50 ms contact time constant against its
+# ~90 ms stance) it is in flight 24 % of the time and 7/10 are down within 2 s. policy:walk_sturdy
+# (default servos) steps 3.9 times a second, 39 % on both feet, no flight, and stands 10/10 there.
+# physics=low_friction and soft_contacts lie inside the final draws: say so beside their numbers.
+# Target (issue 12): held out >= 80 % of every speed and at most one extra fall in 10, the
+# training-physics walk >= 1.0 / 0.55 m/s.
+defaults:
+  - override /robot: thesis_pd
+  - override /sim: thesis
+  - override /randomization: ground
+  - _self_
+
+experiment:
+  name: skills/walk_thesis_pd_symmetric_ground_privileged_anneal_nominal_gradual_cadence
+  parent: skills/walk_thesis_pd_symmetric_ground_privileged_anneal_nominal_gradual
+  init_from_parent: false
+  change: "walk_thesis_pd_symmetric_ground_privileged_anneal_nominal_gradual with fewer, longer steps paid (feet_air_time weight 30, threshold 0.15 s)"
+  note: ""
+  claim: ""
+  changes: [task.rewards.feet_air_time]
+curriculum:
+  schedules:  # the ground's ranges widen from the nominal floor to the whole draw
+    - {param: randomization.contact_time.high, start: 1.0, end: 3.0, frames: [0, 1_500_000]}
+    - {param: randomization.friction.low, start: 1.0, end: 0.45, frames: [0, 1_500_000]}
+randomization:
+  nominal_share: 0.25  # a quarter of the resets keep the nominal physics, the rest draw
+init_from: policy:walk_thesis_pd  # walk_thesis_pd_symmetric_narrow's result, as the parent's
+algo:
+  lr_max: 3.0e-4  # the adaptive rate never above its start: a fine-tune moves by small steps
+  lr_schedule: linear  # that ceiling falls to lr_min (1e-5) by the last frame
+  symmetry_coef: 1.0
+  gamma: 0.98
+frames: 2_500_000
+task:
+  critic_observations:
+    physics: {}  # the episode's drawn friction and softness; the critic widened for them, at zero weight
+  params:
+    goal_mode: mixed
+    fixed_share: 0.5
+  rewards:
+    velocity_forward: {weight: 4.0, max_speed: 1.5}
+    fall: {weight: -60.0}
+    feet_air_time: {weight: 30.0, threshold: 0.15}  # a landing costs 4.5 less its air time x 30: cadence
+  terminations:
+    goal_reached: {time_out: true}
