@@ -19,7 +19,7 @@ experiment:
   parent: skills/kick_thesis_pd_ground_privileged_anneal_nominal_gradual
   init_from_parent: false
   change: "kick_thesis_pd_ground_privileged_anneal_nominal_gradual exploring with the policy's std reset to 0.12 (algo.init_from_std)"
-  note: ""
+  note: "2026-12-24, AMD EPYC (Zen 3, family 25 model 1) 2 vCPU, 3.0 M frames, 34.6 min beside one training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from policy:kick_thesis_pd under a fresh critic with the draws, its std reset to 0.12; evaluated without its randomisation. Seed 7: 2.03 m/s, 10/10 accurate, fell 0/10 (within 5 s 0/10); seed 1000: 2.07, 10/10, fell 0/10 (within 5 s 2/10); leg |da| 0.076-0.078, 9.7-9.9 % saturated. Held out (seed 7, both inside the final draws): low_friction 1.68 (83 %), 10/10, fell 2/10; soft_contacts 1.78 (87 %), 9/10, fell 4/10 (_gradual: 3 and 6). Its training episodes still fell 24-69 % of the time (_gradual: 29-60 %): most training falls are the floor's, not the noise's; the best thesis kick on held-out ground so far, still two and four falls; not kept"
   claim: ""
   changes: [algo.init_from_std]
 curriculum:

@@ -17,7 +17,7 @@ experiment:
   parent: skills/walk_thesis_pd_symmetric_ground_privileged_anneal_nominal_gradual
   init_from_parent: false
   change: "walk_thesis_pd_symmetric_ground_privileged_anneal_nominal_gradual with the contact time drawn up to 4x (the schedule's end 3 -> 4)"
-  note: ""
+  note: "2026-12-24, AMD EPYC (Zen 3, family 25 model 1) 2 vCPU, 2.5 M frames, 31.6 min with its evaluation beside one training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from policy:walk_thesis_pd, its critic widened for the draws; evaluated without its randomisation. Seed 7: 0.990 m/s straight, 0.483 toward random goals, fell 0/10 and 1/10; seed 1000: 1.000 / 0.583, fell 0 and 0; walking on 1.17 m/s, fell 10/10; leg |da| 0.35-0.36, 2.8-3.0 % saturated. Held out (seed 7, both inside the final draws): low_friction 0.981 / 0.480 (99 % / 99 %), fell 0 and 0 (met); soft_contacts 1.032 / 0.440 (104 % / 91 %), fell 6/10 and 2/10 (not met, as _gradual). The training episodes fell 5 % of the time at first, 39 % at the end (_gradual: 28 %): more soft floors drawn, as many soft-ground falls; not kept"
   claim: ""
   changes: [curriculum.schedules, randomization.contact_time]
 curriculum:
