@@ -7,6 +7,7 @@ import math
 import torch
 from torchrl.envs.utils import ExplorationType, set_exploration_type
 
+from bezlab.evaluation.gait import GaitCounter
 from bezlab.robot import constants as C
 
 
@@ -41,7 +42,8 @@ def run_episodes(env, policy=None, follow_through_s: float | None = None,
     flight phases (all sole corners off the floor), action smoothness (action_delta: mean |a_t -
     a_t-1| of the leg actions the joint targets were set from (after `task.action_filter_hz`'s
     low-pass, where set) per control step; saturated: share of them at the bound),
-    the torso path's end and, with a ball, the ball's start and end, its top speed, its closest
+    the gait (double_support and flight: shares of the attempt's steps on both feet and on
+    neither, touchdowns_per_s; bezlab.evaluation.gait), the torso path's end and, with a ball, the ball's start and end, its top speed, its closest
     approach to the goal (ball_goal_min_dist, m) and when it first moved (kick_time_s, NaN if never)."""
     n = env.num_envs
     fall_z = env.fall_height
@@ -68,6 +70,7 @@ def run_episodes(env, policy=None, follow_through_s: float | None = None,
     flights, airborne = torch.zeros(n), torch.zeros(n, dtype=torch.bool)
     toward_sum, delta_sum, saturated_sum = torch.zeros(n), torch.zeros(n), torch.zeros(n)
     prev_action = torch.zeros(n, len(LEG_JOINTS))
+    gait = GaitCounter(n)
     kick_step = torch.full((n,), -1)  # the step the ball first moved, -1 before
     follow_steps = None if follow_through_s is None else int(round(follow_through_s / env.sim.control_dt))
     on_steps = None if run_on_s is None else int(round(run_on_s / env.sim.control_dt))
@@ -101,6 +104,7 @@ def run_episodes(env, policy=None, follow_through_s: float | None = None,
             in_air = (s.foot_contact < 0).all(-1)
             flights += (live & in_air & ~airborne).float()  # a new flight phase begins
             airborne = in_air
+            gait.update(s.foot_contact, live)
             if ball_end is not None:
                 ball_end = torch.where(live[:, None], s.ball_pos, ball_end)
                 ball_speed_max = torch.maximum(ball_speed_max,
@@ -134,6 +138,7 @@ def run_episodes(env, policy=None, follow_through_s: float | None = None,
         "fell": fell, "unstable": unstable, "reached_goal": end_dist < 0.1 + 1e-6, "return": ret, "end_pos": end_pos,
         "distance_x": end_pos[:, 0] - start_pos[:, 0], "rise_z_max": rise_max,
         "velocity_z_max": vz_max, "velocity_x_max": vx_max, "flights": flights,
+        **gait.result(steps, duration),
     }
     if on_steps is not None:
         result |= {"fell_run_on": fell_on, "unstable_run_on": unstable_on}

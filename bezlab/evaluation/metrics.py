@@ -26,6 +26,14 @@ def smoothness(r: dict, scored) -> dict:
             "saturated_pct": None if saturated is None else 100 * saturated}
 
 
+def gait(r: dict, scored) -> dict:
+    """The shares of the attempt's steps on both feet and in flight (%), and touchdowns per second."""
+    double, flight = mean_of(r["double_support"], scored), mean_of(r["flight"], scored)
+    return {"double_support_pct": None if double is None else 100 * double,
+            "flight_pct": None if flight is None else 100 * flight,
+            "touchdowns_per_s": mean_of(r["touchdowns_per_s"], scored)}
+
+
 FOLLOW_THROUGH_S = 2.0  # a kick attempt lasts this long after the ball first moves
 # ...and is run on until this long after it, the episode limit raised to hold that: a robot that
 # stands through the 2 s and falls next has not finished its kick (policy:kick_steady, shipped as
@@ -68,6 +76,7 @@ def walk_metrics(make_env: Callable, policy) -> dict[str, float]:
         f"fell_long_of_{n}": count_of(long["fell"], ok_long),
         "episode_long_s": mean_of(long["duration_s"], ok_long),
         **smoothness(straight, ok),
+        **gait(straight, ok),
         f"unstable_of_{n}": int((~ok).sum()),
         f"unstable_random_of_{n}": int((~ok_random).sum()),
         f"unstable_long_of_{n}": int((~ok_long).sum()),
@@ -106,6 +115,7 @@ def kick_metrics(make_env: Callable, policy) -> dict[str, float]:
         "episode_s": mean_of(r["duration_s"], ok),
         "kick_time_s": mean_of(r["kick_time_s"], ok & r["kick_time_s"].isfinite()),
         **smoothness(r, ok),
+        **gait(r, ok),
         f"unstable_of_{n}": int((~ok).sum()),
     }
 
