@@ -19,7 +19,7 @@ experiment:
   parent: skills/walk_thesis_pd_symmetric_ground_privileged_anneal_nominal_gradual
   init_from_parent: false
   change: "walk_thesis_pd_symmetric_ground_privileged_anneal_nominal_gradual with fewer, longer steps paid (feet_air_time weight 30, threshold 0.15 s)"
-  note: ""
+  note: "2026-12-24, AMD EPYC (Zen 3, family 25 model 1) 2 vCPU, 2.5 M frames, 34.8 min with its evaluation beside one training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from policy:walk_thesis_pd, its critic widened for the draws; evaluated without its randomisation. Seed 7: 0.988 m/s straight, 0.530 toward random goals, fell 1/10 and 0/10; seed 1000: 1.004 / 0.575, fell 0 and 0; leg |da| 0.33-0.34, 3.3-3.6 % saturated; 11.2 touchdowns a second, 28 % of the steps on both feet, 3.7 % in flight (policy:walk_thesis_pd: 11.0, 23 %, 3.4 %). Held out (seed 7, both inside the final draws): low_friction 0.950 / 0.470 (96 % / 89 %), fell 0 and 1; soft_contacts 0.988 / 0.323 (100 % / 61 %), fell 8/10 and 4/10, 9.7 touchdowns a second, 9.2 % in flight. The air-time term's episode sum stayed at -35 to -44 (-40 at the start): 2.5 M frames of fine-tuning did not change the cadence, and soft ground fells it as before; not kept"
   claim: ""
   changes: [task.rewards.feet_air_time]
 curriculum:
