@@ -17,7 +17,7 @@ experiment:
   parent: skills/kick_thesis_pd_ground_privileged_anneal_nominal_gradual_narrow
   init_from_parent: false
   change: "kick_thesis_pd_ground_privileged_anneal_nominal_gradual_narrow with the std reset to 0.08 (0.12)"
-  note: ""
+  note: "2026-12-24, AMD EPYC (Zen 3, family 25 model 1) 2 vCPU, 3.0 M frames, 37.7 min with its evaluation beside one training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from policy:kick_thesis_pd under a fresh critic with the draws, its std reset to 0.08; evaluated without its randomisation. Seed 7: 2.10 m/s, 10/10 accurate, fell 0/10; seed 1000: 2.21, 8/10, fell 1/10; leg |da| 0.071-0.074, 13 % saturated. Held out (seed 7, both inside the final draws): low_friction 1.75 (83 %), 7/10, fell 9/10; soft_contacts 1.94 (92 %), 4/10, fell 8/10 (within 5 s 9/10). Its training episodes fell 12-15 % of the time while the ranges were narrow, 45-56 % over the last two thirds on the wide ones (_narrow: 24-35 %): exploring this little, the kick kept to the nominal floor's kick and did not learn the wide one; the trend from 0.23 to 0.12 does not go on; not kept"
   claim: ""
   changes: [algo.init_from_std]
 curriculum:
