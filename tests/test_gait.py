@@ -27,8 +27,18 @@ def test_a_hand_built_gait_has_its_known_shares_and_touchdowns():
     r = g.result(torch.tensor([4.0, 2.0]), torch.tensor([0.4, 0.2]))
     assert r["double_support"].tolist() == pytest.approx([2 / 4, 1 / 2])
     assert r["flight"].tolist() == pytest.approx([1 / 4, 0.0])
+    assert r["flights"].tolist() == [1.0, 0.0]  # robot 0's one flight phase, at step 3
     # robot 0 lands both feet at step 4; robot 1's right foot lands at step 2, its later landing is not live
     assert r["touchdowns_per_s"].tolist() == pytest.approx([2 / 0.4, 1 / 0.2])
+
+
+def test_a_robot_in_the_air_from_the_first_step_has_begun_a_flight():
+    g = GaitCounter(1)
+    for _ in range(3):
+        g.update(contacts((UP, UP)), torch.tensor([True]))
+    r = g.result(torch.tensor([3.0]), torch.tensor([0.3]))
+    assert r["flights"].tolist() == [1.0] and r["flight"].tolist() == [1.0]
+    assert r["touchdowns_per_s"].tolist() == [0.0] and r["double_support"].tolist() == [0.0]
 
 
 def test_a_robot_standing_at_zero_action_is_on_both_feet_throughout():

@@ -67,7 +67,6 @@ def run_episodes(env, policy=None, follow_through_s: float | None = None,
     # jumps: the torso's rise, speeds, and flight phases (every sole corner off the floor)
     start_pos = s.torso_pos.clone()
     rise_max, vz_max, vx_max = torch.zeros(n), torch.zeros(n), torch.zeros(n)
-    flights, airborne = torch.zeros(n), torch.zeros(n, dtype=torch.bool)
     toward_sum, delta_sum, saturated_sum = torch.zeros(n), torch.zeros(n), torch.zeros(n)
     prev_action = torch.zeros(n, len(LEG_JOINTS))
     gait = GaitCounter(n)
@@ -101,9 +100,6 @@ def run_episodes(env, policy=None, follow_through_s: float | None = None,
             rise_max = torch.where(live, torch.maximum(rise_max, s.torso_pos[:, 2] - start_pos[:, 2]), rise_max)
             vz_max = torch.where(live, torch.maximum(vz_max, s.lin_vel_world[:, 2]), vz_max)
             vx_max = torch.where(live, torch.maximum(vx_max, s.lin_vel_world[:, 0]), vx_max)
-            in_air = (s.foot_contact < 0).all(-1)
-            flights += (live & in_air & ~airborne).float()  # a new flight phase begins
-            airborne = in_air
             gait.update(s.foot_contact, live)
             if ball_end is not None:
                 ball_end = torch.where(live[:, None], s.ball_pos, ball_end)
@@ -137,7 +133,7 @@ def run_episodes(env, policy=None, follow_through_s: float | None = None,
         "mean_abs_pitch_deg": pitch_sum / per_step * 180 / math.pi,
         "fell": fell, "unstable": unstable, "reached_goal": end_dist < 0.1 + 1e-6, "return": ret, "end_pos": end_pos,
         "distance_x": end_pos[:, 0] - start_pos[:, 0], "rise_z_max": rise_max,
-        "velocity_z_max": vz_max, "velocity_x_max": vx_max, "flights": flights,
+        "velocity_z_max": vz_max, "velocity_x_max": vx_max,
         **gait.result(steps, duration),
     }
     if on_steps is not None:

@@ -10,24 +10,31 @@ import torch
 
 class GaitCounter:
     """Accumulates, per robot, the control steps on both feet, the steps with neither foot down,
-    and the touchdowns (a foot down that was up the step before), over the steps marked live.
-    A foot is down when any of its sole corners touches (BezState.foot_contact > 0)."""
+    the flight phases begun (a jump's count), and the touchdowns (a foot down that was up the step
+    before), over the steps marked live. A foot is down when any of its sole corners touches
+    (BezState.foot_contact > 0)."""
 
     def __init__(self, n: int):
         self.double, self.flight, self.touchdowns = torch.zeros(n), torch.zeros(n), torch.zeros(n)
+        self.flights = torch.zeros(n)  # flight phases begun; one in the air from the start counts
         self.prev: torch.Tensor | None = None  # [N, 2] feet down the step before
 
     def update(self, foot_contact: torch.Tensor, live: torch.Tensor) -> None:
         """One control step: foot_contact [N, 8] (+1 / -1 per sole corner, left foot first), live [N]."""
         down = (foot_contact.view(-1, 2, 4) > 0).any(-1)
+        in_air = ~down.any(-1)
         self.double += (live & down.all(-1)).float()
-        self.flight += (live & ~down.any(-1)).float()
-        if self.prev is not None:  # the first step has no step before it to land from
+        self.flight += (live & in_air).float()
+        if self.prev is None:  # the first step has no step before it to land from
+            self.flights += (live & in_air).float()
+        else:
+            self.flights += (live & in_air & self.prev.any(-1)).float()
             self.touchdowns += (live[:, None] & down & ~self.prev).sum(-1).float()
         self.prev = down
 
     def result(self, steps: torch.Tensor, duration_s: torch.Tensor) -> dict[str, torch.Tensor]:
-        """Per robot: double_support and flight (shares of its live steps), touchdowns_per_s."""
+        """Per robot: double_support and flight (shares of its live steps), flights (phases),
+        touchdowns_per_s."""
         per_step = steps.clamp_min(1)
         return {"double_support": self.double / per_step, "flight": self.flight / per_step,
-                "touchdowns_per_s": self.touchdowns / duration_s.clamp_min(1e-6)}
+                "flights": self.flights, "touchdowns_per_s": self.touchdowns / duration_s.clamp_min(1e-6)}
