@@ -17,7 +17,7 @@ experiment:
   parent: skills/walk_thesis_pd_symmetric_ground_privileged_anneal_nominal_gradual
   init_from_parent: false
   change: "walk_thesis_pd_symmetric_ground_privileged_anneal_nominal_gradual from policy:walk_thesis_pd_far, toward its 8 m goal and with its fall -300"
-  note: ""
+  note: "not trained (2026-12-24): policy:walk_thesis_pd_far, its start, falls 10/10 toward its 8 m goal on floors only 1.5x and 2x as soft (sim.contact_solref=[0.03,1.0] and [0.04,1.0]; policy:walk_thesis_pd 3/10 and 6/10 toward 2 m), so the session's slot went to _gradual_cadence, which asks what both walks lack there: a slower cadence"
   claim: ""
   changes: [init_from, task.params.distance, task.rewards.fall.weight]
 curriculum:
