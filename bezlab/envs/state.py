@@ -52,6 +52,12 @@ def quat_rotate(q: torch.Tensor, v: torch.Tensor) -> torch.Tensor:
     return v + w * t + torch.cross(u, t, dim=-1)
 
 
+def feet_down(foot_contact: torch.Tensor) -> torch.Tensor:
+    """[N, 2] left, right from foot_contact [N, 8] (+1 / -1 per sole corner, left foot's 4 first):
+    a foot is down when any of its corners touches."""
+    return (foot_contact.view(-1, 2, 4) > 0).any(-1)
+
+
 class lazy:
     """A field computed on first use and then stored on the instance (like functools.cached_property,
     without its per-access lock: a BezState is built, read and dropped within one control step)."""
@@ -180,6 +186,11 @@ class BezState:
             raise AttributeError("BezState.foot_contact: this state was not read from a batch; pass "
                                  "foot_contact=... when building it by hand (or sole_height=...)")
         return torch.where(self.sole_height < self._contact_height, 1.0, -1.0)
+
+    @lazy
+    def feet_down(self) -> torch.Tensor:
+        """[N, 2] left, right: any of the foot's four sole corners touches."""
+        return feet_down(self.foot_contact)
 
     @lazy
     def joint_target(self) -> torch.Tensor:

@@ -43,8 +43,8 @@ def run_episodes(env, policy=None, follow_through_s: float | None = None,
     a_t-1| of the leg actions the joint targets were set from (after `task.action_filter_hz`'s
     low-pass, where set) per control step; saturated: share of them at the bound),
     the gait (double_support and flight: shares of the attempt's steps on both feet and on
-    neither, touchdowns_per_s; bezlab.evaluation.gait), the torso path's end and, with a ball, the ball's start and end, its top speed, its closest
-    approach to the goal (ball_goal_min_dist, m) and when it first moved (kick_time_s, NaN if never)."""
+    neither, touchdowns_per_s; bezlab.evaluation.gait), the torso path's end and, with a ball,
+    the ball's start and end, its top speed, its closest approach to the goal (ball_goal_min_dist, m) and when it first moved (kick_time_s, NaN if never)."""
     n = env.num_envs
     fall_z = env.fall_height
     # the terminations that still end an attempt (a mask over env.term_terms), None: all of them

@@ -15,22 +15,26 @@ def mean_of(values, scored) -> float | None:
     return float(values[scored].float().mean()) if scored.any() else None
 
 
+def percent_of(values, scored) -> float | None:
+    """mean_of as a percentage (values are shares in [0, 1])."""
+    mean = mean_of(values, scored)
+    return None if mean is None else 100 * mean
+
+
 def count_of(flags, scored) -> int:
     return int((flags & scored).sum())
 
 
 def smoothness(r: dict, scored) -> dict:
     """The leg actions' mean |change| per control step and the share of them at the bound (%)."""
-    saturated = mean_of(r["saturated"], scored)
     return {"action_delta": mean_of(r["action_delta"], scored),
-            "saturated_pct": None if saturated is None else 100 * saturated}
+            "saturated_pct": percent_of(r["saturated"], scored)}
 
 
 def gait(r: dict, scored) -> dict:
     """The shares of the attempt's steps on both feet and in flight (%), and touchdowns per second."""
-    double, flight = mean_of(r["double_support"], scored), mean_of(r["flight"], scored)
-    return {"double_support_pct": None if double is None else 100 * double,
-            "flight_pct": None if flight is None else 100 * flight,
+    return {"double_support_pct": percent_of(r["double_support"], scored),
+            "flight_pct": percent_of(r["flight"], scored),
             "touchdowns_per_s": mean_of(r["touchdowns_per_s"], scored)}
 
 

@@ -112,7 +112,7 @@ def airborne(s: BezState) -> torch.Tensor:
 @reward
 def foot_clearance(s: BezState, height: float = 0.03) -> torch.Tensor:
     """In single support, the swing foot's lowest sole corner above the floor, up to `height` (m), over `height`."""
-    down = (s.foot_contact.view(-1, 2, 4) > 0).any(-1)  # [N, 2]: any corner of the foot touches
+    down = s.feet_down
     lift = s.sole_height.view(-1, 2, 4).amin(-1).clamp(0.0, height) / height
     return (lift * ~down * down.flip(-1)).sum(-1)  # the foot in the air while the other stands
 
@@ -127,7 +127,7 @@ class feet_air_time:
         self.air_time: torch.Tensor | None = None  # [N, 2] seconds since each foot left the floor
 
     def __call__(self, s: BezState) -> torch.Tensor:
-        touching = (s.foot_contact.view(-1, 2, 4) > 0).any(-1)  # [N, 2]: any sole corner down
+        touching = s.feet_down
         if self.air_time is None or self.air_time.shape[0] != s.num_envs:
             self.air_time = s.torso_pos.new_zeros(s.num_envs, 2)
         landing = touching & (self.air_time > 0)  # down now, in the air the step before
