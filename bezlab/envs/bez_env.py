@@ -19,13 +19,14 @@ from tensordict import TensorDict, TensorDictBase
 from torchrl.data import Bounded, Categorical, Composite, Unbounded
 from torchrl.envs import EnvBase
 
+from bezlab.envs import live_params
 from bezlab.envs.events import Events, ResetStart
 from bezlab.envs.randomization import DomainRandomizer, imu_bias_columns
 from bezlab.envs.backends import make_sim, resolved, sim_device
 from bezlab.envs.sim import build_model
 from bezlab.envs.state import BezState, read_state
 from bezlab.envs.tasks import TASKS
-from bezlab.envs.terms import REWARDS, TERMINATIONS, binding
+from bezlab.envs.terms import binding
 from bezlab.envs.terms.observations import mirror_rule
 from bezlab.envs.terms.registry import config_number
 from bezlab.motion.features import AMP_OBS_DIM, amp_observation_from_sim
@@ -210,38 +211,9 @@ class BezEnv(EnvBase):
                 for key, (i, s) in maps.items()}
 
     def set_param(self, path: str, value) -> None:
-        """Change a task parameter while running (curricula, schedules): `task.params.<key>`,
-        `task.rewards.<term>.weight` or `.<param>`, `task.terminations.<term>.<param>`,
-        `task.action_scale`, `randomization.<entry>.<low|high|mean|std>` (or `.nominal_share`). Takes
-        effect at the next step or reset."""
-        parts = path.split(".")
-        if parts[:2] == ["task", "params"] and len(parts) == 3:
-            if parts[2] not in self.task.params:
-                raise ValueError(f"{path}: task {type(self.task).__name__} has params {list(self.task.params)}")
-            self.task.set_param(parts[2], value)
-        elif parts[:2] in (["task", "rewards"], ["task", "terminations"]) and len(parts) == 4:
-            terms = self.reward_terms if parts[1] == "rewards" else self.term_terms
-            names = [t.name for t in terms]
-            if parts[2] not in names:
-                raise ValueError(f"{path}: only terms active from the start can change (a zero-weight term is "
-                                 f"left out unless task.keep_rewards names it; bezlab-train adds the terms its "
-                                 f"curriculum sets); active: {names}")
-            i = names.index(parts[2])
-            if parts[3] == "weight" and parts[1] == "rewards":
-                self.reward_weights[i] = config_number(value, path)
-                self._reward_w = torch.tensor(self.reward_weights, device=self.device)
-            else:
-                registry = REWARDS if parts[1] == "rewards" else TERMINATIONS
-                if parts[3] == "time_out":
-                    raise ValueError(f"{path}: whether a termination is a time-out is fixed when the env is built")
-                terms[i] = registry.bind(parts[2], {**terms[i].params, parts[3]: value}, f"task.{parts[1]}")
-        elif path == "task.action_scale":
-            self.action_scale = config_number(value, path)
-        elif parts[0] == "randomization" and len(parts) > 1:
-            self.randomizer.set(".".join(parts[1:]), config_number(value, path))
-        else:
-            raise ValueError(f"cannot set {path!r}: use task.params.<key>, task.rewards.<term>.<weight|param>, "
-                             "task.terminations.<term>.<param>, task.action_scale or randomization.<entry>.<bound>")
+        """Change a task parameter while running (curricula, schedules); the paths it takes are
+        bezlab.envs.live_params.set_param's. Takes effect at the next step or reset."""
+        live_params.set_param(self, path, value)
 
     # ---------------------------------------------------------------- state
     def _keep(self, **values) -> None:
