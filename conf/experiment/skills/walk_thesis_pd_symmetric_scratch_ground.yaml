@@ -20,7 +20,7 @@ experiment:
   parent: skills/walk_thesis_pd_symmetric_scratch
   init_from_parent: false
   change: "walk_thesis_pd_symmetric_scratch on randomised ground (randomization=ground, widened over frames 1-3 M, a quarter nominal, the draws in the critic)"
-  note: ""
+  note: "2026-12-24, AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 4.5 M frames, 38.4 min with its evaluation beside one training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from scratch; evaluated without its randomisation. Seed 7: 0.693 m/s straight, 0.426 toward random goals, fell 0/10 and 0/10, walking on for the episode 0.751, fell 3/10; seed 1000: 0.686 / 0.428, fell 0 and 0, walking on 4/10; leg |da| 0.30-0.31, 0.4-0.6 % saturated; 13.2 touchdowns a second, 54 % of the steps on both feet and 40 % in flight: it hops with both feet together (a mirror-symmetric gait, which the symmetry loss allows), not the alternating walk of walk_thesis_pd_symmetric_scratch on the nominal floor (0.87-0.88 m/s). Held out (seed 7, both inside the final draws): low_friction 0.641 / 0.382 (92 % / 90 %), fell 4/10 and 0/10; soft_contacts 0.707 / 0.336 (102 % / 79 %), fell 4/10 and 2/10. Slower and no steadier on either floor: not kept"
   claim: ""
   changes: [curriculum.schedules, randomization, task.critic_observations]
 curriculum:
