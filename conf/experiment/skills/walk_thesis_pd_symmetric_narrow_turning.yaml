@@ -16,7 +16,7 @@ experiment:
   parent: skills/walk_thesis_pd_symmetric_narrow
   init_from_parent: false
   change: "from policy:walk_thesis_pd (the parent's result): random goals on 70 % of the episodes (fixed_share 0.5 -> 0.3), the learning rate capped at its start and annealed, 1 M frames"
-  note: ""
+  note: "2026-12-24, AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 1.0 M frames, 5.9 min with its evaluation beside one training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from policy:walk_thesis_pd. Seed 7: 1.038 m/s straight, 0.527 toward random goals (policy:walk_thesis_pd 0.549), fell 0/10 and 1/10; seed 1000: 1.026 / 0.596 (0.585), fell 0 and 0; leg |da| 0.34, 2.7 % saturated, 11.6 touchdowns a second; walking on for the episode it still falls 10/10. Held out (seed 7): low_friction 0.992 / 0.497, fell 3/10 and 1/10 (policy:walk_thesis_pd: 1 and 0); soft_contacts 1.045 / 0.368, fell 10/10 and 3/10. More random goals did not make it faster toward them on seed 7 and cost slippery-ground falls: not kept"
   claim: ""
   changes: [algo.lr_max, algo.lr_schedule, frames, init_from, task.params.fixed_share]
 init_from: policy:walk_thesis_pd  # walk_thesis_pd_symmetric_narrow's result, shipped
