@@ -21,7 +21,7 @@ experiment:
   parent: skills/walk_thesis_pd_symmetric_scratch_ground
   init_from_parent: false
   change: "walk_thesis_pd_symmetric_scratch_ground with fewer, longer steps paid from the first frame (feet_air_time weight 30, threshold 0.15 s)"
-  note: ""
+  note: "2026-12-24, AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 4.5 M frames, 39.0 min with its evaluation beside one or two trainings (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from scratch; evaluated without its randomisation. Seed 7: 0.427 m/s straight, 0.285 toward random goals, fell 0/10 and 0/10, walking on 0.443, fell 0/10; seed 1000: 0.437 / 0.284, fell 2/10 and 0/10, walking on 2/10; leg |da| 0.37-0.38, 0.0-0.2 % saturated; 1.3-1.6 touchdowns a second, 96-97 % of the steps on both feet: it slides its feet instead of lifting them, a landing being what the term charges (at 2.7 M frames already 99 % on both feet). Held out (seed 7, both inside the final draws): low_friction 0.437 / 0.259 (102 % / 91 %), fell 2/10 and 0/10; soft_contacts 0.517 / 0.282 (121 % / 99 %), fell 1/10 and 1/10, walking on 7/10: the first thesis-physics walk to keep its feet on soft ground over the 2 m attempt, at 43 % of the speed target and a shuffle, not a walk; not kept"
   claim: ""
   changes: [task.rewards.feet_air_time]
 curriculum:
