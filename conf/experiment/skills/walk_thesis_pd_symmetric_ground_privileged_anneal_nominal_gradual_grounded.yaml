@@ -19,7 +19,7 @@ experiment:
   parent: skills/walk_thesis_pd_symmetric_ground_privileged_anneal_nominal_gradual
   init_from_parent: false
   change: "walk_thesis_pd_symmetric_ground_privileged_anneal_nominal_gradual with the flight phases charged (airborne weight -4)"
-  note: ""
+  note: "2026-12-24, AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 2.5 M frames, 19.4 min with its evaluation beside one or two trainings and the test suite (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from policy:walk_thesis_pd, its critic widened for the draws; evaluated without its randomisation. Seed 7: 0.939 m/s straight, 0.529 toward random goals, fell 0/10 and 1/10; seed 1000: 0.938 / 0.547, fell 0 and 2; leg |da| 0.34, 1.7 % saturated; 11.3 touchdowns a second, 27 % of the steps on both feet, 1.8 % in flight (policy:walk_thesis_pd: 11.0, 23 %, 3.4 %). Held out (seed 7, both inside the final draws): low_friction 0.920 / 0.465 (98 % / 88 %), fell 0 and 1; soft_contacts 0.978 / 0.368 (104 % / 70 %), fell 8/10 and 4/10, in flight 8.1 % of its steps there. Half the flight on the nominal floor, the same on the soft one, 6 % of the straight speed lost: not kept"
   claim: ""
   changes: [task.rewards.airborne]
 curriculum:
