@@ -1,0 +1,41 @@
+# @package _global_
+# Skill recipe: skills/walk_thesis_pd_symmetric_scratch_ground (the thesis-physics walk learnt
+# from scratch on the widening ground) without the mirror-symmetry loss, i.e. walk_thesis_pd_direct
+# on that ground. With the loss it learnt to hop on both feet together (40 % of its steps in flight,
+# 54 % on both feet); an in-phase gait meets the loss as well as an alternating one, and the loss
+# shapes what the first frames of learning find. Without it, does the drawn ground still give a hop?
+# physics=low_friction and soft_contacts lie inside the final draws: say so beside their numbers.
+# Target (issue 12): held out >= 80 % of every speed and at most one extra fall in 10, the
+# training-physics walk >= 1.0 / 0.55 m/s.
+defaults:
+  - override /robot: thesis_pd
+  - override /sim: thesis
+  - override /curriculum: walk_mixed_goal
+  - override /randomization: ground
+  - _self_
+
+experiment:
+  name: skills/walk_thesis_pd_direct_ground
+  parent: skills/walk_thesis_pd_symmetric_scratch_ground
+  init_from_parent: false
+  change: "walk_thesis_pd_symmetric_scratch_ground without the mirror-symmetry loss (algo.symmetry_coef 1 -> 0)"
+  note: ""
+  claim: ""
+  changes: [algo.symmetry_coef]
+curriculum:
+  schedules:  # the ground's ranges widen from the nominal floor to the whole draw
+    - {param: randomization.contact_time.high, start: 1.0, end: 3.0, frames: [1_000_000, 3_000_000]}
+    - {param: randomization.friction.low, start: 1.0, end: 0.45, frames: [1_000_000, 3_000_000]}
+randomization:
+  nominal_share: 0.25  # a quarter of the resets keep the nominal physics, the rest draw
+algo:
+  symmetry_coef: 0.0  # no mirror loss
+frames: 4_500_000
+task:
+  critic_observations:
+    physics: {}  # the episode's drawn friction and softness, for the critic only
+  rewards:
+    velocity_forward: {max_speed: 1.5}
+    fall: {weight: -30.0}
+  terminations:
+    goal_reached: {time_out: true}
