@@ -21,7 +21,7 @@ experiment:
   parent: skills/kick_thesis_pd_ground_privileged_anneal_nominal_gradual_narrow
   init_from_parent: false
   change: "kick_thesis_pd_ground_privileged_anneal_nominal_gradual_narrow pulled toward the ready pose once the ball is 0.5 m on its way (posture_after_kick -0.2)"
-  note: ""
+  note: "2026-12-24, AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 3.0 M frames, 21.4 min with its evaluation beside one training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from policy:kick_thesis_pd under a fresh critic with the draws, its std reset to 0.12; evaluated without its randomisation. Seed 7: 2.39 m/s, 10/10 accurate, fell 0/10 (within 5 s 0/10); seed 1000: 2.29, 10/10, fell 0/10 (within 5 s 1/10); leg |da| 0.065-0.068, 9.6-10.2 % saturated. Held out (seed 7, both inside the final draws): low_friction 1.88 (78 %), 10/10, fell 3/10; soft_contacts 2.19 (91 %), 4/10, fell 5/10 (within 5 s 6/10); the parent from the same seed: 2 and 4 falls. The fastest thesis kick on the nominal floor, no steadier held out: not kept"
   claim: ""
   changes: [task.rewards.posture_after_kick]
 curriculum:
