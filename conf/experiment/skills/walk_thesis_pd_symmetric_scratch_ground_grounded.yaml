@@ -21,7 +21,7 @@ experiment:
   parent: skills/walk_thesis_pd_symmetric_scratch_ground
   init_from_parent: false
   change: "walk_thesis_pd_symmetric_scratch_ground with the flight phases charged from the first frame (airborne weight -4)"
-  note: ""
+  note: "2026-12-24, AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 4.5 M frames, 33.3 min with its evaluation beside one or two trainings and the test suite (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from scratch; evaluated without its randomisation. Seed 7: 0.740 m/s straight, 0.350 toward random goals, fell 0/10 and 0/10, walking on 0.912, fell 1/10; seed 1000: 0.746 / 0.372, fell 0 and 1, walking on 0/10; leg |da| 0.34, 1.0 % saturated; an alternating walk: 14.0 touchdowns a second, 30 % of the steps on both feet, 0.4 % in flight. Held out (seed 7, both inside the final draws): low_friction 0.695 / 0.311 (94 % / 89 %), fell 0 and 0; soft_contacts 0.759 / 0.329 (103 % / 94 %), fell 0/10 and 1/10 (walking on for the episode 9/10, 1.3 % in flight there): the held-out target met over the attempts, the first thesis-physics walk to keep its feet on soft ground at a walk, but 74 % / 64 % of the speed targets (1.0 / 0.55 m/s); trained on in _fast"
   claim: ""
   changes: [task.rewards.airborne]
 curriculum:
