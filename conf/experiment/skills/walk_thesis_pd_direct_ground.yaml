@@ -19,7 +19,7 @@ experiment:
   parent: skills/walk_thesis_pd_symmetric_scratch_ground
   init_from_parent: false
   change: "walk_thesis_pd_symmetric_scratch_ground without the mirror-symmetry loss (algo.symmetry_coef 1 -> 0)"
-  note: ""
+  note: "2026-12-24, AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 4.5 M frames, 23.6 min with its evaluation beside one or two trainings (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from scratch; evaluated without its randomisation. Seed 7: 0.777 m/s straight, 0.436 toward random goals, fell 0/10 and 0/10, walking on 0.981, fell 2/10; seed 1000: 0.782 / 0.452, fell 0 and 0, walking on 4/10; leg |da| 0.36, 5.9-6.3 % saturated; an alternating walk with flight: 13.0 touchdowns a second, 39 % of the steps on both feet, 11-12 % in flight. Held out (seed 7, both inside the final draws): low_friction 0.735 / 0.394 (95 % / 90 %), fell 0 and 0; soft_contacts 0.900 / 0.348 (116 % / 80 %), fell 0 and 1 (walking on for the episode 10/10): the held-out target met over the attempts without the flight charge, so it is the gait being learnt on the drawn ground that holds the soft floor, not the absence of flight; the mirror loss had made it a hop. 78 % / 79 % of the speed targets; trained on in _fast"
   claim: ""
   changes: [algo.symmetry_coef]
 curriculum:
