@@ -18,7 +18,7 @@ experiment:
   parent: skills/walk_thesis_pd_symmetric_scratch_ground_grounded_fast
   init_from_parent: true
   change: "from walk_thesis_pd_symmetric_scratch_ground_grounded_fast's result (its critic included): airborne weight -4 -> -1, 2 M frames"
-  note: ""
+  note: "2026-12-24, AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, seed 0, from the parent's seed-0 run: the training diverged at 1.67 M of 2.0 M frames (the update's KL 0.02-0.03 to iteration 408, then 0.17, 1.9, 3.3 and up to 15 within 16 iterations at a learning rate of about 9e-5) and stopped itself at a non-finite gradient norm at 1.74 M frames (7.6 min). Its last checkpoint (1.72 M frames, already diverging) on seed 7: 0.731 / 0.445 m/s, fell 0 and 1; seed 1000: 0.758 / 0.430, fell 1 and 1; low_friction 0.720 / 0.407, fell 1 and 0; soft_contacts 0.471 / 0.374, fell 4/10 and 1/10. Not kept; the divergence, the second of the day (kick_thesis_pd_ground_privileged_anneal_nominal_gradual_narrow seed 3), is not understood"
   claim: ""
   changes: [task.rewards.airborne.weight]
 init_from: null  # the parent's result (init_from_parent)
