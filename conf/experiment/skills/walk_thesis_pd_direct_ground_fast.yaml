@@ -18,7 +18,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground
   init_from_parent: true
   change: "from walk_thesis_pd_direct_ground's result (its critic included): velocity_forward weight 2 -> 4, half random goals, the whole ground drawn from the start, 2 M frames"
-  note: ""
+  note: "2026-12-24, AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 2.0 M frames, 10.2 min with its evaluation beside one or two trainings (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from the parent's seed-0 run (init_from=its checkpoint). Seed 7: 0.814 m/s straight, 0.444 toward random goals, fell 0/10 and 0/10, walking on 0.987, fell 0/10; seed 1000: 0.794 / 0.448, fell 0 and 0, walking on 2/10; leg |da| 0.34, 10 % saturated; 12.0 touchdowns a second, 35 % on both feet, 9.6 % in flight. Held out (seed 7, both inside the draws): low_friction 0.772 / 0.378 (95 % / 85 %), fell 0 and 0; soft_contacts 0.875 / 0.342 (107 % / 77 %), fell 0 and 2 (walking on 10/10). 0.04 m/s faster straight than its parent, two random-goal falls on soft ground that the parent did not have: the held-out target just missed, 81 % of the straight target"
   claim: ""
   changes: [curriculum.schedules, curriculum.stages, frames, task.params.goal_mode, task.rewards.velocity_forward.weight]
 init_from: null  # the parent's result (init_from_parent)
