@@ -49,7 +49,7 @@ def record_attempts(env, policy, steps: int) -> dict[str, np.ndarray]:
             # the targets this step held (read after it: the env writes ctrl before stepping)
             targets.append(sim.ctrl[:, sim.actuators].copy())
             qpos.append(sim.qpos.copy())
-            in_air.append((env.state.foot_contact < 0).all(-1).numpy())
+            in_air.append((~env.state.feet_down.any(-1)).numpy())  # neither foot down
             unstable |= alive & nxt["unstable"].squeeze(-1).numpy()
             low = env.state.torso_pos[:, 2].numpy() < env.fall_height
             # a robot whose episode ended (a fall term, or its time limit before `steps`) stops counting

@@ -106,7 +106,7 @@ def yaw_rate(s: BezState) -> torch.Tensor:
 @reward
 def airborne(s: BezState) -> torch.Tensor:
     """1 when no sole corner touches the floor (both feet in the air): a jump's flight phase."""
-    return (s.foot_contact < 0).all(-1).float()
+    return (~s.feet_down.any(-1)).float()
 
 
 @reward
