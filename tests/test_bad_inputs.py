@@ -223,6 +223,8 @@ def test_a_non_finite_loss_stops_training_and_keeps_the_last_good_checkpoint(tmp
     ("algo.gamma=1.5", r"algo.gamma must be in \[0, 1\]"),
     ("algo.init_from_std=-1", "algo.init_from_std must be positive, or null"),
     ("algo.symmetry_coef=-1", "algo.symmetry_coef must be >= 0"),
+    ("algo.bounds_loss_coef=-0.1", "algo.bounds_loss_coef must be >= 0"),
+    ("algo.bounds_loc=0", "algo.bounds_loc must be positive"),
     ("algo.reward_scale=nan", "algo.reward_scale must be a finite number"),
     ("collector.kind=fast", r"collector.kind must be one of \['sync', 'multisync'\]"),
     ("sim.solver=magic", "sim.solver must be one of"),

@@ -115,6 +115,31 @@ def minibatches(data: TensorDictBase, rows: int):
     return (data[idx] for idx in torch.randperm(data.shape[0], device=data.device).split(rows))
 
 
+class LossExtension:
+    """A LossModule as a PPO extension: its `loss_*` entries are summed into PPO's loss on every
+    minibatch (not during a critic warm-up) and its last value is logged under `metric`."""
+
+    def __init__(self, loss, metric: str):
+        self.loss, self.metric, self._last = loss, metric, 0.0
+
+    def shape_reward(self, batch: TensorDictBase) -> dict[str, float]:
+        return {}
+
+    def policy_loss(self, minibatch: TensorDictBase) -> dict[str, torch.Tensor]:
+        out = self.loss(minibatch)
+        self._last = float(sum(v.detach() for k, v in out.items() if k.startswith("loss_")))
+        return dict(out.items())
+
+    def update(self) -> dict[str, float]:
+        return {self.metric: self._last}
+
+    def state_dict(self) -> dict:
+        return {}
+
+    def load_state_dict(self, state: dict) -> None:
+        pass
+
+
 LOG_GROUPS = ("reward_terms", "termination_terms", "randomization")  # the env's per-term logs
 
 
@@ -236,7 +261,9 @@ class PPO:
         self.updates += 1
         return {**metrics, "loss/objective": float(out["loss_objective"].detach()),
                 "loss/critic": float(out["loss_critic"].detach()), "kl": sum(kls) / len(kls), "lr": lr,
-                "grad_norm": float(grad_norm), "policy_std": float(batch["scale"].mean())}
+                "grad_norm": float(grad_norm), "policy_std": float(batch["scale"].mean()),
+                # past ~6 a saturated action's log-prob no longer survives atanh (bezlab.objectives.bounds)
+                "policy/loc_max": float(batch["loc"].abs().max())}
 
     def clip_gradients(self) -> torch.Tensor:
         """Clip each group's gradient norm to `algo.max_grad_norm`; the largest norm before."""
