@@ -15,7 +15,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_fast
   init_from_parent: true
   change: "from walk_thesis_pd_direct_ground_fast's result (its critic included): gamma 0.99 -> 0.98, 1.5 M frames"
-  note: ""
+  note: "2026-12-24, AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 1.5 M frames, 7.7 min with its evaluation beside one training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from walk_thesis_pd_direct_ground_fast's seed-0 run (init_from=its checkpoint). Seed 7: 0.916 m/s straight, 0.502 toward random goals, fell 0/10 and 0/10, walking on 1.084, fell 9/10; seed 1000: 0.907 / 0.503, fell 0 and 0; leg |da| 0.35, 12 % saturated; 11.3 touchdowns a second, 35 % on both feet, 10 % in flight. Held out (seed 7, both inside the draws): low_friction 0.828 / 0.451 (90 % / 90 %), fell 1 and 0; soft_contacts 0.954 / 0.476 (104 % / 95 %), fell 3 and 0: 0.10 m/s faster than its parent, but three straight falls on soft ground (the held-out target missed by two falls)"
   claim: ""
   changes: [algo.gamma, frames]
 init_from: null  # the parent's result (init_from_parent)
