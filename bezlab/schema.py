@@ -161,8 +161,7 @@ class Algo:
     normalize_advantage: bool = True
     reward_scale: float = 1.0
     symmetry_coef: float = 0.0  # the mirror-symmetry loss's weight (bezlab.objectives.symmetry); 0 = off
-    bounds_loss_coef: float = 0.0  # the pre-tanh action mean's bound loss (bezlab.objectives.bounds); 0 = off
-    bounds_loc: float = 4.0  # |loc| past this is charged: tanh(4) = 0.9993
+    loc_bound: Optional[float] = None  # the pre-tanh action mean held inside ±this (bezlab.nn.models.BoundedNormalScale)
     amp: Optional[Amp] = None
 
 
@@ -245,8 +244,7 @@ RANGES = [
     ("algo.lr_max", lambda v: v > 0, "positive"),
     ("algo.max_grad_norm", lambda v: v > 0, "positive"),
     ("algo.symmetry_coef", lambda v: v >= 0, ">= 0 (0 switches the symmetry loss off)"),
-    ("algo.bounds_loss_coef", lambda v: v >= 0, ">= 0 (0 switches the bounds loss off)"),
-    ("algo.bounds_loc", lambda v: v > 0, "positive"),
+    ("algo.loc_bound", lambda v: v > 0, "positive, or null for no bound"),
     ("algo.amp.hidden", lambda v: len(v) >= 1 and min(v) >= 1, "a non-empty list of positive layer sizes"),
     ("algo.amp.lr", lambda v: v >= 0, ">= 0"),
     ("algo.amp.buffer_size", lambda v: v >= 1, "an integer >= 1"),

@@ -33,8 +33,7 @@ from bezlab.curricula.curriculum import rewards_it_sets
 from bezlab.envs.factory import compose_config, config_dir, env_from_config
 from bezlab.nn.models import lstm_of, make_actor_critic, recurrent_env
 from bezlab.objectives.amp.extension import AMPStyle
-from bezlab.objectives.bounds import ActionBoundLoss
-from bezlab.objectives.ppo import PPO, LossExtension
+from bezlab.objectives.ppo import PPO
 from bezlab.objectives.symmetry import Symmetry, SymmetryLoss
 from bezlab.schema import check_train
 from bezlab.training import checkpoint, sweep
@@ -167,9 +166,6 @@ def _train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None) -> dict:
         maps = base_env.mirror_maps()
         extensions.append(Symmetry(SymmetryLoss(actor.module[0], maps["observation"], maps["action"],
                                                 cfg.algo.symmetry_coef, base_env.free_joints)))
-    if cfg.algo.get("bounds_loss_coef"):  # keeps saturated actions' log-probs recomputable
-        extensions.append(LossExtension(ActionBoundLoss(actor.module[0], cfg.algo.bounds_loc, cfg.algo.bounds_loss_coef),
-                                        "loss/bounds"))
     ppo = PPO(actor, critic, norm, cfg.algo, extensions=extensions, recurrent=recurrent)
 
     frames_done, iteration, minutes_before = 0, 0, 0.0
@@ -257,9 +253,10 @@ def _train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None) -> dict:
                     update = ppo.update(batch)
             except FloatingPointError as err:
                 loc = float(batch["loc"].abs().max())
-                cause = (f"The policy's pre-tanh action mean reached {loc:.1f}: past ~6 a saturated action's log-prob "
-                         "is not recomputable in float32 and PPO's ratio is noise; algo.bounds_loss_coef=0.01 holds it "
-                         "inside algo.bounds_loc" if loc > 6 and not cfg.algo.get("bounds_loss_coef") else
+                cause = (f"The policy's pre-tanh action mean reached {loc:.1f}: past ~7 a saturated action's log-prob "
+                         "cannot be recomputed in float32 and PPO's ratio and gradient are noise; go on with "
+                         f"resume={run_dir} algo.loc_bound=5 (it holds the mean inside ±5, which leaves the actions "
+                         "nearly as they were)" if loc > 6 else
                          "Look for a reward term or weight that overflows, or a learning rate that is too high")
                 raise FloatingPointError(
                     f"{err} at iteration {iteration}: training stopped before the policy was changed by it; the "

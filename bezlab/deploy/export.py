@@ -65,14 +65,16 @@ TERM_INFO: dict[str, tuple[str, str]] = {
 class DeployedPolicy(nn.Module):
     """Raw observation [B, obs_dim] -> (joint targets [B, 18] rad, action [B, 18]).
 
-    `norm` and `mlp` are copies of the actor's RunningNorm and MLP (its `loc` output); the action
+    `norm` and `mlp` are copies of the actor's RunningNorm and MLP (its `loc` output, held inside
+    ±loc_bound as `algo.loc_bound` does when that is set); the action
     is TanhNormal's `deterministic_sample`: the tanh of `loc` clamped to ±(1 - resolution) of the
     dtype (TorchRL's SafeTanhTransform), mapped affinely to [low, high] when those are not ±1.
     """
 
     def __init__(self, norm: RunningNorm, mlp: nn.Module, low, high, ready_pose, action_scale: float,
-                 frozen: Sequence[int], lower, upper):
+                 frozen: Sequence[int], lower, upper, loc_bound: float | None = None):
         super().__init__()
+        self.loc_bound = loc_bound
         self.norm, self.mlp = copy.deepcopy(norm), copy.deepcopy(mlp)
         f32 = dict(dtype=torch.float32)
         low = torch.as_tensor(low, **f32).expand(C.NUM_JOINTS).clone()
@@ -89,7 +91,10 @@ class DeployedPolicy(nn.Module):
         self.register_buffer("upper", torch.as_tensor(upper, **f32).clone())
 
     def forward(self, observation: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        y = torch.tanh(self.mlp(self.norm(observation))).clamp(-self.tanh_lim, self.tanh_lim)
+        loc = self.mlp(self.norm(observation))
+        if self.loc_bound is not None:
+            loc = self.loc_bound * torch.tanh(loc / self.loc_bound)
+        y = torch.tanh(loc).clamp(-self.tanh_lim, self.tanh_lim)
         if self.affine:
             y = self.loc + self.half_range * y
         action = y.clamp(-1.0, 1.0)  # BezEnv._step clamps too
@@ -114,6 +119,8 @@ def deployed_from_actor(actor, env) -> DeployedPolicy:
     action scale, frozen joints and joint limits."""
     from torchrl.modules import MLP, TanhNormal
 
+    from bezlab.nn.models import BoundedNormalScale
+
     probs = [m for m in actor.modules() if hasattr(m, "distribution_class")]
     if len(probs) != 1:
         raise ValueError(f"expected one probabilistic module in the actor, found {len(probs)}")
@@ -125,8 +132,9 @@ def deployed_from_actor(actor, env) -> DeployedPolicy:
         raise ValueError("TanhNormal(tanh_loc=True) is not supported by the export")
     norm = _only(actor.modules(), RunningNorm, "RunningNorm")
     mlp = _only(actor.modules(), MLP, "MLP")
+    bounded = [m.bound for m in actor.modules() if isinstance(m, BoundedNormalScale)]
     return DeployedPolicy(norm, mlp, kwargs.get("low", -1.0), kwargs.get("high", 1.0), env.ready_pose,
-                          env.action_scale, env.frozen, env.lower, env.upper).eval()
+                          env.action_scale, env.frozen, env.lower, env.upper, bounded[0] if bounded else None).eval()
 
 
 def _last_action_lag(env, start: int) -> int:

@@ -108,6 +108,22 @@ def _with_new_columns(value: torch.Tensor, layout: list[tuple[int, int]], fill: 
     return torch.cat(parts, dim=-1)
 
 
+class BoundedNormalScale(AddStateIndependentNormalScale):
+    """The state-independent std, and the action mean before the tanh softly held inside ±bound:
+    bound * tanh(loc / bound) (`algo.loc_bound`). Past |loc| ~7 a sampled action's tanh is 1 to
+    float32 precision and PPO's update cannot recompute its log-prob (the collector took it at the
+    pre-tanh sample): the kick and walk trainings that blew up (KL 0.3-15 per update at small
+    learning rates, then a non-finite gradient) had joints at |loc| 9-29; inside 5 the round trip
+    holds to a few hundredths. The saved parameter is the plain module's, so either loads."""
+
+    def __init__(self, *args, bound: float, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.bound = float(bound)
+
+    def forward(self, loc: torch.Tensor, *others: torch.Tensor) -> tuple[torch.Tensor, ...]:
+        return super().forward(self.bound * torch.tanh(loc / self.bound), *others)
+
+
 def set_policy_std(actor: nn.Module, std: float) -> None:
     """Set the std of a policy from `make_actor_critic` (its state-independent scale) to `std`
     on every action, e.g. to fine-tune a pretrained policy near its deterministic behaviour."""
@@ -137,8 +153,10 @@ def make_actor_critic(obs_dim: int, action_spec, algo: Mapping, privileged_dim: 
         last = [m for m in body.modules() if isinstance(m, nn.Linear)][-1]
         last.weight.mul_(float(algo.get("init_action_gain", 0.01)))
         last.bias.zero_()
-    head = nn.Sequential(body, AddStateIndependentNormalScale(  # exp(parameter) is the std
-        act_dim, scale_lb=1e-4, init_value=math.log(float(algo.get("init_std", 1.0)))))
+    bound = algo.get("loc_bound")
+    scale_kwargs = dict(scale_lb=1e-4, init_value=math.log(float(algo.get("init_std", 1.0))))  # exp(parameter) is the std
+    head = nn.Sequential(body, BoundedNormalScale(act_dim, bound=bound, **scale_kwargs) if bound
+                         else AddStateIndependentNormalScale(act_dim, **scale_kwargs))
     features = "observation_memory" if lstm else "observation_norm"
     policy_net = TensorDictSequential(
         norm_module, *([lstm] if lstm else []),

@@ -262,7 +262,7 @@ class PPO:
         return {**metrics, "loss/objective": float(out["loss_objective"].detach()),
                 "loss/critic": float(out["loss_critic"].detach()), "kl": sum(kls) / len(kls), "lr": lr,
                 "grad_norm": float(grad_norm), "policy_std": float(batch["scale"].mean()),
-                # past ~6 a saturated action's log-prob no longer survives atanh (bezlab.objectives.bounds)
+                # past ~7 a saturated action's log-prob no longer survives atanh (algo.loc_bound)
                 "policy/loc_max": float(batch["loc"].abs().max())}
 
     def clip_gradients(self) -> torch.Tensor:

@@ -28,5 +28,4 @@ update_precision: auto    # the update's hidden layers: float32, bfloat16 (CPU a
 normalize_advantage: true
 reward_scale: 1.0         # rewards are multiplied by this before the value estimate
 symmetry_coef: 0.0        # mirror-symmetry loss (bezlab.objectives.symmetry): the mirrored state gets the mirrored action; 0 = off
-bounds_loss_coef: 0.0      # charge the pre-tanh action mean past ±bounds_loc (bezlab.objectives.bounds; rl_games' bounds loss): keeps saturated actions' log-probs recomputable; 0 = off
-bounds_loc: 4.0            # tanh(4) = 0.9993 of the joint's range
+loc_bound: null            # e.g. 5: the pre-tanh action mean held inside ±5 (bound * tanh(loc / bound)), so that a saturated action's log-prob can be recomputed (past ~7 it cannot, and PPO blows up); null = no bound

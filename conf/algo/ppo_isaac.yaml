@@ -1,8 +1,9 @@
 # The original Isaac Gym / rl_games values (reference isaacgym_cfg/bez_walk_ppo.yaml): ELU,
 # gamma 0.99, tau (lambda) 0.95, adaptive lr with KL 0.008, horizon 32, minibatch 32768,
 # 5 mini-epochs, critic_coef 2, grad norm 1, reward scale 0.01. Run it with num_envs=4096.
-# Not carried over: bounds_loss_coef 0.001 (our tanh-squashed policy cannot leave the bounds),
-# value normalisation and clipped value loss.
+# Not carried over: bounds_loss_coef 0.001 (its job here, keeping the pre-tanh mean where a
+# saturated action's log-prob can be recomputed, is algo.loc_bound's), value normalisation and
+# clipped value loss.
 defaults:
   - ppo
   - _self_

@@ -1,0 +1,72 @@
+"""algo.loc_bound: why a saturated action needs it, and that the policy, its training and its export obey it."""
+
+from __future__ import annotations
+
+import torch
+from tensordict import TensorDict
+from torchrl.data import Bounded
+from torchrl.envs.utils import ExplorationType, set_exploration_type
+from torchrl.modules import TanhNormal
+
+from bezlab.deploy import export
+from bezlab.envs.factory import compose_config
+from bezlab.nn.models import make_actor_critic
+from bezlab.train import train
+
+SPEC = Bounded(-torch.ones(2), torch.ones(2), (2,))
+
+
+def actor_with_loc(loc: float, *overrides: str):
+    """A policy (std 0.12) whose first action's pre-tanh mean, before any bound, is `loc`."""
+    cfg = compose_config("train", ["algo.hidden=[8]", "algo.init_std=0.12", *overrides])
+    torch.manual_seed(0)
+    actor, _, _ = make_actor_critic(3, SPEC, cfg.algo)
+    with torch.no_grad():
+        [m for m in actor.modules() if isinstance(m, torch.nn.Linear)][-1].bias[0] = loc
+    return actor
+
+
+def recomputed_log_prob_error(actor) -> float:
+    """Mean |the collector's log-prob - the one PPO's update recomputes from the action|."""
+    td = TensorDict({"observation": torch.zeros(4096, 3)}, [4096])
+    with torch.no_grad(), set_exploration_type(ExplorationType.RANDOM):
+        collected = actor(td)  # as the collector samples: the log-prob of the pre-tanh sample
+        again = actor.get_dist(td.select("observation")).log_prob(collected["action"])  # through atanh
+    return float((again - collected["action_log_prob"]).abs().mean())
+
+
+def test_a_saturated_actions_log_prob_survives_the_round_trip_only_inside_the_bound():
+    assert recomputed_log_prob_error(actor_with_loc(4.0)) < 1e-3
+    assert recomputed_log_prob_error(actor_with_loc(12.0)) > 100.0  # where the diverged kick's joints drifted
+    bounded = actor_with_loc(12.0, "algo.loc_bound=5")
+    assert recomputed_log_prob_error(bounded) < 0.01
+    with torch.no_grad():
+        loc = bounded.module[0](TensorDict({"observation": torch.zeros(1, 3)}, [1]))["loc"]
+    assert 4.9 < float(loc[0, 0]) < 5.0  # 5 tanh(12 / 5) = 4.92
+
+
+def test_an_unbounded_policy_loads_into_a_bounded_one_and_acts_nearly_as_before():
+    plain, bounded = actor_with_loc(1.0), actor_with_loc(0.0, "algo.loc_bound=5")
+    bounded.load_state_dict(plain.state_dict())  # the same parameters: a resume may switch it on
+    td = TensorDict({"observation": torch.zeros(1, 3)}, [1])
+    with torch.no_grad(), set_exploration_type(ExplorationType.DETERMINISTIC):
+        before, after = plain(td.clone())["action"], bounded(td.clone())["action"]
+    assert 0.0 < float((before - after).abs().max()) < 0.01  # tanh(1) against tanh(5 tanh(0.2))
+
+
+def test_the_export_applies_the_bound_as_the_policy_does():
+    loc = torch.linspace(-20.0, 20.0, 18 * 41).reshape(41, 18)
+    dist = TanhNormal(5.0 * torch.tanh(loc / 5.0), torch.ones_like(loc))
+    policy = export.DeployedPolicy(torch.nn.Identity(), torch.nn.Identity(), -1.0, 1.0, torch.zeros(18), 1.0, [],
+                                   torch.full((18,), -9.0), torch.full((18,), 9.0), loc_bound=5.0)
+    _, action = policy(loc)
+    assert torch.equal(action, dist.deterministic_sample.clamp(-1.0, 1.0))
+
+
+def test_training_with_a_loc_bound_keeps_every_collected_mean_inside_it(tmp_path):
+    cheap = ["num_envs=8", "algo.horizon=8", "algo.minibatch=64", "algo.hidden=[16,16]", "task.episode_length_s=0.5",
+             "eval.episodes=0", "record.steps=0", "frames=256", "algo.init_action_gain=30.0", "algo.loc_bound=0.3"]
+    train(compose_config("train", cheap), tmp_path / "run")
+    rows = (tmp_path / "run" / "train" / "scalars" / "policy" / "loc_max.csv").read_text().split()
+    peaks = [float(r.split(",")[1]) for r in rows]
+    assert len(peaks) == 4 and 0.25 < max(peaks) <= 0.3 + 1e-6, peaks  # pressed against the bound, never past it
