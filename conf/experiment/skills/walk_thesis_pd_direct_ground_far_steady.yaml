@@ -17,7 +17,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_short
   init_from_parent: true
   change: "from walk_thesis_pd_direct_ground_short's result (its critic included): the straight goal 8 m ahead, fall -30 -> -300, 2 M frames"
-  note: ""
+  note: "2026-12-24, AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 2.0 M frames, 9.7 min with its evaluation beside one or two trainings (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from walk_thesis_pd_direct_ground_short's seed-0 run (init_from=its checkpoint); the chain from scratch 10 M frames in four stages, 23.6 + 10.2 + 7.7 + 9.7 = 51.2 min here beside other trainings. Seed 7: 1.184 m/s straight, 0.494 toward random goals, fell 0/10 and 0/10, walking on for the whole episode 1.230, fell 0/10; seed 1000: 1.188 / 0.502, fell 0, 0 and 0; leg |da| 0.35, 19 % saturated; 11.4 touchdowns a second, 24 % on both feet, 9 % in flight. Held out (seed 7, both inside the draws): low_friction 1.098 / 0.450 (93 % / 91 %), fell 1 and 0, walking on 1/10; soft_contacts 1.172 / 0.462 (99 % / 94 %), fell 9/10 and 0/10, walking on 10/10. The fastest thesis-physics walk yet straight, and it walks on without falling, but on soft ground it falls as policy:walk_thesis_pd does (10/10): faster, these drawn-ground walks fall more there (0.78 m/s 0/10, 0.92 3/10, 1.18 9/10); rougher than the 14 % saturated reference; toward random goals under 0.55. Not shipped"
   claim: ""
   changes: [task.params.distance, task.rewards.fall.weight, frames]
 init_from: null  # the parent's result (init_from_parent)

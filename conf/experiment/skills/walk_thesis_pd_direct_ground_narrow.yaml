@@ -16,7 +16,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_short
   init_from_parent: true
   change: "from walk_thesis_pd_direct_ground_short's result (its critic included): the policy's std reset to 0.12, 1.5 M frames"
-  note: ""
+  note: "2026-12-24, AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 1.5 M frames, 6.5 min with its evaluation beside one or two trainings (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from walk_thesis_pd_direct_ground_short's seed-0 run (init_from=its checkpoint). Seed 7: 0.860 m/s straight, 0.466 toward random goals, fell 0/10 and 1/10, walking on 1.057, fell 7/10; seed 1000: 0.863 / 0.491, fell 1 and 0; leg |da| 0.32, 11 % saturated. Held out (seed 7, both inside the draws): low_friction 0.792 / 0.404 (92 % / 87 %), fell 1 and 1; soft_contacts 0.947 / 0.472 (110 % / 101 %), fell 2 and 0. Slower than its parent (0.916 / 0.502): the std reset that lifted policy:walk_thesis_pd's chain by 0.08 m/s took 0.05 off this one. Not kept"
   claim: ""
   changes: [algo.init_from_std]
 init_from: null  # the parent's result (init_from_parent)
