@@ -28,4 +28,4 @@ update_precision: auto    # the update's hidden layers: float32, bfloat16 (CPU a
 normalize_advantage: true
 reward_scale: 1.0         # rewards are multiplied by this before the value estimate
 symmetry_coef: 0.0        # mirror-symmetry loss (bezlab.objectives.symmetry): the mirrored state gets the mirrored action; 0 = off
-loc_bound: null            # e.g. 5: the pre-tanh action mean held inside ±5 (bound * tanh(loc / bound)), so that a saturated action's log-prob can be recomputed (past ~7 it cannot, and PPO blows up); null = no bound
+loc_bound: 5.0             # the pre-tanh action mean held inside ±5 (5 tanh(loc / 5)), so that a saturated action's log-prob can be recomputed (past ~7 it cannot, and PPO blows up); null = no bound (policies trained before 2026-12-24 have none)
