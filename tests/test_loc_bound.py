@@ -36,9 +36,10 @@ def recomputed_log_prob_error(actor) -> float:
 
 
 def test_a_saturated_actions_log_prob_survives_the_round_trip_only_inside_the_bound():
-    assert recomputed_log_prob_error(actor_with_loc(4.0)) < 1e-3
-    assert recomputed_log_prob_error(actor_with_loc(12.0)) > 100.0  # where the diverged kick's joints drifted
-    bounded = actor_with_loc(12.0, "algo.loc_bound=5")
+    assert recomputed_log_prob_error(actor_with_loc(4.0, "algo.loc_bound=null")) < 1e-3
+    # where the diverged kick's joints drifted, unbounded (the default bound is 5)
+    assert recomputed_log_prob_error(actor_with_loc(12.0, "algo.loc_bound=null")) > 100.0
+    bounded = actor_with_loc(12.0)
     assert recomputed_log_prob_error(bounded) < 0.01
     with torch.no_grad():
         loc = bounded.module[0](TensorDict({"observation": torch.zeros(1, 3)}, [1]))["loc"]
@@ -46,7 +47,7 @@ def test_a_saturated_actions_log_prob_survives_the_round_trip_only_inside_the_bo
 
 
 def test_an_unbounded_policy_loads_into_a_bounded_one_and_acts_nearly_as_before():
-    plain, bounded = actor_with_loc(1.0), actor_with_loc(0.0, "algo.loc_bound=5")
+    plain, bounded = actor_with_loc(1.0, "algo.loc_bound=null"), actor_with_loc(0.0)
     bounded.load_state_dict(plain.state_dict())  # the same parameters: a resume may switch it on
     td = TensorDict({"observation": torch.zeros(1, 3)}, [1])
     with torch.no_grad(), set_exploration_type(ExplorationType.DETERMINISTIC):
