@@ -152,6 +152,11 @@ class BezEnv(EnvBase):
         self._action_scale = float(value)
         self._action_gain = self._action_scale * self._free
 
+    def set_reward_weight(self, index: int, weight: float) -> None:
+        """The weight of reward term `index` (of `reward_terms`), from the next step on."""
+        self.reward_weights[index] = float(weight)
+        self._reward_w = torch.tensor(self.reward_weights, device=self.device)
+
     def _configure_terms(self, task_cfg: Mapping) -> None:
         self.obs_terms, self._noise_per_term = binding.observations(task_cfg)
         self.critic_terms = binding.critic_observations(task_cfg)

@@ -8,8 +8,6 @@ the env cannot change is an error naming the ones it can.
 
 from __future__ import annotations
 
-import torch
-
 from bezlab.envs.terms import REWARDS, TERMINATIONS
 from bezlab.envs.terms.registry import config_number
 
@@ -30,8 +28,7 @@ def set_param(env, path: str, value) -> None:
                              f"curriculum sets); active: {names}")
         i = names.index(parts[2])
         if parts[3] == "weight" and parts[1] == "rewards":
-            env.reward_weights[i] = config_number(value, path)
-            env._reward_w = torch.tensor(env.reward_weights, device=env.device)
+            env.set_reward_weight(i, config_number(value, path))
         else:
             registry = REWARDS if parts[1] == "rewards" else TERMINATIONS
             if parts[3] == "time_out":
