@@ -16,7 +16,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_short
   init_from_parent: true
   change: "from walk_thesis_pd_direct_ground_short's result (its critic included): fall -30 -> -300, 2 M frames"
-  note: ""
+  note: "2026-12-24, AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 2.0 M frames, 7.4 min with its evaluation, alone on both cores (sim.nthread=2 update_threads=2; /usr/bin/time), seed 0, from walk_thesis_pd_direct_ground_short's seed-0 run (init_from=its checkpoint; trained unbounded, fine-tuned with algo.loc_bound=5, the default); the chain from scratch 10 M frames in four stages, 23.6 + 10.2 + 7.7 + 7.4 = 48.9 min here. Seed 7: 0.853 m/s straight, 0.436 toward random goals, fell 0/10 and 0/10, walking on 1.075, fell 3/10; seed 1000: 0.852 / 0.478, fell 0 and 0; leg |da| 0.38, 9 % saturated; 11.2 touchdowns a second, 29 % on both feet, 12 % in flight. Held out (seed 7, both inside the draws): low_friction 0.816 / 0.418 (96 % / 96 %), fell 0 and 0; soft_contacts 0.975 / 0.458 (114 % / 105 %), fell 1 and 0 (walking on 10/10): item 4's target met, 0.06 m/s slower than its parent (which fell 3/10 on soft ground) and 0.08 faster than the first stage; under item 3's 1.0 / 0.55"
   claim: ""
   changes: [task.rewards.fall.weight, frames]
 init_from: null  # the parent's result (init_from_parent)
