@@ -115,31 +115,6 @@ def minibatches(data: TensorDictBase, rows: int):
     return (data[idx] for idx in torch.randperm(data.shape[0], device=data.device).split(rows))
 
 
-class LossExtension:
-    """A LossModule as a PPO extension: its `loss_*` entries are summed into PPO's loss on every
-    minibatch (not during a critic warm-up) and its last value is logged under `metric`."""
-
-    def __init__(self, loss, metric: str):
-        self.loss, self.metric, self._last = loss, metric, 0.0
-
-    def shape_reward(self, batch: TensorDictBase) -> dict[str, float]:
-        return {}
-
-    def policy_loss(self, minibatch: TensorDictBase) -> dict[str, torch.Tensor]:
-        out = self.loss(minibatch)
-        self._last = float(sum(v.detach() for k, v in out.items() if k.startswith("loss_")))
-        return dict(out.items())
-
-    def update(self) -> dict[str, float]:
-        return {self.metric: self._last}
-
-    def state_dict(self) -> dict:
-        return {}
-
-    def load_state_dict(self, state: dict) -> None:
-        pass
-
-
 LOG_GROUPS = ("reward_terms", "termination_terms", "randomization")  # the env's per-term logs
 
 

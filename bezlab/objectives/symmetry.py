@@ -32,8 +32,6 @@ from tensordict import TensorDict, TensorDictBase
 from tensordict.utils import NestedKey
 from torchrl.objectives import LossModule
 
-from bezlab.objectives.ppo import LossExtension
-
 
 class SymmetryLoss(LossModule):
     """The squared gap between the policy's mean action in the mirrored state and its mirrored mean action."""
@@ -91,8 +89,27 @@ class SymmetryLoss(LossModule):
         return TensorDict({"loss_symmetry": self.coef * gap.pow(2).mean()}, [])
 
 
-class Symmetry(LossExtension):
-    """`SymmetryLoss` as a `bezlab.objectives.ppo.PPO` extension, logged as loss/symmetry."""
+class Symmetry:
+    """`SymmetryLoss` as a `bezlab.objectives.ppo.PPO` extension: its `policy_loss(minibatch)` entries
+    are summed into PPO's loss on every minibatch (not during a critic warm-up)."""
 
     def __init__(self, loss: SymmetryLoss):
-        super().__init__(loss, "loss/symmetry")
+        self.symmetry = loss
+        self._last = 0.0
+
+    def shape_reward(self, batch: TensorDictBase) -> dict[str, float]:
+        return {}
+
+    def policy_loss(self, minibatch: TensorDictBase) -> dict[str, torch.Tensor]:
+        out = self.symmetry(minibatch)
+        self._last = float(out["loss_symmetry"].detach())
+        return dict(out.items())
+
+    def update(self) -> dict[str, float]:
+        return {"loss/symmetry": self._last}
+
+    def state_dict(self) -> dict:
+        return {}
+
+    def load_state_dict(self, state: dict) -> None:
+        pass
