@@ -26,6 +26,20 @@ def test_stage_switches_when_its_metric_trigger_fires_with_patience():
     assert not torch.allclose(env.goal_xy - env.start_xy, torch.tensor([[2.0, 0.0]]).expand(4, 2))
 
 
+def test_a_reward_weight_set_while_running_weights_the_next_steps_reward():
+    from bezlab.envs.live_params import set_param
+
+    env = walk_env(2)
+    td = env.reset()
+    set_param(env, "task.rewards.upright.weight", 0.7)
+    td["action"] = torch.zeros(2, 18)
+    nxt = env.step(td)["next"]
+    upright = env.reward_terms[[t.name for t in env.reward_terms].index("upright")]
+    raw = upright(env.state)
+    assert raw.abs().min() > 0  # a standing robot is upright: the weight shows
+    torch.testing.assert_close(nxt["reward_terms", "upright"].reshape(-1), 0.7 * raw)
+
+
 def test_frame_trigger_and_linear_schedule():
     env = walk_env()
     cfg = {"stages": [{"name": "a", "set": {"task.rewards.upright.weight": 0.2}},
