@@ -1,0 +1,40 @@
+# @package _global_
+# Skill recipe: the fastest thesis-physics walk (walk_thesis_pd_direct_ground_far_steady, 1.18 m/s, falls 9/10
+# on soft ground) fine-tuned with its velocity reward capped at 1.1 m/s instead of 1.5, so the speed it
+# has past the target buys nothing and may be traded for footing.
+# physics=low_friction and soft_contacts lie inside the draws: say so beside their numbers.
+# Target (issue 12): >= 1.0 m/s straight, >= 0.55 m/s toward random goals, fell <= 2/10; held out
+# >= 80 % of every speed and at most one extra fall in 10.
+defaults:
+  - override /robot: thesis_pd
+  - override /sim: thesis
+  - override /randomization: ground
+  - _self_
+
+experiment:
+  name: skills/walk_thesis_pd_direct_ground_far_capped
+  parent: skills/walk_thesis_pd_direct_ground_far_steady
+  init_from_parent: true
+  change: "from walk_thesis_pd_direct_ground_far_steady's result (its critic included): velocity reward capped at 1.1 m/s (was 1.5)"
+  note: ""
+  claim: ""
+  changes: [task.rewards.velocity_forward.max_speed]
+init_from: null  # the parent's result (init_from_parent)
+randomization:
+  nominal_share: 0.25  # a quarter of the resets keep the nominal physics, the rest draw
+algo:
+  symmetry_coef: 0.0  # no mirror loss, as the parent
+  gamma: 0.98  # a shorter horizon, as walk_thesis_pd_symmetric_short
+frames: 2_000_000
+task:
+  critic_observations:
+    physics: {}  # the episode's drawn friction and softness, for the critic only
+  params:
+    goal_mode: mixed
+    fixed_share: 0.5
+    distance: 8.0
+  rewards:
+    velocity_forward: {weight: 4.0, max_speed: 1.1}  # speed past 1.1 m/s earns nothing: spend it on footing
+    fall: {weight: -300.0}  # about 50 steps of the top velocity reward
+  terminations:
+    goal_reached: {time_out: true}
