@@ -16,7 +16,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_far_steady
   init_from_parent: true
   change: "from walk_thesis_pd_direct_ground_far_steady's result (its critic included): velocity reward capped at 1.1 m/s (was 1.5)"
-  note: ""
+  note: "2026-12-24 (fourteenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 2.0 M frames, 13.2 min with its evaluation beside one other training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from walk_thesis_pd_direct_ground_far_steady's seed-0 run (init_from=its checkpoint). Seed 7: 1.067 m/s straight, 0.382 toward random goals, fell 0/10 and 1/10, walking on 1.098, fell 0/10; seed 1000: 1.053 / 0.445, fell 1 and 0; leg |da| 0.33, 13.0 % saturated (parent 19 %); 11.1 touchdowns a second. Held out (seed 7, both inside the draws): low_friction 0.983 / 0.370 (92 % / 97 %), fell 1 and 1; soft_contacts 0.891 / 0.413 (84 % / 108 %), fell 4 and 1 (the parent 9 and 0), walking on 3/10 without a fall. The cap took 0.12 m/s and five soft-ground falls off the parent, over item 3's 1.0 still, but not enough footing, and the random goals stay under 0.55: not shipped"
   claim: ""
   changes: [task.rewards.velocity_forward.max_speed]
 init_from: null  # the parent's result (init_from_parent)
