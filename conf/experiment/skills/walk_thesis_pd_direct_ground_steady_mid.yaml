@@ -17,7 +17,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_steady
   init_from_parent: true
   change: "from walk_thesis_pd_direct_ground_steady's result (its critic included): the straight goal 4 m ahead (was 2 m)"
-  note: ""
+  note: "2026-12-24 (fourteenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 2.0 M frames, 13.9 min with its evaluation beside one other training or evaluation (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from walk_thesis_pd_direct_ground_steady's seed-0 run (policy:walk_thesis_pd_ground's source). Seed 7: 0.926 m/s straight, 0.471 toward random goals, fell 0/10 and 0/10, walking on 0.985, fell 1/10; seed 1000: 0.931 / 0.463, fell 1 and 0; leg |da| 0.39, 10.1 % saturated; 13.1 touchdowns a second. Held out (seed 7, both inside the draws): low_friction 0.885 / 0.434 (96 % / 92 %), fell 0 and 0; soft_contacts 1.102 / 0.492 (119 % / 104 %), fell 4 and 0, walking on 10/10 fell. 0.07 m/s faster than its parent and three soft-ground falls more: on soft ground this walk runs 19 % faster than on the nominal floor and falls, as its faster siblings do. Not shipped"
   claim: ""
   changes: [task.params.distance]
 init_from: null  # the parent's result (init_from_parent)
