@@ -16,7 +16,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_far_soft
   init_from_parent: true
   change: "from walk_thesis_pd_direct_ground_far_soft's result (its critic included): velocity reward capped at 1.1 m/s (was 1.5)"
-  note: ""
+  note: "2026-12-24 (fourteenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 2.0 M frames, 15.6 min with its evaluation beside one other training or evaluation (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from walk_thesis_pd_direct_ground_far_soft's seed-0 run. Seed 7: 1.045 m/s straight, 0.412 toward random goals, fell 0/10 and 0/10, walking on 1.081, fell 1/10; seed 1000: 1.061 / 0.430, fell 0 and 0; leg |da| 0.39, 13.0 % saturated; 12.4 touchdowns a second. Held out (seed 7, both inside the draws): low_friction 1.056 / 0.396 (101 % / 96 %), fell 2 and 0; soft_contacts 1.179 / 0.390 (113 % / 95 %), fell 7 and 0, walking on 10/10 fell. The two changes together did worse on soft ground than the cap alone (far_capped, 4/10): at 10 attempts a difference of three falls is within the spread of one run to the next. Not shipped"
   claim: ""
   changes: [task.rewards.velocity_forward.max_speed]
 init_from: null  # the parent's result (init_from_parent)
