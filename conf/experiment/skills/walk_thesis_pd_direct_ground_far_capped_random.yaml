@@ -16,7 +16,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_far_capped
   init_from_parent: true
   change: "from walk_thesis_pd_direct_ground_far_capped's result (its critic included): random goals in 3 episodes of 4 (fixed_share 0.5 -> 0.25)"
-  note: ""
+  note: "2026-12-24 (fourteenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 2.0 M frames, 16.3 min with its evaluation beside one or two other jobs (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from walk_thesis_pd_direct_ground_far_capped's seed-0 run. Seed 7: 1.081 m/s straight, 0.408 toward random goals, fell 0/10 and 0/10, walking on 1.109, fell 0/10; seed 1000: 1.100 / 0.441, fell 0 and 0; leg |da| 0.34, 15.3 % saturated; 11.4 touchdowns a second. Held out (seed 7, both inside the draws): low_friction 1.017 / 0.326 (94 % / 80 %), fell 3 and 1; soft_contacts 1.062 / 0.375 (98 % / 92 %), fell 6 and 1, walking on 8/10 fell. Three random goals in four did not raise the random-goal speed (0.41-0.44, the parent's 0.38-0.45) and cost footing held out: not shipped"
   claim: ""
   changes: [task.params.fixed_share]
 init_from: null  # the parent's result (init_from_parent)
