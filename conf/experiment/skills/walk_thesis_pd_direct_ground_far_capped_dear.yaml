@@ -15,7 +15,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_far_capped
   init_from_parent: true
   change: "from walk_thesis_pd_direct_ground_far_capped's result (its critic included): fall -300 -> -1000"
-  note: ""
+  note: "2026-12-24 (fourteenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 2.0 M frames, 16.4 min with its evaluation beside one or two other jobs (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from walk_thesis_pd_direct_ground_far_capped's seed-0 run. Seed 7: 1.060 m/s straight, 0.355 toward random goals, fell 1/10 and 3/10, walking on 1.097, fell 2/10; seed 1000: 1.063 / 0.414, fell 0 and 1; leg |da| 0.38, 12.9 % saturated; 12.0 touchdowns a second. Held out (seed 7, both inside the draws): low_friction 0.964 / 0.372 (91 % / 105 %), fell 0 and 2; soft_contacts 1.080 / 0.357 (102 % / 101 %), fell 4 and 4, walking on 5/10 fell. Dearer falls did not buy footing: the nominal floor's random goals now fell it 3/10 and the soft ground as often as its parent. Not shipped"
   claim: ""
   changes: [task.rewards.fall.weight]
 init_from: null  # the parent's result (init_from_parent)
