@@ -17,7 +17,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_far_capped
   init_from_parent: true
   change: "from walk_thesis_pd_direct_ground_far_capped's result (its critic included): the mirror-symmetry loss on (algo.symmetry_coef 0 -> 1)"
-  note: ""
+  note: "2026-12-24 (fourteenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 2.0 M frames, 18.9 min with its evaluation beside one or two other jobs (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from walk_thesis_pd_direct_ground_far_capped's seed-0 run. Seed 7: 1.075 m/s straight, 0.415 toward random goals, fell 1/10 and 2/10, walking on 1.107, fell 0/10; seed 1000: 1.084 / 0.471, fell 1 and 0; leg |da| 0.33, 10.4 % saturated; 11.9 touchdowns a second, 25 % on both feet (it kept alternating). Held out (seed 7, both inside the draws): low_friction 1.008 / 0.383 (94 % / 92 %), fell 0 and 1; soft_contacts 1.025 / 0.299 (95 % / 72 %), fell 8 and 3, walking on 9/10 fell. The mirror loss on the finished walk raised the random goals on seed 1000 only (0.47 from 0.45; seed 7 0.42 from 0.38) and cost four soft-ground falls: not shipped"
   claim: ""
   changes: [algo.symmetry_coef]
 init_from: null  # the parent's result (init_from_parent)
