@@ -2,8 +2,10 @@
 
 import pytest
 import torch
+from omegaconf import OmegaConf
 
 import bezlab
+from bezlab.envs.factory import compose_config
 from bezlab.evaluation.transfer import gap_table, physics_overrides
 
 
@@ -88,3 +90,21 @@ def test_evaluation_runs_without_the_training_randomisation_unless_asked(tmp_pat
     on = ["randomization.enabled=true"]
     assert "randomization=" in profile_of(checkpoint_config(ckpt, 2, on))
     assert not torch.allclose(_steps(*load_policy(str(randomized), 2, on, seed=3)[:2]), nominal, atol=1e-4)
+
+
+def test_an_oracle_policy_is_evaluated_on_the_nominal_physics_that_it_reads(tmp_path):
+    """A diagnostic policy with the drawn physics in its own observation (the *_oracle recipes)
+    cannot run with the draws off (the term has nothing to read): the evaluation keeps them on with
+    every robot on the nominal physics, so the policy reads factors of 1 and moves as on the model."""
+    from bezlab.envs.factory import env_from_config
+    from bezlab.evaluation.policy import checkpoint_config
+
+    ckpt = {"config": OmegaConf.to_container(compose_config("train", ["randomization=ground", "+task.observations.physics={}"]))}
+    cfg = checkpoint_config(ckpt, 3)
+    assert cfg.randomization.enabled and cfg.randomization.nominal_share == 1.0
+    env = env_from_config(cfg, seed=0)
+    env.reset()
+    factors = torch.cat(list(env.state.extras["randomization"].values()), dim=-1)
+    assert factors.shape == (3, 2) and torch.equal(factors, torch.ones_like(factors))
+    plain = checkpoint_config({"config": OmegaConf.to_container(compose_config("train", ["randomization=ground"]))}, 3)
+    assert not plain.randomization.enabled  # a policy that does not read the draws runs without them

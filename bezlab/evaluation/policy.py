@@ -48,9 +48,15 @@ def evaluate_without_randomization(cfg: DictConfig) -> None:
     """Turn the run's domain randomisation off: an evaluation measures the model itself (or the
     held-out profile asked for), not a fresh draw of the training ranges on top of it (a profile
     such as physics=soft_contacts would be scaled again by each draw). The critic's privileged
-    `physics` term reads the draws; the critic is not evaluated, so it is dropped with them."""
+    `physics` term reads the draws; the critic is not evaluated, so it is dropped with them. A
+    diagnostic policy that observes them itself (an oracle, `task.observations.physics`) keeps the
+    draws on with every robot on the nominal physics (`nominal_share` 1): it reads the nominal
+    factors, and a held-out profile is then one it cannot see, as a deployed robot."""
+    oracle = "physics" in (cfg.task.get("observations") or {})
     if cfg.get("randomization") is not None:
-        cfg.randomization.enabled = False
+        cfg.randomization.enabled = oracle and bool(cfg.randomization.get("enabled", False))
+        if cfg.randomization.enabled:
+            cfg.randomization.nominal_share = 1.0
     critic = cfg.task.get("critic_observations")
     if critic is not None and "physics" in critic:
         critic.pop("physics")
