@@ -92,11 +92,12 @@ def test_evaluation_runs_without_the_training_randomisation_unless_asked(tmp_pat
     assert not torch.allclose(_steps(*load_policy(str(randomized), 2, on, seed=3)[:2]), nominal, atol=1e-4)
 
 
-def test_an_oracle_policy_is_evaluated_on_the_nominal_physics_that_it_reads(tmp_path):
+def test_an_oracle_policy_is_evaluated_on_the_nominal_physics_that_it_reads():
     """A diagnostic policy with the drawn physics in its own observation (the *_oracle recipes)
     cannot run with the draws off (the term has nothing to read): the evaluation keeps them on with
-    every robot on the nominal physics, so the policy reads factors of 1 and moves as on the model."""
+    every robot on the nominal physics, so the policy's physics term reads factors of 1."""
     from bezlab.envs.factory import env_from_config
+    from bezlab.envs.terms import OBSERVATIONS
     from bezlab.evaluation.policy import checkpoint_config
 
     ckpt = {"config": OmegaConf.to_container(compose_config("train", ["randomization=ground", "+task.observations.physics={}"]))}
@@ -104,7 +105,7 @@ def test_an_oracle_policy_is_evaluated_on_the_nominal_physics_that_it_reads(tmp_
     assert cfg.randomization.enabled and cfg.randomization.nominal_share == 1.0
     env = env_from_config(cfg, seed=0)
     env.reset()
-    factors = torch.cat(list(env.state.extras["randomization"].values()), dim=-1)
+    factors = OBSERVATIONS["physics"](env.state)  # what the oracle policy observes
     assert factors.shape == (3, 2) and torch.equal(factors, torch.ones_like(factors))
     plain = checkpoint_config({"config": OmegaConf.to_container(compose_config("train", ["randomization=ground"]))}, 3)
     assert not plain.randomization.enabled  # a policy that does not read the draws runs without them
