@@ -16,7 +16,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_far_capped
   init_from_parent: true
   change: "from walk_thesis_pd_direct_ground_far_capped's result (its critic included), on soft ground alone: contact time 2.5x (physics=soft_contacts) and nominal friction at every reset"
-  note: ""
+  note: "2026-12-24 (fifteenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 2.0 M frames, 15.1 min with its evaluation beside one other training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from walk_thesis_pd_direct_ground_far_capped's seed-0 run (init_from=its checkpoint). On its training ground (physics=soft_contacts, seed 7): 0.977 m/s straight, 0.330 toward random goals, fell 0/10 and 3/10, walking on 1.065, fell 0/10 (the parent there: 0.891 / 0.413, fell 4 and 1). On the nominal floor, which it did not meet in these 2 M frames: seed 7 0.942 / 0.365, fell 1 and 2, walking on 0.960, fell 1; seed 1000 0.931 / 0.386, fell 0 and 2; low_friction 0.831 / 0.312, fell 1 and 4. Leg |da| 0.36, 14.7 % saturated, 11.3 touchdowns a second, 11 % of the steps in flight. Trained on it alone, 50 ms ground carries this walk at 0.98 m/s with its feet under it straight; it loses 0.13 m/s on the nominal floor and its turns"
   claim: ""
   changes: [randomization.nominal_share, randomization.friction, randomization.contact_time]
 init_from: null  # the parent's result (init_from_parent)

@@ -16,7 +16,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_steady
   init_from_parent: true
   change: "from walk_thesis_pd_direct_ground_steady's result (its critic included), on soft ground alone (contact time 2.5x, nominal friction at every reset), the straight goal 8 m ahead"
-  note: ""
+  note: "2026-12-24 (fifteenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 2.0 M frames, 15.1 min with its evaluation beside one other training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from walk_thesis_pd_direct_ground_steady's seed-0 run (init_from=its checkpoint; the shipped walk_thesis_pd_ground). On its training ground (physics=soft_contacts, seed 7): 1.213 m/s straight, 0.443 toward random goals, fell 3/10 and 0/10, walking on 1.272, fell 5/10: trained on nothing else and paid up to 1.5 m/s, it walks faster there than it keeps its feet. On the nominal floor, which it did not meet in these 2 M frames: seed 7 0.996 / 0.431, fell 0 and 0, walking on 0.995, fell 0/10; seed 1000 0.988 / 0.433, fell 0 and 0, walking on fell 1/10; low_friction 0.942 / 0.395 (95 % / 92 %), fell 0 and 0. Leg |da| 0.43, 14.0 % saturated, 13.2 touchdowns a second, 8 % of the steps in flight. The soft ground made the steady walk 0.14 m/s faster on the nominal floor (parent 0.853) and the long walk safe there (parent 3/10 falls walking on)"
   claim: ""
   changes: [randomization.nominal_share, randomization.friction, randomization.contact_time, task.params.distance]
 init_from: null  # the parent's result (init_from_parent)
