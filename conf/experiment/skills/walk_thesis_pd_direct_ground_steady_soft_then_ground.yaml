@@ -17,7 +17,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_steady_soft_only
   init_from_parent: true
   change: "from walk_thesis_pd_direct_ground_steady_soft_only's result (its critic included), on the drawn ground again (randomization=ground, a quarter nominal): velocity reward capped at 1.1 m/s (was 1.5)"
-  note: ""
+  note: "2026-12-24 (fifteenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 2.0 M frames, 14.8 min with its evaluation beside one other training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from walk_thesis_pd_direct_ground_steady_soft_only's seed-0 run (init_from=its checkpoint). Seed 7: 0.947 m/s straight, 0.412 toward random goals, fell 0/10 and 0/10, walking on 0.959, fell 0/10; seed 1000: 0.947 / 0.451, fell 0 and 0, walking on 0/10. Held out (seed 7, both inside the draws): low_friction 0.978 / 0.411 (103 % / 100 %), fell 0 and 0; soft_contacts 1.132 / 0.417 (120 % / 101 %), fell 3/10 and 0/10, walking on 6/10. Leg |da| 0.41, 13.2 % saturated, 12.5 touchdowns a second, 10 % in flight (16 % on soft ground). Back on the mixed floor the cap slowed the nominal walk (0.996 to 0.947) and the soft ground's falls stayed (3/10): under 1.0 m/s and item 4 not held; not kept"
   claim: ""
   changes: [randomization.nominal_share, randomization.friction, randomization.contact_time, task.rewards.velocity_forward.max_speed]
 init_from: null  # the parent's result (init_from_parent)
