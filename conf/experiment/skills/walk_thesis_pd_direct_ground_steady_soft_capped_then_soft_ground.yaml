@@ -1,0 +1,44 @@
+# @package _global_
+# Skill recipe: walk_thesis_pd_direct_ground_steady_soft_only_capped (trained on soft ground alone, capped at
+# 1.1 m/s: there 1.12 m/s, fell 0/10; nominal floor 0.92, fell 0/10) on a softer drawn ground: friction
+# 0.45-1.1x as before, contact time 2-3x (not 0.8-3x), a quarter of the resets nominal.
+# Back on the drawn ground (..._soft_capped_then_ground, its blind sibling, and its oracle) both walks
+# fell 3/10 on soft ground again, the oracle walking 1.20 m/s there past the 1.1 m/s cap: a 2.5x-or-softer
+# floor is about a sixth of the ground recipe's resets, and a fall there costs less than the speed elsewhere.
+# physics=low_friction (its friction, with nominal contacts) lies outside these draws, soft_contacts inside.
+# Target (issue 12): >= 1.0 m/s straight, >= 0.55 m/s toward random goals, fell <= 2/10; held out
+# >= 80 % of every speed and at most one extra fall in 10.
+defaults:
+  - override /robot: thesis_pd
+  - override /sim: thesis
+  - override /randomization: ground
+  - _self_
+
+experiment:
+  name: skills/walk_thesis_pd_direct_ground_steady_soft_capped_then_soft_ground
+  parent: skills/walk_thesis_pd_direct_ground_steady_soft_only_capped
+  init_from_parent: true
+  change: "from walk_thesis_pd_direct_ground_steady_soft_only_capped's result (its critic included), on a softer drawn ground: friction 0.45-1.1x, contact time 2-3x, a quarter nominal"
+  note: ""
+  claim: ""
+  changes: [randomization.nominal_share, randomization.friction, randomization.contact_time]
+init_from: null  # the parent's result (init_from_parent)
+randomization:
+  nominal_share: 0.25  # a quarter of the resets keep the nominal physics, the rest draw
+  contact_time: {low: 2.0, high: 3.0}  # soft ground only: 2-3x the nominal 20 ms
+algo:
+  symmetry_coef: 0.0  # no mirror loss, as the parent
+  gamma: 0.98  # a shorter horizon, as walk_thesis_pd_symmetric_short
+frames: 2_000_000
+task:
+  critic_observations:
+    physics: {}  # the episode's drawn friction and softness, for the critic only
+  params:
+    goal_mode: mixed
+    fixed_share: 0.5
+    distance: 8.0  # the straight goal 8 m ahead, as walk_thesis_pd_direct_ground_far_steady
+  rewards:
+    velocity_forward: {weight: 4.0, max_speed: 1.1}  # speed past 1.1 m/s earns nothing: spend it on footing
+    fall: {weight: -300.0}  # about 50 steps of the top velocity reward
+  terminations:
+    goal_reached: {time_out: true}
