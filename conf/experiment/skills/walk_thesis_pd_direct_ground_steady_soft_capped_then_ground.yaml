@@ -19,7 +19,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_steady_soft_only_capped
   init_from_parent: true
   change: "from walk_thesis_pd_direct_ground_steady_soft_only_capped's result (its critic included), on the drawn ground again (randomization=ground, a quarter nominal)"
-  note: ""
+  note: "2026-12-24 (fifteenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 2.0 M frames, 15.9 min with its evaluation beside one other training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from walk_thesis_pd_direct_ground_steady_soft_only_capped's seed-0 run (init_from=its checkpoint). Seed 7: 0.916 m/s straight, 0.421 toward random goals, fell 0/10 and 0/10, walking on 0.930, fell 0/10; seed 1000: 0.920 / 0.411, fell 0 and 0. Held out (seed 7, both inside the draws): low_friction 0.933 / 0.400 (102 % / 95 %), fell 0 and 0 (the parent 6/10); soft_contacts 1.007 / 0.385 (110 % / 91 %), fell 3/10 and 1/10, walking on 3/10 (the parent 0/10 at 1.12 m/s). Leg |da| 0.41, 16.5 % saturated, 12.6 touchdowns a second, 13 % in flight. It learnt the slippery floor and lost the soft one's footing in 2 M frames, and it is no faster on the nominal floor: not kept"
   claim: ""
   changes: [randomization.nominal_share, randomization.friction, randomization.contact_time]
 init_from: null  # the parent's result (init_from_parent)

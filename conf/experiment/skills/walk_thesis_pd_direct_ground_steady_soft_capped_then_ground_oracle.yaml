@@ -19,7 +19,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_steady_soft_only_capped
   init_from_parent: true
   change: "from walk_thesis_pd_direct_ground_steady_soft_only_capped's result (its critic included, its actor widened at zero weight), on the drawn ground again (a quarter nominal) with the draw in the policy's observation too (task.observations.physics: an oracle, not a deployable walk), as walk_thesis_pd_direct_ground_steady_soft_capped_then_ground but for that"
-  note: ""
+  note: "2026-12-24 (fifteenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 2.0 M frames, 15.8 min with its evaluation beside one other training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from walk_thesis_pd_direct_ground_steady_soft_only_capped's seed-0 run (init_from=its checkpoint, the actor widened for the draw at zero weight). Seed 7, the draw pinned: nominal 1.011 m/s straight, 0.478 toward random goals, fell 0/10 and 0/10, walking on 1.008, fell 1/10; slippery (0.5x friction) 1.026 / 0.429, fell 0 and 1; soft (2.5x contact time) 1.203 / 0.433, fell 3/10 and 1/10, walking on 5/10. Leg |da| 0.40, 16 % saturated, 11.8 touchdowns a second, 11 % in flight (17 % on soft ground). Knowing the floor, it walks 1.0 m/s on the nominal one, but 1.20 m/s on soft ground, past the 1.1 m/s that still pays, and falls there 3/10 as its blind sibling does: it does not pace itself on soft ground even when it is told, so the falls come from what the training pays for, not from what the walk can sense"
   claim: ""
   changes: [randomization.nominal_share, randomization.friction, randomization.contact_time, task.observations.physics]
 init_from: null  # the parent's result (init_from_parent)
