@@ -25,6 +25,14 @@ def test_velocity_forward_projects_velocity_on_goal_direction():
     assert REWARDS["velocity_forward"](s).tolist() == pytest.approx([-0.5, 0.7 / math.sqrt(2)])
 
 
+def test_overspeed_is_the_speed_toward_the_goal_past_its_cap():
+    s = state(lin_vel_world=torch.tensor([[1.5, 0.0, 0.0], [0.5, 0.0, 0.0]]),
+              goal_xy=torch.tensor([[2.0, 0.0], [2.0, 0.0]]))
+    assert REWARDS["overspeed"](s, max_speed=1.1).tolist() == pytest.approx([0.4, 0.0])
+    away = state(1, lin_vel_world=torch.tensor([[-1.5, 0.0, 0.0]]), goal_xy=torch.tensor([[2.0, 0.0]]))
+    assert REWARDS["overspeed"](away, max_speed=1.1).tolist() == [0.0]  # walking away is not overspeed
+
+
 def test_upright_posture_height_fall_goal():
     tilted = state(gravity=torch.tensor([[0, 0, -1.0], [-1.0, 0, 0]]))
     assert REWARDS["upright"](tilted).tolist() == pytest.approx([1.0, 0.0])

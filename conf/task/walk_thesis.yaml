@@ -29,6 +29,7 @@ observations:              # thesis observation table; noise is a Gaussian std
 critic_observations: {}    # privileged terms the critic reads beside the observation (e.g. lin_vel: {}, foot_contacts: {})
 rewards:
   velocity_forward: {weight: 1.0}      # unit(goal - robot) . v_xy
+  overspeed: {weight: 0.0, max_speed: 1.1}   # speed toward the goal past max_speed (m/s): weight it negative
   upright: {weight: 0.0}
   posture: {weight: 0.0}
   height: {weight: 0.0, target: 0.325}

@@ -13,12 +13,23 @@ REWARDS = Registry("reward")
 reward = REWARDS.register
 
 
+def _speed_to_goal(s: BezState) -> torch.Tensor:
+    """unit(goal - robot) . torso linear velocity xy (m/s)."""
+    return (s.to_goal * s.lin_vel_world[:, :2]).sum(-1) / s.goal_distance.clamp_min(1e-6)
+
+
 @reward
 def velocity_forward(s: BezState, max_speed: float | None = None) -> torch.Tensor:
     """VelocityForwardReward: unit(goal - robot) . torso linear velocity xy (m/s), capped at
     `max_speed` if given (so that diving at the goal pays no more than walking to it)."""
-    v = (s.to_goal * s.lin_vel_world[:, :2]).sum(-1) / s.goal_distance.clamp_min(1e-6)
+    v = _speed_to_goal(s)
     return v if max_speed is None else v.clamp(max=max_speed)
+
+
+@reward
+def overspeed(s: BezState, max_speed: float = 1.1) -> torch.Tensor:
+    """Speed toward the goal past `max_speed` (m/s), 0 below; weight it negative so running past it costs."""
+    return (_speed_to_goal(s) - max_speed).clamp_min(0.0)
 
 
 @reward
