@@ -19,7 +19,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_steady_soft_only_capped
   init_from_parent: true
   change: "from walk_thesis_pd_direct_ground_steady_soft_only_capped's result (its critic included), on a softer drawn ground: friction 0.45-1.1x, contact time 2-3x, a quarter nominal"
-  note: ""
+  note: "2026-12-24 (fifteenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 2.0 M frames, 15.5 min with its evaluation beside one other training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from walk_thesis_pd_direct_ground_steady_soft_only_capped's seed-0 run (init_from=its checkpoint). Seed 7: 0.981 m/s straight, 0.442 toward random goals, fell 0/10 and 0/10, walking on 0.990, fell 0/10; seed 1000: 0.986 / 0.448, fell 0 and 0. Held out: low_friction (outside the draws) 0.959 / 0.414 (98 % / 94 %), fell 0 and 0; soft_contacts (inside) 1.215 / 0.442 (124 % / 100 %), fell 3/10 and 0/10, walking on 6/10. Leg |da| 0.40, 11.6 % saturated, 12.0 touchdowns a second, 11 % in flight. Three resets in four on soft ground did not keep its footing there: it runs 1.22 m/s on soft ground, past the 1.1 m/s that pays, and falls 3/10 as the ground recipe's walks do; 0.02 m/s under 1.0 on the nominal floor. Not kept"
   claim: ""
   changes: [randomization.nominal_share, randomization.friction, randomization.contact_time]
 init_from: null  # the parent's result (init_from_parent)

@@ -17,7 +17,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_steady_soft_only_capped
   init_from_parent: true
   change: "from walk_thesis_pd_direct_ground_steady_soft_only_capped's result (its critic included), on two floors: half the resets nominal, half 2.5x contact time with the nominal friction"
-  note: ""
+  note: "2026-12-24 (fifteenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 2.0 M frames, 16.0 min with its evaluation beside one other training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from walk_thesis_pd_direct_ground_steady_soft_only_capped's seed-0 run (init_from=its checkpoint). Nominal floor, seed 7: 0.989 m/s straight, 0.448 toward random goals, fell 0/10 and 2/10, walking on 1.027, fell 0/10; seed 1000: 0.990 / 0.461, fell 0 and 1. Soft ground (physics=soft_contacts, its other floor): 1.276 / 0.477 (129 % / 106 %), fell 3/10 and 0/10, walking on 6/10; low_friction (outside) 1.006 / 0.447, fell 0 and 0. Leg |da| 0.43, 9.4 % saturated, 13.4 touchdowns a second, 5 % in flight (9 % on soft ground). Half its resets on soft ground, and it runs there 1.28 m/s and falls 3/10, as its parent did not at 1.12 (trained there alone): paid for speed on the nominal floor, the walk runs a fifth faster on the soft one, whatever the share"
   claim: ""
   changes: [randomization.nominal_share]
 init_from: null  # the parent's result (init_from_parent)
