@@ -16,7 +16,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_steady_soft_capped_then_two_floors
   init_from_parent: true
   change: "from walk_thesis_pd_direct_ground_steady_soft_capped_then_two_floors' result (its critic included): running past 1.1 m/s costs 8 per m/s (overspeed weight -8)"
-  note: ""
+  note: "2026-12-24 (fifteenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 2.0 M frames, 17.1 min with its evaluation beside one other training and, for a few minutes, the tests (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from walk_thesis_pd_direct_ground_steady_soft_capped_then_two_floors' seed-0 run (init_from=its checkpoint). Nominal floor, seed 7: 0.958 m/s straight, 0.490 toward random goals, fell 0/10 and 0/10, walking on 0.969, fell 0/10; seed 1000: 0.977 / 0.441, fell 1 and 1, walking on 1/10. Soft ground (its other floor): 0.983 / 0.384 (103 % / 78 %), fell 1/10 and 3/10, walking on 1.040, fell 1/10 (the parent there 1.276 m/s, fell 3/10, walking on 6/10); low_friction (outside the draws) 0.989 / 0.416 (103 % / 85 %), fell 0 and 2. Leg |da| 0.46, 12.1 % saturated, 14.5 touchdowns a second, 6 % in flight. The charge made the blind walk pace itself on soft ground (1.28 to 0.98 m/s there, straight falls 3 to 1, walking on 6 to 1): the straight attempts hold item 4 on both held-out floors; toward random goals soft ground keeps 78 % with three falls, and the nominal floor lost 0.03 m/s (under 1.0). Not kept"
   claim: ""
   changes: [task.rewards.overspeed]
 init_from: null  # the parent's result (init_from_parent)

@@ -20,7 +20,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_steady_soft_capped_then_two_floors
   init_from_parent: true
   change: "from walk_thesis_pd_direct_ground_steady_soft_capped_then_two_floors' result (its critic included, its actor widened at zero weight): overspeed -8 past 1.1 m/s, and the drawn floor in the policy's observation (task.observations.physics: an oracle, not a deployable walk)"
-  note: ""
+  note: "2026-12-24 (fifteenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 2.0 M frames, 16.9 min with its evaluation beside one other training and, for a few minutes, the tests (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from walk_thesis_pd_direct_ground_steady_soft_capped_then_two_floors' seed-0 run (init_from=its checkpoint, the actor widened for the draw at zero weight). Seed 7, the draw pinned: nominal 0.933 m/s straight, 0.461 toward random goals, fell 0/10 and 0/10, walking on 0.931, fell 1/10; soft (2.5x) 0.936 / 0.450, fell 2/10 and 0/10, walking on 1.062, fell 2/10; slippery (0.5x, outside its two floors) 0.943 / 0.427, fell 0 and 0. Leg |da| 0.43, 10.8 % saturated, 12.4 touchdowns a second. Told the floor, it paced itself on soft ground too (0.94 m/s there), but slower on the nominal floor than its blind sibling and with two soft-ground falls: knowing the floor bought nothing over the charge alone"
   claim: ""
   changes: [task.rewards.overspeed, task.observations.physics]
 init_from: null  # the parent's result (init_from_parent)
