@@ -18,7 +18,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_steady_soft_two_floors_paced
   init_from_parent: true
   change: "from walk_thesis_pd_direct_ground_steady_soft_two_floors_paced' result (its critic included), on the drawn ground (randomization=ground, a quarter nominal), speed paid and free up to 1.15 m/s (was 1.1)"
-  note: ""
+  note: "2026-12-24 (fifteenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 2.0 M frames, 14.5 min with its evaluation, alone (one thread, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from walk_thesis_pd_direct_ground_steady_soft_two_floors_paced's seed-0 run (init_from=its checkpoint). Seed 7: 0.971 m/s straight, 0.449 toward random goals, fell 0/10 and 1/10, walking on 0.997, fell 1/10; seed 1000: 0.964 / 0.436, fell 0 and 1. Held out (seed 7, both inside the draws): low_friction 1.006 / 0.428 (104 % / 95 %), fell 3/10 and 0/10; soft_contacts 1.010 / 0.451 (104 % / 100 %), fell 4/10 and 0/10, walking on 5/10. Leg |da| 0.43, 17 % saturated. Back on the drawn ground with the speed free up to 1.15 m/s, it gained 0.01 m/s on the nominal floor and lost its footing on both held-out floors (soft 1 to 4 falls, slippery 0 to 3) within 2 M frames: not kept"
   claim: ""
   changes: [randomization.nominal_share, randomization.friction, randomization.contact_time, task.rewards.velocity_forward.max_speed, task.rewards.overspeed.max_speed]
 init_from: null  # the parent's result (init_from_parent)
