@@ -1,0 +1,41 @@
+# @package _global_
+# Diagnostic: walk_thesis_pd_direct_ground_steady_soft_two_floors_paced (two floors, the speed past
+# 1.1 m/s charged: nominal 0.958 / 0.490 m/s, fell 0 / 0; soft ground 0.983 / 0.384, fell 1 / 3) with
+# random goals on 70 % of the episodes: its soft-ground falls and lost speed are toward random goals
+# (turning on 50 ms ground), and toward them it makes under 0.55 m/s on the nominal floor too.
+defaults:
+  - override /robot: thesis_pd
+  - override /sim: thesis
+  - override /randomization: ground
+  - _self_
+
+experiment:
+  name: skills/walk_thesis_pd_direct_ground_steady_soft_two_floors_paced_turning
+  parent: skills/walk_thesis_pd_direct_ground_steady_soft_two_floors_paced
+  init_from_parent: true
+  change: "from walk_thesis_pd_direct_ground_steady_soft_two_floors_paced' result (its critic included): random goals on 70 % of the episodes (fixed_share 0.5 -> 0.3)"
+  note: ""
+  claim: ""
+  changes: [task.params.fixed_share]
+init_from: null  # the parent's result (init_from_parent)
+randomization:
+  nominal_share: 0.5  # half the resets keep the nominal floor
+  friction: {low: 1.0, high: 1.0}  # the nominal floor friction
+  contact_time: {low: 2.5, high: 2.5}  # the other half: 50 ms contacts (physics=soft_contacts)
+algo:
+  symmetry_coef: 0.0  # no mirror loss, as the parent
+  gamma: 0.98  # a shorter horizon, as walk_thesis_pd_symmetric_short
+frames: 2_000_000
+task:
+  critic_observations:
+    physics: {}  # the episode's drawn friction and softness, for the critic only
+  params:
+    goal_mode: mixed
+    fixed_share: 0.3  # random goals on 70 % of the episodes
+    distance: 8.0  # the straight goal 8 m ahead, as walk_thesis_pd_direct_ground_far_steady
+  rewards:
+    velocity_forward: {weight: 4.0, max_speed: 1.1}  # speed past 1.1 m/s earns nothing: spend it on footing
+    overspeed: {weight: -8.0, max_speed: 1.1}  # past the cap the walk pays twice what the velocity term paid for it
+    fall: {weight: -300.0}  # about 50 steps of the top velocity reward
+  terminations:
+    goal_reached: {time_out: true}
