@@ -16,7 +16,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_steady_soft_two_floors_paced
   init_from_parent: true
   change: "from walk_thesis_pd_direct_ground_steady_soft_two_floors_paced' result (its critic included): floors drawn from friction 0.5-1.0 and contact time 1-2.5x, a third of the resets nominal"
-  note: ""
+  note: "2026-12-25 (sixteenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 2.0 M frames, 15.5 min with its evaluation beside one other training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from walk_thesis_pd_direct_ground_steady_soft_two_floors_paced' seed-0 run (init_from=its checkpoint). Nominal floor, seed 7: 0.996 m/s straight, 0.448 toward random goals, fell 1/10 and 0/10, walking on 1.012, fell 1/10; seed 1000: 1.006 / 0.482, fell 1 and 0, walking on 1/10. Both held-out floors are corners of its draws: soft_contacts 0.998 / 0.364 (100 % / 81 %), fell 2 and 4, walking on 5/10; low_friction 0.963 / 0.366 (97 % / 82 %), fell 1 and 2. Leg |da| 0.43, 17.0 % saturated. Drawing the floors between the two held-out ones brought back the soft-ground falls toward random goals (4/10): not kept"
   claim: ""
   changes: [randomization.nominal_share, randomization.friction.low, randomization.contact_time.low]
 init_from: null  # the parent's result (init_from_parent)

@@ -14,7 +14,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_steady_soft_two_floors_paced
   init_from_parent: true
   change: "from walk_thesis_pd_direct_ground_steady_soft_two_floors_paced' result (its critic included): random goals on 70 % of the episodes (fixed_share 0.5 -> 0.3)"
-  note: ""
+  note: "2026-12-25 (sixteenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 2.0 M frames, 15.5 min with its evaluation beside one other training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from walk_thesis_pd_direct_ground_steady_soft_two_floors_paced' seed-0 run (init_from=its checkpoint). Nominal floor, seed 7: 1.022 m/s straight, 0.428 toward random goals, fell 0/10 and 1/10, walking on 1.042, fell 0/10; seed 1000: 1.024 / 0.475, fell 1 and 0, walking on 1.046, 0/10. Soft ground (its other floor): 1.082 / 0.489 (106 % / 114 %), fell 1/10 and 0/10, walking on 1.118, fell 1/10; low_friction (outside the draws) 1.037 / 0.425 (101 % / 99 %), fell 2 and 1, walking on 2/10. Leg |da| 0.43, 17.5 % saturated. Straight over 1.0 m/s on both seeds with soft ground held (one extra fall) for the first time in thesis physics; slippery ground one fall over the target and random goals under 0.55 (0.43 / 0.48): not kept"
   claim: ""
   changes: [task.params.fixed_share]
 init_from: null  # the parent's result (init_from_parent)
