@@ -15,7 +15,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_steady_soft_two_floors_paced_turning
   init_from_parent: true
   change: "from walk_thesis_pd_direct_ground_steady_soft_two_floors_paced_turning' result (its critic included): the learning rate capped at its start and annealed to 1e-5"
-  note: ""
+  note: "2026-12-25 (sixteenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 2.0 M frames, 12.2 min with its evaluation beside one other training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from walk_thesis_pd_direct_ground_steady_soft_two_floors_paced_turning's seed-0 run (init_from=its checkpoint). Seed 1000 (the run's own evaluation; the straight goal 8 m ahead): 0.941 m/s straight, 0.474 toward random goals, fell 0/10 and 0/10, walking on 0.968, fell 0/10 (its parent there 1.024 / 0.475, fell 1 / 0, walking on 1.046). Leg |da| 0.40, 20.3 % saturated. By small steps the walk lost 0.08 m/s straight and gained nothing toward random goals; not evaluated further, not kept"
   claim: ""
   changes: [algo.lr_max, algo.lr_schedule]
 init_from: null  # the parent's result (init_from_parent)
