@@ -17,7 +17,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_steady_soft_two_floors_paced_turning
   init_from_parent: true
   change: "from walk_thesis_pd_direct_ground_steady_soft_two_floors_paced_turning' result (its critic included): the straight goal 2 m ahead (distance 8 -> 2)"
-  note: ""
+  note: "2026-12-25 (sixteenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 2.0 M frames, 12.3 min with its evaluation beside one other training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from walk_thesis_pd_direct_ground_steady_soft_two_floors_paced_turning's seed-0 run (init_from=its checkpoint). Nominal floor, the 2 m attempt, seed 7: 0.861 m/s straight, 0.497 toward random goals, fell 0/10 and 0/10, walking on 1.052, fell 3/10; seed 1000: 0.855 / 0.498, fell 0 and 0, walking on 1.074, fell 2/10 (its parent over the same 2 m on seed 7: 0.800 / 0.428, walking on 0/10). Soft ground (its other floor): 0.933 / 0.430 (108 % / 87 %), fell 0 and 1, walking on 1.298, fell 5/10; low_friction (outside the draws) 0.825 / 0.407 (96 % / 82 %), fell 0 and 1, walking on 8/10. Leg |da| 0.48, 12.2 % saturated. Practice at starting bought 0.06 m/s over 2 m and 0.02-0.07 toward random goals, and both held-out floors hold over the 2 m attempts; but walking on it falls again (3/10, 5/10 on soft ground, where it runs 1.30 m/s) and it is short of 1.0 / 0.55: not kept"
   claim: ""
   changes: [task.params.distance]
 init_from: null  # the parent's result (init_from_parent)
