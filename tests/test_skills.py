@@ -281,3 +281,16 @@ def test_each_skill_recipe_composes_checks_and_builds_its_env(recipe):
     assert cfg.experiment.name == f"skills/{recipe}" and cfg.experiment.change
     env = env_from_config(OmegaConf.merge(cfg, {"num_envs": 2}))
     assert env.num_envs == 2
+
+
+def test_mixed_straight_goals_spread_to_distance_max_and_fixed_stays_at_distance():
+    over = ["task.params.goal_mode=mixed", "task.params.fixed_share=1.0", "task.params.distance_max=8.0"]
+    env = bezlab.make_env("walk", 400, over, seed=1)
+    ahead = env.goal_xy - env.start_xy
+    assert torch.allclose(ahead[:, 1], torch.zeros(400), atol=1e-5)  # all straight ahead
+    assert 2.0 - 1e-5 <= ahead[:, 0].min() and ahead[:, 0].max() <= 8.0 + 1e-5
+    assert 4.5 < ahead[:, 0].mean() < 5.5 and ahead[:, 0].std() > 1.4  # uniform on 2-8 m: mean 5, std 1.73
+    fixed = bezlab.make_env("walk", 4, ["task.params.distance_max=8.0"], seed=1)  # the evaluation's attempt
+    assert torch.allclose(fixed.goal_xy - fixed.start_xy, torch.tensor([[2.0, 0.0]]).expand(4, 2))
+    with pytest.raises(ValueError, match="task.params.distance_max must be null or at least task.params.distance"):
+        bezlab.make_env("walk", 2, ["task.params.distance_max=1.0"])

@@ -17,6 +17,7 @@ reset:
 params:
   goal_mode: fixed         # fixed: `distance` m straight ahead | random: in a `box` x `box` m square | mixed
   distance: 2.0            # Isaac Gym goalState [2, 0]
+  distance_max: null       # mixed: straight goals drawn `distance`-`distance_max` m ahead (fixed: `distance`)
   box: 2.0
   min_distance: 0.3
   fixed_share: 0.5         # goal_mode mixed: the share of episodes with the fixed goal

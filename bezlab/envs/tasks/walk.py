@@ -13,13 +13,16 @@ GOAL_MODES = ("fixed", "random", "mixed")
 class WalkTask(Task):
     """Goal mode `fixed`: `distance` m straight ahead. `random`: uniform in a `box` x `box` m
     square centred on the start, at least `min_distance` m away. `mixed`: fixed with probability
-    `fixed_share`, else random, drawn per episode."""
+    `fixed_share`, else random, drawn per episode; with `distance_max` set its straight goals lie
+    uniformly `distance`-`distance_max` m ahead (starting and walking on both practised), while
+    `fixed` (the evaluation's straight attempt) stays at `distance`."""
 
-    params = ("goal_mode", "distance", "box", "min_distance", "fixed_share")
+    params = ("goal_mode", "distance", "distance_max", "box", "min_distance", "fixed_share")
 
     def __init__(self, cfg):
         super().__init__(cfg)
         self.set_param("goal_mode", self.goal_mode)  # validates it
+        self.set_param("distance_max", self.cfg.get("distance_max"))
 
     @property
     def goal_mode(self) -> str:
@@ -28,6 +31,9 @@ class WalkTask(Task):
     def set_param(self, key, value):
         if key == "goal_mode" and value not in GOAL_MODES:
             raise ValueError(f"task.params.goal_mode must be one of {list(GOAL_MODES)}, got {value!r}")
+        if key == "distance_max" and value is not None and float(value) < float(self.cfg.get("distance", 2.0)):
+            raise ValueError(f"task.params.distance_max must be null or at least task.params.distance "
+                             f"({self.cfg.get('distance', 2.0)}), got {value}")
         super().set_param(key, value)
 
     def reset(self, env, ids, gen):
@@ -41,6 +47,9 @@ class WalkTask(Task):
         offset = self._random_offsets(n, gen)
         if self.goal_mode == "mixed":
             straight = torch.rand(n, 1, generator=gen, device=gen.device) < float(self.cfg.get("fixed_share", 0.5))
+            if self.cfg.get("distance_max") is not None:  # each straight goal its own distance ahead
+                far = float(self.cfg["distance_max"])
+                fixed = fixed * (1 + (far / d - 1) * torch.rand(n, 1, generator=gen, device=gen.device))
             offset = torch.where(straight, fixed, offset)
         self.goal_xy[ids] = start + offset
 
