@@ -14,7 +14,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_steady_soft_two_floors_paced_turning_near
   init_from_parent: true
   change: "from walk_thesis_pd_direct_ground_steady_soft_two_floors_paced_turning_near' result (its critic included): 2 M frames more, the recipe unchanged"
-  note: ""
+  note: "2026-12-25 (sixteenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 2.0 M frames, 11.6 min with its evaluation beside one other training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from walk_thesis_pd_direct_ground_steady_soft_two_floors_paced_turning_near's seed-0 run (init_from=its checkpoint). Seed 1000 (the run's own evaluation, the 2 m attempt): 0.847 m/s straight, 0.481 toward random goals, fell 0/10 and 0/10, walking on 1.097, fell 6/10 (its parent there 0.855 / 0.498, walking on 2/10). Leg |da| 0.49, 11.5 % saturated. The start got no faster and walking on fell more (it is never trained past about 2.5 m): not evaluated further, not kept"
   claim: ""
   changes: []
 init_from: null  # the parent's result (init_from_parent)
