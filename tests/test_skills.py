@@ -292,5 +292,7 @@ def test_mixed_straight_goals_spread_to_distance_max_and_fixed_stays_at_distance
     assert 4.5 < ahead[:, 0].mean() < 5.5 and ahead[:, 0].std() > 1.4  # uniform on 2-8 m: mean 5, std 1.73
     fixed = bezlab.make_env("walk", 4, ["task.params.distance_max=8.0"], seed=1)  # the evaluation's attempt
     assert torch.allclose(fixed.goal_xy - fixed.start_xy, torch.tensor([[2.0, 0.0]]).expand(4, 2))
+    on = bezlab.make_env("walk", 2, ["task.params.distance_max=8.0", "task.params.distance=100"])  # walking on
+    assert torch.allclose(on.goal_xy - on.start_xy, torch.tensor([[100.0, 0.0]]).expand(2, 2))
     with pytest.raises(ValueError, match="task.params.distance_max must be null or at least task.params.distance"):
-        bezlab.make_env("walk", 2, ["task.params.distance_max=1.0"])
+        bezlab.make_env("walk", 2, ["task.params.goal_mode=mixed", "task.params.distance_max=1.0"])

@@ -15,7 +15,7 @@ class WalkTask(Task):
     square centred on the start, at least `min_distance` m away. `mixed`: fixed with probability
     `fixed_share`, else random, drawn per episode; with `distance_max` set its straight goals lie
     uniformly `distance`-`distance_max` m ahead (starting and walking on both practised), while
-    `fixed` (the evaluation's straight attempt) stays at `distance`."""
+    `fixed` (the evaluation's straight attempt) stays at `distance` and ignores it."""
 
     params = ("goal_mode", "distance", "distance_max", "box", "min_distance", "fixed_share")
 
@@ -31,9 +31,11 @@ class WalkTask(Task):
     def set_param(self, key, value):
         if key == "goal_mode" and value not in GOAL_MODES:
             raise ValueError(f"task.params.goal_mode must be one of {list(GOAL_MODES)}, got {value!r}")
-        if key == "distance_max" and value is not None and float(value) < float(self.cfg.get("distance", 2.0)):
+        # checked where it is used: the evaluation's fixed attempts move `distance` past it (100 m on)
+        if (key == "distance_max" and value is not None and self.goal_mode == "mixed"
+                and float(value) < float(self.cfg.get("distance", 2.0))):
             raise ValueError(f"task.params.distance_max must be null or at least task.params.distance "
-                             f"({self.cfg.get('distance', 2.0)}), got {value}")
+                             f"({self.cfg.get('distance', 2.0)}) in goal_mode mixed, got {value}")
         super().set_param(key, value)
 
     def reset(self, env, ids, gen):
