@@ -14,7 +14,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_steady_soft_two_floors_paced_turning_near
   init_from_parent: true
   change: "from walk_thesis_pd_direct_ground_steady_soft_two_floors_paced_turning_near's result (its critic included): the straight goals drawn 2-8 m ahead (distance_max 8)"
-  note: ""
+  note: "2026-12-25 (sixteenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 2.0 M frames, 11.5 min beside one other training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from walk_thesis_pd_direct_ground_steady_soft_two_floors_paced_turning_near's seed-0 run (init_from=its checkpoint); its own end-of-run evaluation stopped on a check of distance_max that refused the walking-on attempt's 100 m goal (mended the same day; the checkpoint, final at 2.0 M frames, was kept), so every figure is bezlab-eval's from main. Nominal floor, the 2 m attempt, seed 7: 0.764 m/s straight, 0.452 toward random goals, fell 0/10 and 0/10, walking on 0.980, fell 1/10; seed 1000: 0.783 / 0.431, fell 0 and 1, walking on 0.982, 1/10 (its parent on seed 7: 0.861 / 0.497, walking on 3/10). Soft ground (a training floor): 0.808 / 0.449 (106 % / 99 %), fell 0 and 0, walking on 1/10; low_friction (outside the draws) 0.777 / 0.442 (102 % / 98 %), fell 0 and 1, walking on 3/10. Leg |da| 0.44, 13.6 % saturated. Walking on came back (1/10) and both held-out floors hold, at the cost of the faster start (0.86 to 0.76 m/s over 2 m): not kept"
   claim: ""
   changes: [task.params.distance_max]
 init_from: null  # the parent's result (init_from_parent)

@@ -15,7 +15,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_steady_soft_two_floors_paced_turning
   init_from_parent: true
   change: "from walk_thesis_pd_direct_ground_steady_soft_two_floors_paced_turning' result (its critic included): the straight goals drawn 2-8 m ahead (distance 8 -> 2, distance_max 8)"
-  note: ""
+  note: "2026-12-25 (sixteenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 2.0 M frames, 11.4 min beside one other training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from walk_thesis_pd_direct_ground_steady_soft_two_floors_paced_turning's seed-0 run (init_from=its checkpoint); its own end-of-run evaluation stopped on a check of distance_max that refused the walking-on attempt's 100 m goal (mended the same day; the checkpoint, final at 2.0 M frames, was kept), so every figure is bezlab-eval's from main. Nominal floor, the 2 m attempt, seed 7: 0.749 m/s straight, 0.477 toward random goals, fell 0/10 and 0/10, walking on 0.988, fell 0/10; seed 1000: 0.720 / 0.431, fell 0 and 1, walking on 0.963, 0/10 (its parent over 2 m on seed 7: 0.800 / 0.428). Soft ground (a training floor): 0.787 / 0.472 (105 % / 99 %), fell 0 and 0, walking on 3/10; low_friction (outside the draws) 0.729 / 0.429 (97 % / 90 %), fell 0 and 1, walking on 2/10. Leg |da| 0.46, 13.0 % saturated. Both held-out floors held and walking on kept, but the start slower still: not kept"
   claim: ""
   changes: [task.params.distance, task.params.distance_max]
 init_from: null  # the parent's result (init_from_parent)
