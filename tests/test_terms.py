@@ -33,6 +33,14 @@ def test_overspeed_is_the_speed_toward_the_goal_past_its_cap():
     assert REWARDS["overspeed"](away, max_speed=1.1).tolist() == [0.0]  # walking away is not overspeed
 
 
+def test_start_speed_pays_the_capped_speed_toward_the_goal_in_the_first_seconds_only():
+    s = state(lin_vel_world=torch.tensor([[1.5, 0.0, 0.0], [1.5, 0.0, 0.0]]),
+              goal_xy=torch.tensor([[2.0, 0.0], [2.0, 0.0]]), episode_step=torch.tensor([30, 90]))
+    s.dt = 1 / 60  # 0.5 s and 1.5 s into the episode
+    assert REWARDS["start_speed"](s, seconds=1.0, max_speed=1.25).tolist() == pytest.approx([1.25, 0.0])
+    assert REWARDS["start_speed"](s, seconds=2.0).tolist() == pytest.approx([1.5, 1.5])
+
+
 def test_upright_posture_height_fall_goal():
     tilted = state(gravity=torch.tensor([[0, 0, -1.0], [-1.0, 0, 0]]))
     assert REWARDS["upright"](tilted).tolist() == pytest.approx([1.0, 0.0])

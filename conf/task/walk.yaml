@@ -35,6 +35,7 @@ critic_observations: {}    # privileged terms the critic reads beside the observ
 rewards:
   velocity_forward: {weight: 2.0, max_speed: 0.5}   # unit(goal - robot) . v_xy
   overspeed: {weight: 0.0, max_speed: 1.1}   # speed toward the goal past max_speed (m/s): weight it negative
+  start_speed: {weight: 0.0, seconds: 1.0, max_speed: null}   # speed toward the goal in the episode's first seconds: a quick start
   upright: {weight: 0.2}
   posture: {weight: -0.05}
   height: {weight: 0.0, target: 0.325}

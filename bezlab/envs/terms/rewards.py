@@ -33,6 +33,13 @@ def overspeed(s: BezState, max_speed: float = 1.1) -> torch.Tensor:
 
 
 @reward
+def start_speed(s: BezState, seconds: float = 1.0, max_speed: float | None = None) -> torch.Tensor:
+    """Speed toward the goal (capped at `max_speed`) in the first `seconds` of the episode, 0 after: pays a quick start."""
+    starting = (s.episode_step.float() * s.dt < seconds).float()
+    return velocity_forward(s, max_speed) * starting
+
+
+@reward
 def upright(s: BezState) -> torch.Tensor:
     """Cosine of the torso's tilt: 1 upright, 0 lying."""
     return -s.gravity[:, 2]

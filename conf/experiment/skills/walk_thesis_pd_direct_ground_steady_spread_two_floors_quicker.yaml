@@ -1,0 +1,43 @@
+# @package _global_
+# Diagnostic: walk_thesis_pd_direct_ground_steady_spread_two_floors (one stage from policy:walk_thesis_pd_ground;
+# seed 7 over 2 m 0.850 / 0.493 m/s, fell 0 / 0, walking on 0/10; both held-out floors held) with
+# the speed toward the goal paid four times in the first second of each episode (start_speed,
+# weight 12): the sure-footed walks lose their 1.0 m/s over 2 m, and their random goals, at the start
+# from standstill. physics=soft_contacts is one of its two training floors; low_friction lies outside.
+defaults:
+  - override /robot: thesis_pd
+  - override /sim: thesis
+  - override /randomization: ground
+  - _self_
+
+experiment:
+  name: skills/walk_thesis_pd_direct_ground_steady_spread_two_floors_quicker
+  parent: skills/walk_thesis_pd_direct_ground_steady_spread_two_floors
+  init_from_parent: false
+  change: "walk_thesis_pd_direct_ground_steady_spread_two_floors with the speed toward the goal paid four times in the first second (start_speed weight 12, capped at 1.25 m/s)"
+  note: ""
+  claim: ""
+  changes: [task.rewards.start_speed]
+init_from: policy:walk_thesis_pd_ground  # as the parent
+randomization:
+  nominal_share: 0.5  # half the resets keep the nominal floor
+  friction: {low: 1.0, high: 1.0}  # the nominal floor friction
+  contact_time: {low: 2.5, high: 2.5}  # the other half: 50 ms contacts (physics=soft_contacts)
+algo:
+  symmetry_coef: 0.0  # no mirror loss, as the parent
+  gamma: 0.98  # a shorter horizon, as walk_thesis_pd_symmetric_short
+frames: 2_000_000
+task:
+  critic_observations:
+    physics: {}  # the episode's drawn friction and softness, for the critic only
+  params:
+    goal_mode: mixed
+    fixed_share: 0.3  # random goals on 70 % of the episodes
+    distance_max: 8.0  # in training each straight goal 2-8 m ahead: walking on practised too
+  rewards:
+    velocity_forward: {weight: 4.0, max_speed: 1.25}  # speed past 1.25 m/s earns nothing
+    overspeed: {weight: -8.0, max_speed: 1.25}  # past the cap the walk pays twice what the velocity term paid for it
+    start_speed: {weight: 12, seconds: 1.0, max_speed: 1.25}  # the first second's speed paid four times
+    fall: {weight: -300.0}  # about 50 steps of the top velocity reward
+  terminations:
+    goal_reached: {time_out: true}
