@@ -135,6 +135,7 @@ def test_a_walk_that_falls_past_its_goal_is_counted_by_fell_long():
 
     r = walk_metrics(make_env, topple_after_1s)
     assert r["reached_goal_of_2"] == 2 and r["fell_of_2"] == 0 and r["episode_s"] < 0.1
+    assert r["goal_straight_m"] == pytest.approx(0.05)  # the table says how far the straight attempt went
     assert r["fell_long_of_2"] == 2 and 1.0 < r["episode_long_s"] < 2.0
 
 

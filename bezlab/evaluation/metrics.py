@@ -55,18 +55,21 @@ LONG_GOAL_M = 100.0
 
 
 def walk_metrics(make_env: Callable, policy) -> dict[str, float]:
-    """Walk: average velocity toward a straight goal and toward random goals (the mean of
+    """Walk: average velocity toward a straight goal (goal_straight_m ahead) and toward random goals (the mean of
     unit(goal - torso) . v_xy over the attempt, as the thesis's reward; progress_*: distance to
     the goal closed per second), pitch, fell. *_long: the robot walks on toward a goal
     LONG_GOAL_M ahead for the whole episode (episode_long_s: its mean length, shorter where it fell).
     Here and in every task, an attempt whose physics went unstable is counted (unstable_of_n)
     and left out of every other figure."""
-    straight = run_episodes(make_env(["task.params.goal_mode=fixed"]), policy)
+    straight_env = make_env(["task.params.goal_mode=fixed"])
+    goal_m = float(getattr(straight_env, "base_env", straight_env).task.cfg.get("distance", 2.0))
+    straight = run_episodes(straight_env, policy)
     random = run_episodes(make_env(["task.params.goal_mode=random"]), policy)
     long = run_episodes(make_env(["task.params.goal_mode=fixed", f"task.params.distance={LONG_GOAL_M}"]), policy)
     n = len(straight["fell"])
     ok, ok_random, ok_long = ~straight["unstable"], ~random["unstable"], ~long["unstable"]
     return {
+        "goal_straight_m": goal_m,  # the straight attempt's goal (the policy's task.params.distance; the thesis's: 2 m)
         "velocity_straight_m_s": mean_of(straight["toward_goal_velocity"], ok),
         "velocity_random_m_s": mean_of(random["toward_goal_velocity"], ok_random),
         "progress_straight_m_s": mean_of(straight["progress_velocity"], ok),
@@ -148,7 +151,7 @@ TASK_METRICS: dict[str, Callable] = {"walk": walk_metrics, "jump": jump_metrics,
 
 # The thesis's figures (trained / previous method) for the table's last columns.
 THESIS = {
-    "walk": {"velocity_straight_m_s": (1.0, 0.1), "velocity_random_m_s": (0.55, 0.1),
+    "walk": {"goal_straight_m": (2.0, 2.0), "velocity_straight_m_s": (1.0, 0.1), "velocity_random_m_s": (0.55, 0.1),
              "pitch_deg": (6.0, 3.0), "fell_of_10": (2, 0)},
     "kick": {"kick_velocity_m_s": (1.3, 0.3), "accuracy_of_10": (9, 4), "pitch_deg": (7.0, 3.0),
              "fell_of_10": (2, 0)},
