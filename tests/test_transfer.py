@@ -109,3 +109,23 @@ def test_an_oracle_policy_is_evaluated_on_the_nominal_physics_that_it_reads():
     assert factors.shape == (3, 2) and torch.equal(factors, torch.ones_like(factors))
     plain = checkpoint_config({"config": OmegaConf.to_container(compose_config("train", ["randomization=ground"]))}, 3)
     assert not plain.randomization.enabled  # a policy that does not read the draws runs without them
+
+
+def test_start_profile_sees_the_shipped_thesis_walk_get_going_and_a_standing_robot_stay():
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "experiments" / "results"))
+    from start_profile import start_profile
+    from servo_load import load_straight
+
+    env, actor, _ = load_straight("walk_thesis_pd", 4, 7, ["task.params.distance=100.0"])
+    means, t2, n2 = start_profile(env, actor, 2.5, 0.25)
+    assert means[0] < 0.5 and min(means[-3:]) > 1.0  # from standstill to over 1 m/s
+    assert n2 == 4 and 1.6 < t2 < 2.4  # 2 m in about 1.9 s: bezlab-eval's 1.03 m/s over 2 m
+
+    def stand(td):
+        return td.set("action", torch.zeros(td.batch_size[0], 18))
+
+    means, t2, n2 = start_profile(env, stand, 1.0, 0.25)
+    assert t2 is None and n2 == 0 and max(abs(m) for m in means) < 0.1

@@ -15,7 +15,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_steady_spread_two_floors
   init_from_parent: false
   change: "walk_thesis_pd_direct_ground_steady_spread_two_floors with the speed toward the goal paid twice in the first second (start_speed weight 4, capped at 1.25 m/s)"
-  note: ""
+  note: "2026-12-25 (seventeenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 2.0 M frames, 16.8 min with its evaluation beside one other training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time; 16.4 min of training, a few of them beside the tests too), seed 0, from policy:walk_thesis_pd_ground (its critic included). Its own evaluation, nominal floor, the 2 m attempt, seed 1000: 0.805 m/s straight, 0.482 toward random goals, fell 0/10 and 0/10, walking on 0.963, fell 0/10; leg |da| 0.38, 10.5 % saturated (without start_speed, _two_floors: 0.841 / 0.466, walking on 1.078). Speed toward a goal 100 m ahead, mean of 10 robots per quarter second from standstill (seed 7; experiments/results/start_profile.py): 0.25 0.61 0.76 0.86 0.93 0.95 0.97 ... 1.01 m/s, against _two_floors' 0.24 0.52 0.73 0.87 0.95 1.02 1.08 ... 1.13: the first half second a little faster, every later one slower. A bonus the policy and its critic cannot see the end of (neither observes the episode's time) bought no start and cost the cruise: slower than its parent; held-out floors not measured; not kept"
   claim: ""
   changes: [task.rewards.start_speed]
 init_from: policy:walk_thesis_pd_ground  # as the parent

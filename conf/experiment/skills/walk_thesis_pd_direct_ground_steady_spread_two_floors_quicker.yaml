@@ -15,7 +15,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_steady_spread_two_floors
   init_from_parent: false
   change: "walk_thesis_pd_direct_ground_steady_spread_two_floors with the speed toward the goal paid four times in the first second (start_speed weight 12, capped at 1.25 m/s)"
-  note: ""
+  note: "2026-12-25 (seventeenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 2.0 M frames, 16.0 min with its evaluation beside one other training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time; 15.7 min of training, a few of them beside the tests too), seed 0, from policy:walk_thesis_pd_ground (its critic included). Its own evaluation, nominal floor, the 2 m attempt, seed 1000: 0.747 m/s straight, 0.451 toward random goals, fell 0/10 and 1/10, walking on 0.832, fell 0/10; leg |da| 0.42, 10.7 % saturated. Speed per quarter second from standstill (seed 7, 10 robots; experiments/results/start_profile.py): 0.20 0.51 0.67 0.77 0.80 0.83 0.89 ... 0.86 m/s: slower from the first step, cruising at 0.89. Four times the pay in the first second slowed the whole walk further (0.84 to 0.75 m/s over 2 m): the start is not bought with an untimed bonus; held-out floors not measured; not kept"
   claim: ""
   changes: [task.rewards.start_speed]
 init_from: policy:walk_thesis_pd_ground  # as the parent

@@ -1,0 +1,42 @@
+# @package _global_
+# Diagnostic: walk_thesis_pd_direct_ground_steady_spread_two_floors (0.850 m/s over 2 m, 0.52 m/s in
+# its first half second against policy:walk_thesis_pd's 0.74) with the speed paid twice as much
+# (velocity weight 4 -> 8, the charge past 1.25 m/s with it, -8 -> -16): a fall (-300) then costs
+# half as many steps of pay. Is the slow start caution bought by the fall's price?
+# physics=soft_contacts is one of its two training floors; low_friction lies outside.
+defaults:
+  - override /robot: thesis_pd
+  - override /sim: thesis
+  - override /randomization: ground
+  - _self_
+
+experiment:
+  name: skills/walk_thesis_pd_direct_ground_steady_spread_two_floors_eager
+  parent: skills/walk_thesis_pd_direct_ground_steady_spread_two_floors
+  init_from_parent: false
+  change: "walk_thesis_pd_direct_ground_steady_spread_two_floors with the speed paid twice as much (velocity_forward weight 4 -> 8, overspeed -8 -> -16)"
+  note: ""
+  claim: ""
+  changes: [task.rewards.velocity_forward.weight, task.rewards.overspeed.weight]
+init_from: policy:walk_thesis_pd_ground  # as the parent
+randomization:
+  nominal_share: 0.5  # half the resets keep the nominal floor
+  friction: {low: 1.0, high: 1.0}  # the nominal floor friction
+  contact_time: {low: 2.5, high: 2.5}  # the other half: 50 ms contacts (physics=soft_contacts)
+algo:
+  symmetry_coef: 0.0  # no mirror loss, as the parent
+  gamma: 0.98  # a shorter horizon, as walk_thesis_pd_symmetric_short
+frames: 2_000_000
+task:
+  critic_observations:
+    physics: {}  # the episode's drawn friction and softness, for the critic only
+  params:
+    goal_mode: mixed
+    fixed_share: 0.3  # random goals on 70 % of the episodes
+    distance_max: 8.0  # in training each straight goal 2-8 m ahead: walking on practised too
+  rewards:
+    velocity_forward: {weight: 8.0, max_speed: 1.25}  # twice the pay: a fall costs about 25 steps of it
+    overspeed: {weight: -16.0, max_speed: 1.25}  # past the cap the walk pays twice what the velocity term paid for it
+    fall: {weight: -300.0}  # about 30 steps of the top velocity reward at twice the pay
+  terminations:
+    goal_reached: {time_out: true}
