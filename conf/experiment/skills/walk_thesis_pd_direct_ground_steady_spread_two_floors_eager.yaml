@@ -35,7 +35,7 @@ task:
     fixed_share: 0.3  # random goals on 70 % of the episodes
     distance_max: 8.0  # in training each straight goal 2-8 m ahead: walking on practised too
   rewards:
-    velocity_forward: {weight: 8.0, max_speed: 1.25}  # twice the pay: a fall costs about 25 steps of it
+    velocity_forward: {weight: 8.0, max_speed: 1.25}  # twice the pay: a fall costs about 30 steps of it
     overspeed: {weight: -16.0, max_speed: 1.25}  # past the cap the walk pays twice what the velocity term paid for it
     fall: {weight: -300.0}  # about 30 steps of the top velocity reward at twice the pay
   terminations:
