@@ -15,7 +15,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_steady_spread_two_floors
   init_from_parent: false
   change: "walk_thesis_pd_direct_ground_steady_spread_two_floors with the speed paid twice as much (velocity_forward weight 4 -> 8, overspeed -8 -> -16)"
-  note: ""
+  note: "2026-12-25 (seventeenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 2.0 M frames, 13.9 min with its evaluation beside one other training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time; 13.7 min of training), seed 0, from policy:walk_thesis_pd_ground (its critic included). Nominal floor, the 2 m attempt, seed 7: 0.868 m/s straight, 0.481 toward random goals, fell 0/10 and 0/10, walking on 1.072, fell 0/10; seed 1000: 0.882 / 0.511, fell 0 and 0, walking on 1.066, 1/10 (_two_floors: 0.850 / 0.493 and 0.841 / 0.466). Soft ground (a training floor): 0.957 / 0.488 (110 % / 101 %), fell 0 and 0, walking on 1.230 m/s, fell 10/10; low_friction (outside the draws) 0.827 / 0.432 (95 % / 90 %), fell 0 and 0, walking on 4/10. Leg |da| 0.39, 12.2 % saturated, pitch 4.4 deg. From standstill (experiments/results/start_profile.py, seed 7): 0.26 0.60 0.80 0.95 1.01 1.06 1.09 ... 1.14 m/s, 2 m in 2.28 s. Twice the pay started it a little faster (0.60 against 0.52 m/s in the second quarter second) and gained 0.02-0.05 m/s toward random goals, every held-out attempt held; walking on soft ground falls 10/10; under item 3's 1.0 / 0.55: not kept"
   claim: ""
   changes: [task.rewards.velocity_forward.weight, task.rewards.overspeed.weight]
 init_from: policy:walk_thesis_pd_ground  # as the parent

@@ -15,7 +15,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_steady_spread_two_floors
   init_from_parent: false
   change: "walk_thesis_pd_direct_ground_steady_spread_two_floors with the speed paid up to 1.4 m/s and charged past it (max_speed 1.25 -> 1.4)"
-  note: ""
+  note: "2026-12-25 (seventeenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 2.0 M frames, 14.2 min with its evaluation beside one other training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time; 13.9 min of training), seed 0, from policy:walk_thesis_pd_ground (its critic included). Nominal floor, the 2 m attempt, seed 7: 0.895 m/s straight, 0.477 toward random goals, fell 0/10 and 0/10, walking on 1.063, fell 2/10; seed 1000: 0.894 / 0.481, fell 0 and 0, walking on 1.157, 1/10 (_two_floors, paid up to 1.25: 0.850 / 0.493 and 0.841 / 0.466). Soft ground (a training floor): 0.965 / 0.494 (108 % / 104 %), fell 0 and 0, walking on 1.213 m/s, fell 10/10; low_friction (outside the draws) 0.845 / 0.433 (94 % / 91 %), fell 0 and 0, walking on 0/10. Leg |da| 0.38, 9.4 % saturated, pitch 5.7 deg. From standstill (experiments/results/start_profile.py, seed 7): 0.25 0.57 0.78 0.95 1.03 1.11 1.15 ... 1.22 m/s, 2 m in 2.21 s. Paid up to 1.4 m/s the walk cruises 0.1 m/s faster and gains 0.045 over 2 m with every held-out attempt held; walking on soft ground for the whole episode falls 10/10; under item 3's 1.0 / 0.55: not kept"
   claim: ""
   changes: [task.rewards.velocity_forward.max_speed, task.rewards.overspeed.max_speed]
 init_from: policy:walk_thesis_pd_ground  # as the parent
