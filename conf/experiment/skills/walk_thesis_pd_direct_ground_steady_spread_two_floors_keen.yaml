@@ -14,7 +14,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_steady_spread_two_floors_eager_faster
   init_from_parent: false
   change: "walk_thesis_pd_direct_ground_steady_spread_two_floors_eager_faster with the speed paid 1.5 times as much again (weight 8 -> 12, overspeed -16 -> -24), up to 1.5 m/s (max_speed 1.4 -> 1.5)"
-  note: ""
+  note: "2026-12-25 (seventeenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 2.0 M frames, 12.4 min with its evaluation beside one other training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time; 12.2 min of training), seed 0, from policy:walk_thesis_pd_ground (its critic included). Nominal floor, the 2 m attempt, seed 7: 0.908 m/s straight, 0.506 toward random goals, fell 0/10 and 0/10, walking on 1.174, fell 3/10; seed 1000: 0.931 / 0.529, fell 0 and 0, walking on 1.188, 2/10. Soft ground (a training floor): 0.977 / 0.506 (108 % / 100 %), fell 2 and 0 (two extra: one over item 4), walking on 1.212 m/s, fell 10/10; low_friction (outside the draws) 0.860 / 0.477 (95 % / 94 %), fell 0 and 0, walking on 1/10. Leg |da| 0.40, 11 % saturated, pitch 4.7 deg. From standstill (experiments/results/start_profile.py, seed 7): 0.22 0.57 0.81 0.99 1.10 1.16 1.18 ... 1.24 m/s, 2 m in 2.17 s. Toward random goals the fastest drawn-ground walk yet (0.51 / 0.53), straight no faster than _eager_faster, and soft ground two straight falls; under item 3's 1.0 / 0.55: not kept"
   claim: ""
   changes: [task.rewards.velocity_forward, task.rewards.overspeed]
 init_from: policy:walk_thesis_pd_ground  # as the parent
