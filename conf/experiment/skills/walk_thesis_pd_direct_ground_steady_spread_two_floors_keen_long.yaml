@@ -14,7 +14,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_steady_spread_two_floors_keen
   init_from_parent: false
   change: "walk_thesis_pd_direct_ground_steady_spread_two_floors_keen with straight goals drawn 2-12 m ahead (distance_max 8 -> 12)"
-  note: ""
+  note: "2026-12-25 (seventeenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 2.0 M frames, 13.5 min with its evaluation beside one other training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time; 13.2 min of training), seed 0, from policy:walk_thesis_pd_ground (its critic included). Nominal floor, the 2 m attempt, seed 7: 0.956 m/s straight, 0.503 toward random goals, fell 0/10 and 0/10, walking on 1.254, fell 5/10; seed 1000: 0.949 / 0.516, fell 0 and 0, walking on 1.241, 4/10. Soft ground (a training floor): 0.980 / 0.452 (103 % / 90 %), fell 1 and 1, walking on 1.229 m/s, fell 10/10; low_friction (outside the draws) 0.885 / 0.474 (93 % / 94 %), fell 0 and 0, walking on 7/10. Leg |da| 0.40, 12.6 % saturated, pitch 6.0 deg. From standstill (experiments/results/start_profile.py, seed 7): 0.26 0.62 0.87 1.03 1.17 1.22 1.25 ... 1.35 m/s, 2 m in 2.07 s. The long goals taught a faster cruise (1.25-1.35 m/s), the fastest sure-footed 2 m attempt yet (0.956, every held-out 2 m and random-goal attempt within one extra fall and over 80 %), but not walking on: it falls 4-5/10 nominal, 7/10 slippery, 10/10 soft; under item 3's 1.0 / 0.55: not kept"
   claim: ""
   changes: [task.params.distance_max]
 init_from: policy:walk_thesis_pd_ground  # as the parent

@@ -14,7 +14,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_steady_spread_two_floors_keen
   init_from_parent: false
   change: "walk_thesis_pd_direct_ground_steady_spread_two_floors_keen with the speed paid 5/3 as much again (weight 12 -> 20, overspeed -24 -> -40), up to 1.6 m/s (max_speed 1.5 -> 1.6)"
-  note: ""
+  note: "2026-12-25 (seventeenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 2.0 M frames, 13.0 min with its evaluation beside one other training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time; 12.7 min of training), seed 0, from policy:walk_thesis_pd_ground (its critic included). Nominal floor, the 2 m attempt, seed 7: 0.943 m/s straight, 0.493 toward random goals, fell 0/10 and 0/10, walking on 1.154, fell 5/10; seed 1000: 0.942 / 0.507, fell 0 and 0, walking on 1.121, 5/10. Soft ground (a training floor): 0.998 / 0.472 (106 % / 96 %), fell 1 and 0, walking on 1.193 m/s, fell 10/10; low_friction (outside the draws) 0.854 / 0.437 (91 % / 89 %), fell 0 and 0, walking on 3/10. Leg |da| 0.40, 12 % saturated, pitch 5.8 deg. From standstill (experiments/results/start_profile.py, seed 7): 0.27 0.63 0.84 0.98 1.09 1.13 1.17 ... 1.23 m/s, 2 m in 2.16 s. Five times the pay bought 0.01-0.04 m/s over 2 m and nothing toward random goals, and walking on now falls 5/10 on the nominal floor (a fall is 9 steps of pay): the trend ends here; under item 3's 1.0 / 0.55: not kept"
   claim: ""
   changes: [task.rewards.velocity_forward, task.rewards.overspeed]
 init_from: policy:walk_thesis_pd_ground  # as the parent
