@@ -14,7 +14,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long
   init_from_parent: true
   change: "from walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long's result (its critic included): 2 M frames more, the recipe unchanged"
-  note: ""
+  note: "2026-12-25 (seventeenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 2.0 M frames, 11.8 min with its evaluation beside one other training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time; 11.5 min of training), seed 0, from walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long's seed-0 run (init_from=its checkpoint): 4 M frames from the shipped walk. Nominal floor, the 2 m attempt, seed 7: 0.987 m/s straight, 0.525 toward random goals, fell 0/10 and 0/10, walking on 1.299, fell 3/10; seed 1000: 0.997 / 0.530, fell 0 and 0, walking on 1.336, 3/10. Soft ground (a training floor): 1.025 / 0.523 (104 % / 100 %), fell 2 and 0 (two extra: one over item 4), walking on 1.278 m/s, fell 10/10; low_friction (outside the draws) 0.926 / 0.460 (94 % / 88 %), fell 0 and 0, walking on 6/10. Leg |da| 0.43, 12 % saturated, pitch 6.7 deg. Still gaining at 4 M frames (0.956 to 0.987 over 2 m on seed 7, 0.503 to 0.525 toward random goals): 0.013 / 0.025 m/s short of item 3 on seed 7, 0.003 / 0.020 on seed 1000, with two straight falls on soft ground; the chain from scratch is about 63 min here (48.9 + two 2 M stages at the 7.4 min one took alone), past 60. Not kept"
   claim: ""
   changes: [init_from]
 init_from: null  # the parent's result (init_from_parent)
