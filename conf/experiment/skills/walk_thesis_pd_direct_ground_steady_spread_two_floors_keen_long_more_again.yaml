@@ -13,7 +13,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long_more
   init_from_parent: true
   change: "from walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long_more's result (its critic included): 2 M frames more, the recipe unchanged"
-  note: ""
+  note: "2026-12-25 (seventeenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 2.0 M frames, 13.5 min with its evaluation beside one other training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time; 13.3 min of training), seed 0, from walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long_more's seed-0 run (init_from=its checkpoint): 6 M frames from the shipped walk. Nominal floor, the 2 m attempt, seed 7: 0.958 m/s straight, 0.503 toward random goals, fell 0/10 and 1/10, walking on 1.273, fell 5/10; seed 1000: 0.951 / 0.543, fell 0 and 0, walking on 1.269, 0/10. Soft ground (a training floor): 1.046 / 0.424 (109 % / 84 %), fell 0 and 2, walking on 10/10; low_friction (outside the draws) 0.929 / 0.454 (97 % / 90 %), fell 0 and 0, walking on 1/10. Leg |da| 0.44, 13 % saturated, pitch 6.0 deg. No longer gaining: 0.03-0.05 m/s slower over 2 m than at 4 M frames (0.987 / 0.997), random goals the same within the seeds' spread; not kept"
   claim: ""
   changes: []
 init_from: null  # the parent's result (init_from_parent)
