@@ -14,7 +14,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long
   init_from_parent: true
   change: "from walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long's result (its critic included), as _keen_long_more but with falls at -600 (was -300)"
-  note: ""
+  note: "2026-12-25 (seventeenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 2.0 M frames, 14.4 min with its evaluation beside one other training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time; 14.2 min of training), seed 0, from walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long's seed-0 run (init_from=its checkpoint): 4 M frames from the shipped walk, as _keen_long_more. Nominal floor, the 2 m attempt, seed 7: 0.893 m/s straight, 0.516 toward random goals, fell 0/10 and 0/10, walking on 1.157, fell 1/10; seed 1000: 0.898 / 0.504, fell 0 and 0, walking on 1.156, 1/10. Soft ground (a training floor): 0.988 / 0.502 (111 % / 97 %), fell 0 and 2 (two extra: one over item 4), walking on 10/10; low_friction (outside the draws) 0.857 / 0.466 (96 % / 90 %), fell 0 and 0, walking on 3/10. Leg |da| 0.41, 9 % saturated, pitch 4.7 deg. Falls at -600 took walking on from 3/10 to 1/10 on the nominal floor and 0.09 m/s off the 2 m attempt (_keen_long_more: 0.987); not kept"
   claim: ""
   changes: [init_from, task.rewards.fall.weight]
 init_from: null  # the parent's result (init_from_parent)

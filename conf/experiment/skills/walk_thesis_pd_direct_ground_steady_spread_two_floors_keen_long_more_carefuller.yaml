@@ -14,7 +14,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long
   init_from_parent: true
   change: "from walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long's result (its critic included), as _keen_long_more but with falls at -1200 (was -300)"
-  note: ""
+  note: "2026-12-25 (seventeenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 2.0 M frames, 14.5 min with its evaluation beside one other training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time; 14.3 min of training), seed 0, from walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long's seed-0 run (init_from=its checkpoint): 4 M frames from the shipped walk, as _keen_long_more. Nominal floor, the 2 m attempt, seed 7: 0.965 m/s straight, 0.534 toward random goals, fell 1/10 and 0/10, walking on 1.252, fell 1/10; seed 1000: 0.961 / 0.524, fell 0 and 0, walking on 1.243, 1/10. Soft ground (a training floor): 1.030 / 0.433 (107 % / 81 %), fell 0 and 1, walking on 10/10; low_friction (outside the draws) 0.884 / 0.475 (92 % / 89 %), fell 0 and 0, walking on 4/10. Leg |da| 0.41, 14 % saturated, pitch 5.7 deg. Falls at -1200 kept most of the speed (0.965 / 0.534 against _keen_long_more's 0.987 / 0.525 on seed 7) and walked on 1/10 on the nominal floor (from 3/10), every held-out 2 m and random-goal attempt within item 4; still 0.035 / 0.016 m/s short of item 3 on seed 7, walking on soft ground falls 10/10, about 63 min from scratch; not kept"
   claim: ""
   changes: [init_from, task.rewards.fall.weight]
 init_from: null  # the parent's result (init_from_parent)
