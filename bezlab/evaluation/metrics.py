@@ -62,7 +62,7 @@ def walk_metrics(make_env: Callable, policy) -> dict[str, float]:
     Here and in every task, an attempt whose physics went unstable is counted (unstable_of_n)
     and left out of every other figure."""
     straight_env = make_env(["task.params.goal_mode=fixed"])
-    goal_m = float(getattr(straight_env, "base_env", straight_env).task.cfg.get("distance", 2.0))
+    goal_m = getattr(straight_env, "base_env", straight_env).task.distance
     straight = run_episodes(straight_env, policy)
     random = run_episodes(make_env(["task.params.goal_mode=random"]), policy)
     long = run_episodes(make_env(["task.params.goal_mode=fixed", f"task.params.distance={LONG_GOAL_M}"]), policy)

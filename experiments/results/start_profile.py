@@ -17,6 +17,8 @@ import torch
 from servo_load import attempt_args, load_straight
 from torchrl.envs.utils import ExplorationType, set_exploration_type
 
+from bezlab.envs.terms.rewards import velocity_forward
+
 THESIS_GOAL_M = 2.0
 
 
@@ -34,7 +36,7 @@ def start_profile(env, actor, seconds: float, window: float) -> tuple[list[float
         for step in range(int(round(seconds / dt))):
             out = env.step(actor(td))
             s = env.state
-            speeds.append((s.to_goal * s.lin_vel_world[:, :2]).sum(-1) / s.goal_distance.clamp_min(1e-6))
+            speeds.append(velocity_forward(s))  # the reward term, uncapped
             alive.append(up.clone())
             covered = (s.torso_pos[:, :2] - start).norm(dim=-1) >= THESIS_GOAL_M
             reached = torch.where(covered & up & reached.isnan(), torch.tensor((step + 1) * dt), reached)

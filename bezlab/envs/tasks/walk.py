@@ -28,20 +28,25 @@ class WalkTask(Task):
     def goal_mode(self) -> str:
         return self.cfg.get("goal_mode", "fixed")
 
+    @property
+    def distance(self) -> float:
+        """How far ahead the straight goal lies (m): the fixed attempt's, the nearest in mixed mode."""
+        return float(self.cfg.get("distance", 2.0))
+
     def set_param(self, key, value):
         if key == "goal_mode" and value not in GOAL_MODES:
             raise ValueError(f"task.params.goal_mode must be one of {list(GOAL_MODES)}, got {value!r}")
         # checked where it is used: the evaluation's fixed attempts move `distance` past it (100 m on)
         if (key == "distance_max" and value is not None and self.goal_mode == "mixed"
-                and float(value) < float(self.cfg.get("distance", 2.0))):
+                and float(value) < self.distance):
             raise ValueError(f"task.params.distance_max must be null or at least task.params.distance "
-                             f"({self.cfg.get('distance', 2.0)}) in goal_mode mixed, got {value}")
+                             f"({self.distance}) in goal_mode mixed, got {value}")
         super().set_param(key, value)
 
     def reset(self, env, ids, gen):
         n = len(ids)
         start, heading = env.start_xy[ids], env.start_heading[ids]
-        d = float(self.cfg.get("distance", 2.0))
+        d = self.distance
         fixed = torch.stack([torch.cos(heading), torch.sin(heading)], -1) * d
         if self.goal_mode == "fixed":
             self.goal_xy[ids] = start + fixed
