@@ -7,6 +7,7 @@ import math
 import torch
 from torchrl.envs.utils import ExplorationType, set_exploration_type
 
+from bezlab.envs.terms.rewards import velocity_forward
 from bezlab.evaluation.gait import GaitCounter
 from bezlab.robot import constants as C
 
@@ -86,8 +87,7 @@ def run_episodes(env, policy=None, follow_through_s: float | None = None,
             steps += live.float()
             pitch_sum += torch.where(live, head_pitch(s.head_quat).abs(), 0.0)
             ret += torch.where(live, nxt["reward"].squeeze(-1), 0.0)
-            toward = (torch.nn.functional.normalize(s.to_goal, dim=-1) * s.lin_vel_world[:, :2]).sum(-1)
-            toward_sum += torch.where(live, toward, 0.0)
+            toward_sum += torch.where(live, velocity_forward(s), 0.0)  # the reward term's reading, uncapped
             delta_sum += torch.where(live, (legs - prev_action).abs().mean(-1), 0.0)
             saturated_sum += torch.where(live, (legs.abs() >= SATURATED).float().mean(-1), 0.0)
             prev_action = legs
