@@ -1,0 +1,42 @@
+# @package _global_
+# Diagnostic: walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long in one 3 M-frame stage
+# instead of _keen_long + _keen_long_more's two 2 M stages (0.987 / 0.525 m/s over 2 m on seed 7,
+# about 63 min from scratch): 48.9 min to the shipped walk and 3 M frames at the 2 M stage's 7.4 min
+# alone is about 60 min. physics=soft_contacts is one of its two training floors; low_friction lies
+# outside.
+defaults:
+  - override /robot: thesis_pd
+  - override /sim: thesis
+  - override /randomization: ground
+  - _self_
+
+experiment:
+  name: skills/walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long_3m
+  parent: skills/walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long
+  init_from_parent: false
+  change: "walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long for 3 M frames in one stage"
+  note: ""
+  claim: ""
+  changes: [frames]
+init_from: policy:walk_thesis_pd_ground  # as the parent
+randomization:
+  nominal_share: 0.5  # half the resets keep the nominal floor
+  friction: {low: 1.0, high: 1.0}  # the nominal floor friction
+  contact_time: {low: 2.5, high: 2.5}  # the other half: 50 ms contacts (physics=soft_contacts)
+algo:
+  symmetry_coef: 0.0  # no mirror loss, as the parent
+  gamma: 0.98  # a shorter horizon, as walk_thesis_pd_symmetric_short
+frames: 3_000_000
+task:
+  critic_observations:
+    physics: {}  # the episode's drawn friction and softness, for the critic only
+  params:
+    goal_mode: mixed
+    fixed_share: 0.3  # random goals on 70 % of the episodes
+    distance_max: 12.0  # in training each straight goal 2-12 m ahead: the longest take the whole episode
+  rewards:
+    velocity_forward: {weight: 12.0, max_speed: 1.5}  # three times _two_floors' pay, up to 1.5 m/s
+    overspeed: {weight: -24.0, max_speed: 1.5}  # past the cap the walk pays twice what the velocity term paid for it
+    fall: {weight: -300.0}  # about 17 steps of the top velocity reward
+  terminations:
+    goal_reached: {time_out: true}
