@@ -139,6 +139,7 @@ class Algo:
     activation: str = MISSING
     init_std: float = MISSING
     init_from_std: Optional[float] = None  # with init_from: the std to explore with (null: the saved one)
+    init_from_optim: bool = False  # with init_from a run's checkpoint: Adam's moments from it too
     init_action_gain: float = MISSING
     horizon: int = MISSING
     epochs: int = MISSING

@@ -38,7 +38,7 @@ from bezlab.objectives.symmetry import Symmetry, SymmetryLoss
 from bezlab.schema import check_train
 from bezlab.training import checkpoint, sweep
 from bezlab.training.episodes import EpisodeTracker
-from bezlab.training.warm_start import load_weights, warm_start
+from bezlab.training.warm_start import load_weights, warm_start, warm_start_optimizer
 from bezlab.training.run_dir import (RunLock, check_resume_source, drop_logged_after, resumed_config,
                                       run_overrides)
 
@@ -154,9 +154,9 @@ def _train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None) -> dict:
         module.to(base_env.device)
     env = recurrent_env(base_env, actor)  # adds the LSTM's state to the env for an LSTM policy
     recurrent = lstm_of(actor) is not None
-    if cfg.init_from and not resume:  # warm start: an earlier stage's policy and normalisation
-        warm_start(actor, critic, checkpoint.load(init_source(cfg.init_from)), cfg, base_env.obs_dim,
-                   f"init_from={cfg.init_from}")
+    start = checkpoint.load(init_source(cfg.init_from)) if cfg.init_from and not resume else None
+    if start is not None:  # warm start: an earlier stage's policy and normalisation
+        warm_start(actor, critic, start, cfg, base_env.obs_dim, f"init_from={cfg.init_from}")
     amp = None
     if amp_cfg is not None:  # a discriminator to start from is read here, where the run dirs are
         judge = checkpoint.load(amp_cfg.discriminator_from) if amp_cfg.get("discriminator_from") else None
@@ -167,6 +167,8 @@ def _train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None) -> dict:
         extensions.append(Symmetry(SymmetryLoss(actor.module[0], maps["observation"], maps["action"],
                                                 cfg.algo.symmetry_coef, base_env.free_joints)))
     ppo = PPO(actor, critic, norm, cfg.algo, extensions=extensions, recurrent=recurrent)
+    if start is not None and cfg.algo.get("init_from_optim"):
+        warm_start_optimizer(ppo.optim, start, f"init_from={cfg.init_from}")
 
     frames_done, iteration, minutes_before = 0, 0, 0.0
     if resume:  # same frame count, optimiser state and normalisation as when it stopped

@@ -1,8 +1,10 @@
 """The PPO object: a critic warm-up leaves the actor as it was while the critic learns, and a
-run started from a shipped policy (init_from=policy:<name>) keeps its actor under a fresh critic."""
+run started from a shipped policy (init_from=policy:<name>) keeps its actor under a fresh critic,
+and one started from a run's checkpoint can keep its Adam moments (algo.init_from_optim)."""
 
 from __future__ import annotations
 
+import pytest
 import torch
 
 from bezlab import policies
@@ -11,6 +13,7 @@ from bezlab.nn.models import make_actor_critic
 from bezlab.objectives.ppo import PPO
 from bezlab.train import train
 from bezlab.training import checkpoint
+from bezlab.training.warm_start import warm_start_optimizer
 
 
 def weights(module: torch.nn.Module) -> dict[str, torch.Tensor]:
@@ -86,6 +89,48 @@ def test_init_from_std_resets_the_exploration_of_the_policy_it_starts_from(tmp_p
     assert torch.allclose(out["scale"], torch.full_like(out["scale"], 0.05))  # every action, every robot
     linear = [k for k in shipped["actor"] if k.endswith("weight")]
     assert all(torch.equal(saved[k], shipped["actor"][k]) for k in linear)
+
+
+def adam_steps(saved_optim: dict) -> float:
+    return float(next(iter(saved_optim["state"].values()))["step"])
+
+
+def test_init_from_optim_carries_adams_moments_across_a_warm_start(tmp_path):
+    tiny = ["num_envs=8", "algo.horizon=8", "algo.minibatch=64", "algo.hidden=[16,16]", "eval.episodes=0",
+            "record.steps=0"]
+    train(compose_config("train", [*tiny, "frames=128"]), tmp_path / "a")  # two updates
+    first = checkpoint.load(tmp_path / "a")
+    steps_a = adam_steps(first["optim"])
+    assert steps_a > 0
+    cfg = compose_config("train", [*tiny, "frames=64", f"init_from={tmp_path / 'a' / 'checkpoint.pt'}",
+                                   "algo.init_from_optim=true", "algo.lr=1e-5"])
+    train(cfg, tmp_path / "b")  # one update, from a's moments: the step count goes on from a's
+    steps_b = adam_steps(checkpoint.load(tmp_path / "b")["optim"])
+    assert steps_b == steps_a + steps_a / 2
+    train(compose_config("train", [*tiny, "frames=64", f"init_from={tmp_path / 'a' / 'checkpoint.pt'}"]),
+          tmp_path / "c")  # the default: a fresh Adam
+    assert adam_steps(checkpoint.load(tmp_path / "c")["optim"]) == steps_a / 2
+
+
+def test_init_from_optim_keeps_this_runs_lr_and_refuses_what_does_not_fit():
+    cfg = compose_config("train", ["num_envs=8", "algo.horizon=8", "algo.minibatch=64", "algo.hidden=[16,16]"])
+    env = env_from_config(cfg, seed=0)
+    ppo = PPO(*make_actor_critic(env.obs_dim, env.action_spec, cfg.algo), cfg.algo)
+    ppo.update(rollout(env, ppo.actor))
+    saved = {"optim": ppo.optim.state_dict()}
+    cfg.algo.lr = 1e-5
+    again = PPO(*make_actor_critic(env.obs_dim, env.action_spec, cfg.algo), cfg.algo)
+    warm_start_optimizer(again.optim, saved, "init_from=x")
+    assert all(g["lr"] == 1e-5 for g in again.optim.param_groups)
+    moments = [again.optim.state[p]["exp_avg"] for g in again.optim.param_groups for p in g["params"]]
+    kept = [ppo.optim.state[p]["exp_avg"] for g in ppo.optim.param_groups for p in g["params"]]
+    assert all(torch.equal(a, b) for a, b in zip(moments, kept))
+    with pytest.raises(ValueError, match="algo.init_from_optim needs a run's checkpoint.pt"):
+        warm_start_optimizer(again.optim, {"actor": {}}, "init_from=policy:walk")
+    cfg.algo.hidden = [8, 8]
+    other = PPO(*make_actor_critic(env.obs_dim, env.action_spec, cfg.algo), cfg.algo)
+    with pytest.raises(ValueError, match="does not fit this run's parameters"):
+        warm_start_optimizer(other.optim, saved, "init_from=x")
 
 
 def test_a_zero_entropy_weight_computes_no_entropy_term():

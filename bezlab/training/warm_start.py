@@ -92,3 +92,26 @@ def warm_start(actor, critic, start: dict, cfg: DictConfig, obs_dim: int, source
         log.info("%s has no critic: the critic starts fresh (algo.critic_warmup trains it alone first)", source)
     if cfg.algo.get("init_from_std") is not None:  # explore less around the policy it starts from
         set_policy_std(actor, cfg.algo.init_from_std)
+
+
+def warm_start_optimizer(optim: torch.optim.Optimizer, start: dict, source: str) -> None:
+    """Start `optim` from the Adam state saved in run checkpoint `start` (`algo.init_from_optim`),
+    at this run's own learning rates. Why: a fresh Adam's first steps are each about lr in every
+    weight, whatever the gradient's size, so a warm-started policy jumps (KL ~0.2 in its first
+    update, ~2.7 once its std is narrowed to 0.12) before the moments settle. The saved moments
+    must belong to parameters of the same shapes: the same networks and losses as that run."""
+    if "optim" not in start:
+        raise ValueError(f"{source}: algo.init_from_optim needs a run's checkpoint.pt; a shipped policy "
+                         "keeps no optimiser state (set algo.init_from_optim=false)")
+    params = [p for group in optim.param_groups for p in group["params"]]
+    saved = start["optim"]
+    saved_ids = [i for group in saved["param_groups"] for i in group["params"]]
+    shapes_fit = len(saved_ids) == len(params) and all(
+        saved["state"].get(i, {}).get("exp_avg", p).shape == p.shape for i, p in zip(saved_ids, params))
+    if not shapes_fit:
+        raise ValueError(f"{source}: its optimiser state does not fit this run's parameters (networks, "
+                         "critic inputs or losses changed); set algo.init_from_optim=false")
+    lrs = [group["lr"] for group in optim.param_groups]
+    optim.load_state_dict(saved)
+    for group, lr in zip(optim.param_groups, lrs):  # this run's learning rate, not where that one ended
+        group["lr"] = lr

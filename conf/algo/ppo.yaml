@@ -6,6 +6,7 @@ lstm_hidden: null          # e.g. 128: the policy reads its observation through 
 activation: elu
 init_std: 0.3             # initial policy std (before the tanh squashing)
 init_from_std: null       # with init_from: reset the policy's std to this (a fine-tune that explores less); null keeps the saved std
+init_from_optim: false    # with init_from a run's checkpoint: start Adam's moments from its saved ones (a fresh Adam's first update jumps: KL ~0.2)
 init_action_gain: 0.01    # scale of the initial output layer: start near the ready pose
 horizon: 32               # control steps per robot per batch (frames per batch = num_envs x horizon)
 epochs: 5
