@@ -15,7 +15,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long_more
   init_from_parent: true
   change: "from walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long_more's result (its critic included): the policy's std reset to 0.12, 1 M frames"
-  note: ""
+  note: "2026-12-25 (eighteenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, seed 0, one thread each beside one other training (sim.nthread=1 update_threads=1; /usr/bin/time). 1.0 M frames, 7.1 min with its evaluation, from _keen_long_more's seed-0 run (init_from=its checkpoint; 5 M frames from the shipped walk). Its first update reached KL 2.70 (a fresh Adam at std 0.12; 0.19 at the saved std), then 0.02-0.03. Nominal floor, the 2 m attempt, seed 1000: 0.956 m/s straight, 0.543 toward random goals, fell 0/10 and 0/10, walking on 1.227 m/s, fell 1/10; leg |da| 0.44, 11.2 % saturated (the parent on seed 1000: 0.997 / 0.530, walking on 3/10). A narrower search loses straight speed here rather than finishing it. Not kept"
   claim: ""
   changes: [algo.init_from_std, frames]
 init_from: null  # the parent's result (init_from_parent)

@@ -14,7 +14,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long_more_narrow
   init_from_parent: true
   change: "walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long_more_narrow with the parent run's Adam moments (algo.init_from_optim)"
-  note: ""
+  note: "2026-12-25 (eighteenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, seed 0, one thread each beside one other training (sim.nthread=1 update_threads=1; /usr/bin/time). 1.0 M frames, 6.8 min with its evaluation, from _keen_long_more's seed-0 run with its Adam moments: first update KL 0.20 (2.70 with a fresh Adam, _more_narrow), then 0.02-0.03. Nominal floor, the 2 m attempt, seed 1000: 0.994 m/s straight, 0.535 toward random goals, fell 0/10 and 0/10, walking on 1.269 m/s, fell 3/10; leg |da| 0.43, 11.7 % saturated: the parent's walk kept (0.997 / 0.530, 3/10), where the fresh Adam lost 0.041 m/s straight."
   claim: ""
   changes: [algo.init_from_optim]
 init_from: null  # the parent's result (init_from_parent)

@@ -14,7 +14,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long_more
   init_from_parent: true
   change: "from walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long_more's result (its critic included): random goals on 85 % of the episodes (fixed_share 0.3 -> 0.15), 1 M frames"
-  note: ""
+  note: "2026-12-25 (eighteenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, seed 0, one thread each beside one other training (sim.nthread=1 update_threads=1; /usr/bin/time). 1.0 M frames, 7.9 min with its evaluation, from _keen_long_more's seed-0 run (5 M frames from the shipped walk, about 67 min from scratch). Nominal floor, the 2 m attempt: seed 7 0.951 m/s straight, 0.548 toward random goals, fell 0/10 and 0/10, walking on 1.276, fell 5/10; seed 1000 0.985 / 0.574, fell 0 and 0, walking on 1.261, 7/10; leg |da| 0.45, 12.5 % saturated. Held out (seed 7): soft ground (a training floor) 1.037 / 0.546 (109 % / 100 %), fell 1 and 0, walking on 10/10; low_friction (outside the draws) 0.930 / 0.501 (98 % / 91 %), fell 0 and 0, walking on 9/10. More random goals trade straight speed for random-goal speed (parent on seed 7: 0.987 / 0.525): 0.002 m/s short toward random goals on seed 7, 0.049 straight. Not kept"
   claim: ""
   changes: [task.params.fixed_share, frames]
 init_from: null  # the parent's result (init_from_parent)

@@ -15,7 +15,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long
   init_from_parent: true
   change: "from walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long's result (its critic included): the policy's std reset to 0.12, 1 M frames"
-  note: ""
+  note: "2026-12-25 (eighteenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, seed 0, one thread each beside one other training (sim.nthread=1 update_threads=1; /usr/bin/time). 1.0 M frames, 7.2 min with its evaluation, from _keen_long's seed-0 run (init_from=its checkpoint; 3 M frames from the shipped walk, about 60 min from scratch). First update KL 1.32. Nominal floor, the 2 m attempt, seed 1000: 0.948 m/s straight, 0.530 toward random goals, fell 0/10 and 0/10, walking on 1.238 m/s, fell 7/10; leg |da| 0.42, 13.0 % saturated (the parent on seed 1000: 0.949 / 0.516; _keen_long_more's 2 M at the saved std: 0.997 / 0.530). Not kept"
   claim: ""
   changes: [init_from, algo.init_from_std, frames]
 init_from: null  # the parent's result (init_from_parent)
