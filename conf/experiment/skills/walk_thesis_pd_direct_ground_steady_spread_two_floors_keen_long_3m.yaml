@@ -15,7 +15,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long
   init_from_parent: false
   change: "walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long for 3 M frames in one stage"
-  note: ""
+  note: "2026-12-25 (eighteenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, seed 0, one thread each beside one or two other trainings (sim.nthread=1 update_threads=1; /usr/bin/time). 3.0 M frames, 20.7 min with its evaluation (20.5 of training), from policy:walk_thesis_pd_ground: the chain from scratch about 60 min alone (48.9 + 3 M at the 2 M stage's 7.4 min alone). Nominal floor, the 2 m attempt: seed 7 1.003 m/s straight, 0.531 toward random goals, fell 0/10 and 0/10, walking on 1.270, fell 7/10; seed 1000 0.991 / 0.555, fell 0 and 0, walking on 1.300, 7/10; leg |da| 0.43, 11.4 % saturated. Held out (seed 7): soft ground (a training floor) 1.068 / 0.547 (106 % / 103 %), fell 2 and 0 (two extra straight falls: over item 4), walking on 10/10; low_friction (outside the draws) 0.947 / 0.460 (94 % / 87 %), fell 0 and 1, walking on 10/10. One 3 M stage walks as the two 2 M stages did (_keen_long_more: 0.987 / 0.525 on seed 7, 0.997 / 0.530 on 1000) in three quarters of the frames: straight met on seed 7, random goals 0.019 short there and met on seed 1000; soft ground's straight falls and walking on are not."
   claim: ""
   changes: [frames]
 init_from: policy:walk_thesis_pd_ground  # as the parent
