@@ -38,7 +38,7 @@ from bezlab.objectives.symmetry import Symmetry, SymmetryLoss
 from bezlab.schema import check_train
 from bezlab.training import checkpoint, sweep
 from bezlab.training.episodes import EpisodeTracker
-from bezlab.training.warm_start import load_weights, warm_start, warm_start_optimizer
+from bezlab.training.warm_start import check_optimizer_source, load_weights, warm_start, warm_start_optimizer
 from bezlab.training.run_dir import (RunLock, check_resume_source, drop_logged_after, resumed_config,
                                       run_overrides)
 
@@ -141,6 +141,9 @@ def _train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None) -> dict:
     resume = checkpoint.load(cfg.resume) if cfg.resume else None
     if resume:  # never replace a later checkpoint, nor shorten the run's logs, unless told to
         check_resume_source(cfg.resume, resume, run_dir, bool(cfg.resume_force))
+    start = checkpoint.load(init_source(cfg.init_from)) if cfg.init_from and not resume else None
+    if cfg.algo.get("init_from_optim") and not resume:  # before any simulation: a source without moments
+        check_optimizer_source(start, cfg.init_from)
 
     amp_cfg = cfg.algo.get("amp")
     with open_dict(cfg):
@@ -154,7 +157,6 @@ def _train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None) -> dict:
         module.to(base_env.device)
     env = recurrent_env(base_env, actor)  # adds the LSTM's state to the env for an LSTM policy
     recurrent = lstm_of(actor) is not None
-    start = checkpoint.load(init_source(cfg.init_from)) if cfg.init_from and not resume else None
     if start is not None:  # warm start: an earlier stage's policy and normalisation
         warm_start(actor, critic, start, cfg, base_env.obs_dim, f"init_from={cfg.init_from}")
     amp = None

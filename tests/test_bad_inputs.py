@@ -222,6 +222,8 @@ def test_a_non_finite_loss_stops_training_and_keeps_the_last_good_checkpoint(tmp
     ("checkpoint_every=0", "checkpoint_every must be an integer >= 1"),
     ("algo.gamma=1.5", r"algo.gamma must be in \[0, 1\]"),
     ("algo.init_from_std=-1", "algo.init_from_std must be positive, or null"),
+    ("algo.init_from_optim=maybe", "algo.init_from_optim"),
+    ("algo.init_from_optim=true", "algo.init_from_optim=true needs init_from"),
     ("algo.symmetry_coef=-1", "algo.symmetry_coef must be >= 0"),
     ("algo.loc_bound=0", "algo.loc_bound must be positive, or null"),
     ("algo.reward_scale=nan", "algo.reward_scale must be a finite number"),
@@ -234,6 +236,12 @@ def test_bad_train_values_are_refused_before_anything_runs(tmp_path, override, m
     with pytest.raises(ValueError, match=message):
         train(cheap_cfg("frames=128", override), run)
     assert not (run / "checkpoint.pt").exists() and not (run / "train").exists()
+
+
+def test_adam_moments_from_a_shipped_policy_are_refused_before_anything_runs(tmp_path):
+    with pytest.raises(ValueError, match="a shipped policy keeps no optimiser state"):
+        train(cheap_cfg("frames=128", "init_from=policy:walk", "algo.init_from_optim=true"), tmp_path / "run")
+    assert not (tmp_path / "run" / "train").exists()
 
 
 def test_a_symmetry_loss_on_a_recurrent_policy_is_refused_before_anything_runs(tmp_path):

@@ -125,8 +125,6 @@ def test_init_from_optim_keeps_this_runs_lr_and_refuses_what_does_not_fit():
     moments = [again.optim.state[p]["exp_avg"] for g in again.optim.param_groups for p in g["params"]]
     kept = [ppo.optim.state[p]["exp_avg"] for g in ppo.optim.param_groups for p in g["params"]]
     assert all(torch.equal(a, b) for a, b in zip(moments, kept))
-    with pytest.raises(ValueError, match="algo.init_from_optim needs a run's checkpoint.pt"):
-        warm_start_optimizer(again.optim, {"actor": {}}, "init_from=policy:walk")
     cfg.algo.hidden = [8, 8]
     other = PPO(*make_actor_critic(env.obs_dim, env.action_spec, cfg.algo), cfg.algo)
     with pytest.raises(ValueError, match="does not fit this run's parameters"):

@@ -94,15 +94,21 @@ def warm_start(actor, critic, start: dict, cfg: DictConfig, obs_dim: int, source
         set_policy_std(actor, cfg.algo.init_from_std)
 
 
+def check_optimizer_source(start: dict | None, init_from: str | None) -> None:
+    """`algo.init_from_optim` needs `init_from` a run's checkpoint: a shipped policy keeps no optimiser state."""
+    if start is None:
+        raise ValueError("algo.init_from_optim=true needs init_from=<a run's checkpoint.pt> to take Adam's moments from")
+    if "optim" not in start:
+        raise ValueError(f"init_from={init_from}: algo.init_from_optim needs a run's checkpoint.pt; a shipped "
+                         "policy keeps no optimiser state (set algo.init_from_optim=false)")
+
+
 def warm_start_optimizer(optim: torch.optim.Optimizer, start: dict, source: str) -> None:
     """Start `optim` from the Adam state saved in run checkpoint `start` (`algo.init_from_optim`),
     at this run's own learning rates. Why: a fresh Adam's first steps are each about lr in every
     weight, whatever the gradient's size, so a warm-started policy jumps (KL ~0.2 in its first
     update, ~2.7 once its std is narrowed to 0.12) before the moments settle. The saved moments
     must belong to parameters of the same shapes: the same networks and losses as that run."""
-    if "optim" not in start:
-        raise ValueError(f"{source}: algo.init_from_optim needs a run's checkpoint.pt; a shipped policy "
-                         "keeps no optimiser state (set algo.init_from_optim=false)")
     params = [p for group in optim.param_groups for p in group["params"]]
     saved = start["optim"]
     saved_ids = [i for group in saved["param_groups"] for i in group["params"]]
