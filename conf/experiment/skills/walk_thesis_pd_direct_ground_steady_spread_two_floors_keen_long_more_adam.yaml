@@ -15,7 +15,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long_more
   init_from_parent: true
   change: "walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long_more with the parent run's Adam moments (algo.init_from_optim)"
-  note: ""
+  note: "2026-12-25 (eighteenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, seed 0, one thread each beside one or two other trainings (sim.nthread=1 update_threads=1; /usr/bin/time). 2.0 M frames, 14.3 min with its evaluation, from _keen_long's seed-0 run with its Adam moments (algo.init_from_optim): first update KL 0.09 (0.19 with a fresh Adam, _keen_long_more). Nominal floor, the 2 m attempt: seed 7 0.914 m/s straight, 0.499 toward random goals, fell 0/10 and 1/10, walking on 1.204, fell 3/10; seed 1000 0.929 / 0.510, fell 0 and 0, walking on 1.196, 3/10; leg |da| 0.40, 13.8 % saturated. Held out (seed 7): soft ground 1.011 / 0.485 (111 % / 97 %), fell 0 and 0, walking on 10/10; low_friction 0.871 / 0.467 (95 % / 94 %), fell 0 and 0, walking on 0/10. The fresh Adam's 2 M from the same run walked 0.987 / 0.525 (seed 7) and 0.997 / 0.530 (1000): the carried moments gained nothing over _keen_long (0.956 / 0.503) at the saved std. One run each. Not kept"
   claim: ""
   changes: [algo.init_from_optim]
 init_from: null  # the parent's result (init_from_parent)
