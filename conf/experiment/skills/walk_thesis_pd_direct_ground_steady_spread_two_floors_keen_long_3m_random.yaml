@@ -15,7 +15,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long_3m
   init_from_parent: false
   change: "walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long_3m with random goals on 80 % of the episodes (fixed_share 0.3 -> 0.2)"
-  note: ""
+  note: "2026-12-25 (eighteenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, seed 0, one thread each beside one to three other trainings and evaluations (sim.nthread=1 update_threads=1; /usr/bin/time). 3.0 M frames, 21.2 min with its evaluation, from policy:walk_thesis_pd_ground (about 60 min from scratch alone, as _3m). Nominal floor, the 2 m attempt: seed 7 0.944 m/s straight, 0.524 toward random goals, fell 0/10 and 0/10, walking on 1.207, fell 4/10; seed 1000 0.940 / 0.553, fell 0 and 0, walking on 1.213, 3/10; leg |da| 0.38, 12.3 % saturated. Held out (seed 7): soft ground 1.036 / 0.512 (110 % / 98 %), fell 0 and 1, walking on 10/10; low_friction 0.857 / 0.466 (91 % / 89 %), fell 0 and 1, walking on 0/10. Slower than _3m on both seeds straight (1.003, 0.991) and no faster toward random goals on seed 7 (0.531): the extra random goals do not buy the random-goal walk here. Not kept"
   claim: ""
   changes: [task.params.fixed_share]
 init_from: policy:walk_thesis_pd_ground  # as the parent
