@@ -15,7 +15,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long_3m
   init_from_parent: false
   change: "walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long_3m with the speed paid 5/3 as much (weight 12 -> 20, overspeed -24 -> -40), up to 1.6 m/s (max_speed 1.5 -> 1.6)"
-  note: ""
+  note: "2026-12-25 (eighteenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, seed 0, one thread each beside one to three other trainings and evaluations (sim.nthread=1 update_threads=1; /usr/bin/time). 3.0 M frames, 21.0 min with its evaluation (20.6 of training), from policy:walk_thesis_pd_ground (about 60 min from scratch alone, as _3m). Nominal floor, the 2 m attempt: seed 7 0.966 m/s straight, 0.534 toward random goals, fell 0/10 and 0/10, walking on 1.217, fell 6/10; seed 1000 0.970 / 0.553, fell 0 and 0, walking on 1.225, 2/10; leg |da| 0.43, 12.6 % saturated. Held out (seed 7): soft ground 1.004 / 0.518 (104 % / 97 %), fell 1 and 0, walking on 10/10; low_friction 0.891 / 0.472 (92 % / 88 %), fell 0 and 0, walking on 4/10. Every 2 m and random-goal attempt within item 4; slower straight than _3m (1.003 / 0.991): the higher pay does not speed the 3 M walk. Not kept"
   claim: ""
   changes: [task.rewards.velocity_forward, task.rewards.overspeed]
 init_from: policy:walk_thesis_pd_ground  # as the parent
