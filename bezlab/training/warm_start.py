@@ -108,7 +108,9 @@ def warm_start_optimizer(optim: torch.optim.Optimizer, start: dict, source: str)
     at this run's own learning rates. Why: a fresh Adam's first steps are each about lr in every
     weight, whatever the gradient's size, so a warm-started policy jumps (KL ~0.2 in its first
     update, ~2.7 once its std is narrowed to 0.12) before the moments settle. The saved moments
-    must belong to parameters of the same shapes: the same networks and losses as that run."""
+    must belong to parameters of the same shapes: the same networks and losses as that run.
+    Measured on the thesis walk: it kept a fine-tune narrowed to std 0.12, and did worse than a
+    fresh Adam at the saved std (README), hence off by default."""
     params = [p for group in optim.param_groups for p in group["params"]]
     saved = start["optim"]
     saved_ids = [i for group in saved["param_groups"] for i in group["params"]]
