@@ -2,8 +2,8 @@
 # Diagnostic: walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long in one 3 M-frame stage
 # instead of _keen_long + _keen_long_more's two 2 M stages (0.987 / 0.525 m/s over 2 m on seed 7,
 # about 63 min from scratch): 48.9 min to the shipped walk and 3 M frames at the 2 M stage's 7.4 min
-# alone is about 60 min (measured alone: 62.4). physics=soft_contacts is one of its two training floors; low_friction lies
-# outside.
+# alone is about 60 min (measured alone: 62.4). physics=soft_contacts is one of its two training
+# floors; low_friction lies outside.
 defaults:
   - override /robot: thesis_pd
   - override /sim: thesis
