@@ -171,6 +171,7 @@ def _train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None) -> dict:
     ppo = PPO(actor, critic, norm, cfg.algo, extensions=extensions, recurrent=recurrent)
     if start is not None and cfg.algo.get("init_from_optim"):
         warm_start_optimizer(ppo.optim, start, f"init_from={cfg.init_from}")
+    start = None  # spent: the source checkpoint's tensors need not live through the training
 
     frames_done, iteration, minutes_before = 0, 0, 0.0
     if resume:  # same frame count, optimiser state and normalisation as when it stopped
