@@ -25,3 +25,5 @@ task:
     velocity_forward: {weight: 0.5, max_speed: 0.2}
     fall: {weight: -50.0, height: '${task.fall_height}'}
     action_rate: {weight: -0.01}
+algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)

@@ -23,6 +23,7 @@ experiment:
   changes: [algo, task.rewards]
 frames: 2_000_000
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   amp:
     clips: [hop_thesis_pd]
     task_weight: 0.25

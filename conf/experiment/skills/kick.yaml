@@ -52,3 +52,5 @@ curriculum:
       when: {frames: 2_400_000}
       set: {task.rewards.fall.weight: -200.0}
   schedules: []
+algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)

@@ -19,6 +19,7 @@ experiment:
   changes: [init_from, algo.init_from_std]
 init_from: policy:kick_steady  # the kick shipped as policy:kick 2026-12-15 to 2026-12-21
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   critic_warmup: 10
   init_from_std: 0.1
 frames: 1_500_000

@@ -20,6 +20,7 @@ experiment:
   changes: [algo.clip_grad]
 init_from: null  # a run of skills/kick_steady_critic, on the command line
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   critic_warmup: 10
   clip_grad: per_network
 frames: 1_000_000

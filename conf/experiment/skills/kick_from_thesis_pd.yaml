@@ -21,6 +21,7 @@ experiment:
   changes: [robot, sim, init_from, frames, task.rewards.ball_velocity_forward.max_speed]
 init_from: policy:kick_thesis_pd
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   critic_warmup: 10
 frames: 1_500_000
 task:

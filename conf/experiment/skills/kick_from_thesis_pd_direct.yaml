@@ -19,6 +19,7 @@ experiment:
   changes: [init_from, frames]
 init_from: policy:kick_thesis_pd
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   critic_warmup: 10
 frames: 3_000_000
 task:

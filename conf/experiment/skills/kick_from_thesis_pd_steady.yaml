@@ -18,6 +18,7 @@ experiment:
   changes: [init_from, task.rewards.fall.weight, task.episode_length_s, task.rewards.win.episode_length_s, frames]  # win reads the episode length (unused: time_scaled false)
 init_from: null  # the parent's result (init_from_parent)
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   critic_warmup: 10
 frames: 2_000_000
 task:

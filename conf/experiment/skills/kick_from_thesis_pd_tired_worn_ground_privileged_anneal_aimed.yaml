@@ -23,6 +23,7 @@ experiment:
   changes: [task.rewards.ball_out_of_bound]
 init_from: policy:kick  # kick_from_thesis_pd_steady's result
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   critic_warmup: 10
   lr_max: 3.0e-4  # the adaptive rate never above its start (it reached 6-9e-4 in the parent)
   lr_schedule: linear  # that ceiling falls to lr_min (1e-5) by the last frame

@@ -23,6 +23,7 @@ experiment:
   changes: [algo.lr, algo.lr_max]
 init_from: policy:kick  # kick_from_thesis_pd_steady's result
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   critic_warmup: 10
   lr: 1.5e-4
   lr_max: 1.5e-4  # half the parent's start and cap

@@ -22,6 +22,7 @@ experiment:
   changes: [algo.critic_warmup, task.observations.servo_error_history, task.critic_observations.physics]
 init_from: policy:kick  # kick_from_thesis_pd_steady's result
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   critic_warmup: 20
 frames: 4_000_000
 task:

@@ -19,6 +19,7 @@ experiment:
   changes: [init_from, algo.lr, algo.kl_target, task.rewards]
 init_from: policy:kick_steady  # the kick shipped as policy:kick 2026-12-15 to 2026-12-21
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   critic_warmup: 10
   lr: 1.0e-4
   kl_target: 0.004

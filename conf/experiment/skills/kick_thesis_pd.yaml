@@ -23,6 +23,7 @@ experiment:
   changes: [algo.critic_warmup, curriculum.stages, frames, init_from, robot, sim, task.rewards]
 init_from: policy:kick_steady  # the kick shipped as policy:kick 2026-12-15 to 2026-12-21
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   critic_warmup: 10
 frames: 3_000_000
 task:

@@ -22,6 +22,7 @@ experiment:
   changes: [frames, init_from, task.critic_observations, task.episode_length_s, task.rewards]
 init_from: null  # the parent's result (init_from_parent): policy:kick_thesis_pd was it until 2026-12-18
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   critic_warmup: 10
 frames: 2_000_000
 task:

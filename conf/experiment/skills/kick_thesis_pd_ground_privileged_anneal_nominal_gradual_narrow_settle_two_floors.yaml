@@ -14,10 +14,10 @@ experiment:
   name: skills/kick_thesis_pd_ground_privileged_anneal_nominal_gradual_narrow_settle_two_floors
   parent: skills/kick_thesis_pd_ground_privileged_anneal_nominal_gradual_narrow_settle
   init_from_parent: false
-  change: "kick_thesis_pd_ground_privileged_anneal_nominal_gradual_narrow_settle on two floors (half nominal, half 2.5x contact time, friction nominal) instead of the widening drawn ground"
+  change: "kick_thesis_pd_ground_privileged_anneal_nominal_gradual_narrow_settle on two floors (half nominal, half 2.5x contact time, friction nominal) instead of the widening drawn ground; algo.loc_bound null -> 5 (the default since 2026-12-24; its parent trained unbounded)"
   note: "2026-12-25 (nineteenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 3.0 M frames, 33.9 min with its evaluation beside one training, the CI suite and evaluations (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from policy:kick_thesis_pd under a fresh critic, its std reset to 0.12; evaluated without its randomisation. Seed 7: 2.22 m/s, 10/10 accurate, fell 2/10 (within 5 s 2/10); seed 1000: 2.22, 10/10, fell 0/10 (within 5 s 1/10); leg |da| 0.071, 9.8 % saturated. Held out (seed 7): soft_contacts (a training floor) 2.16 (97 %), 10/10, fell 4/10 (two extra; within 5 s 7/10); low_friction (outside the draws) 1.83 (82 %), 9/10, fell 8/10. The parent on the widening drawn ground: 0 nominal falls, soft 5/10, slippery 3/10. Trained on the soft floor itself the kick still falls there, and the slippery floor it never saw fells it: the walk's two floors do not carry over to the kick. Not kept"
   claim: ""
-  changes: [curriculum.schedules, randomization.nominal_share, randomization.friction, randomization.contact_time]
+  changes: [curriculum.schedules, randomization.nominal_share, randomization.friction, randomization.contact_time, algo.loc_bound]
 curriculum:
   schedules: []  # the two floors from the first frame, no widening
 randomization:

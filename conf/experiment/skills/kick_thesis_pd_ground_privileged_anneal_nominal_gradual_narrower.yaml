@@ -28,6 +28,7 @@ randomization:
   nominal_share: 0.25  # a quarter of the resets keep the nominal physics, the rest draw
 init_from: policy:kick_thesis_pd  # the parent's start
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   init_from_std: 0.08  # policy:kick_thesis_pd saved 0.23; _narrow's 0.12 fell less
   lr_max: 3.0e-4  # the adaptive rate never above its start: a fine-tune moves by small steps
   lr_schedule: linear  # that ceiling falls to lr_min (1e-5) by the last frame

@@ -24,6 +24,7 @@ experiment:
   changes: [task.critic_observations.physics, algo.lr_max, algo.critic_warmup, init_from]
 init_from: policy:kick_thesis_pd  # the parent's start
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   lr_max: 3.0e-4  # the adaptive rate never above its start: a fine-tune moves by small steps
   critic_warmup: 10  # a fresh critic learns the policy's values before the policy moves
 frames: 1_500_000

@@ -21,3 +21,5 @@ task:
   rewards:
     velocity_forward: {max_speed: 0.7}
     fall: {weight: -30.0}
+algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)

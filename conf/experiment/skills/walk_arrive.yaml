@@ -17,6 +17,7 @@ experiment:
   changes: [algo.critic_warmup, curriculum.stages, frames, task.params.goal_mode, task.terminations.goal_reached.time_out]
 init_from: null  # the parent's result (init_from_parent)
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   critic_warmup: 10
 frames: 3_000_000
 task:

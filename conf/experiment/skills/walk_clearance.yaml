@@ -16,6 +16,7 @@ experiment:
   changes: [init_from, task.rewards.foot_clearance.weight]
 init_from: policy:walk
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   critic_warmup: 0
 frames: 2_000_000
 task:

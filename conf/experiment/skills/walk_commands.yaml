@@ -17,6 +17,7 @@ experiment:
   changes: [algo.critic_warmup, curriculum.stages, frames, init_from, task.params.goal_mode, task.params.fixed_share, task.rewards, task.terminations.goal_reached, task.events]
 init_from: policy:walk
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   critic_warmup: 10
 frames: 3_000_000
 task:

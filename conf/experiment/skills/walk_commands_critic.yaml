@@ -15,6 +15,7 @@ experiment:
   changes: [task.critic_observations]
 init_from: policy:walk
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   critic_warmup: 10
 frames: 3_000_000
 task:

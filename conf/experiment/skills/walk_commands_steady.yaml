@@ -13,6 +13,7 @@ experiment:
   claim: ""
   changes: [algo.critic_warmup, frames, init_from, task.params.fixed_share, task.rewards]
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   critic_warmup: 0
 frames: 2_000_000
 task:

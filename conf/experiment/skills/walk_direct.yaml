@@ -27,3 +27,5 @@ task:
     fall: {weight: -60.0}
   terminations:
     goal_reached: {time_out: true}
+algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)

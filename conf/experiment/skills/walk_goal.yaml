@@ -15,6 +15,7 @@ experiment:
   changes: [algo.critic_warmup, curriculum.stages, init_from, frames, task.params.goal_mode, task.rewards]
 init_from: policy:walk
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   critic_warmup: 10
 frames: 1_500_000
 task:

@@ -20,6 +20,7 @@ experiment:
   changes: [algo.critic_warmup, curriculum.stages, init_from, randomization, frames, task.rewards]
 init_from: policy:walk
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   critic_warmup: 10
 frames: 3_000_000
 task:

@@ -15,6 +15,7 @@ experiment:
   changes: [algo.critic_warmup, curriculum.stages, frames, init_from, task.params.fixed_share, task.params.goal_mode, task.rewards.fall.weight]
 init_from: policy:walk
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   critic_warmup: 10       # ten updates (40 k frames) fit the fresh critic before the actor moves
 frames: 3_000_000
 task:

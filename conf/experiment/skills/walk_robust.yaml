@@ -19,6 +19,7 @@ experiment:
   changes: [algo.critic_warmup, curriculum.stages, init_from, randomization, frames, task.params.goal_mode]
 init_from: policy:walk
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   critic_warmup: 10
 frames: 2_000_000
 task:

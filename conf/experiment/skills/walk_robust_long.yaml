@@ -21,6 +21,7 @@ experiment:
   changes: [init_from, algo.critic_warmup, frames, randomization.kp]
 init_from: policy:walk
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   critic_warmup: 10
 frames: 4_000_000
 randomization:

@@ -15,6 +15,7 @@ experiment:
   changes: [task.params.fixed_share, task.rewards.fall.weight]
 init_from: null  # the parent's result (init_from_parent)
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   critic_warmup: 0
 frames: 1_500_000
 task:

@@ -17,6 +17,7 @@ experiment:
   claim: ""
   changes: [algo.symmetry_coef]
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   symmetry_coef: 1.0
 frames: 4_000_000
 task:

@@ -19,6 +19,7 @@ experiment:
   changes: [randomization]
 init_from: policy:walk  # walk_symmetric_steady's result
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   symmetry_coef: 1.0
 frames: 4_000_000
 task:

@@ -21,3 +21,5 @@ frames: 3_000_000
 task:
   rewards:
     velocity_forward: {max_speed: 1.3}
+algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)

@@ -20,6 +20,7 @@ experiment:
   changes: [algo.init_from_std]
 init_from: policy:walk_thesis_pd
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   critic_warmup: 60
   init_from_std: 0.1
 frames: 2_000_000

@@ -32,3 +32,5 @@ task:
     foot_clearance: {weight: 1.0, height: 0.03}
   terminations:
     goal_reached: {time_out: true}
+algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)

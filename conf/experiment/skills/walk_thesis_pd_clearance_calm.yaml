@@ -31,3 +31,5 @@ task:
     action_l2: {weight: -0.1}
   terminations:
     goal_reached: {time_out: true}
+algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)

@@ -20,6 +20,7 @@ experiment:
   changes: [algo.gamma]
 init_from: null  # the parent's result (init_from_parent)
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   init_from_std: 0.12
   gamma: 0.98
 frames: 1_500_000

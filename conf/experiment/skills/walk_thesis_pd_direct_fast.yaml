@@ -29,3 +29,5 @@ task:
     fall: {weight: -30.0}
   terminations:
     goal_reached: {time_out: true}
+algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)

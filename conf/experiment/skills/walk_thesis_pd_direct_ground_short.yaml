@@ -22,6 +22,7 @@ init_from: null  # the parent's result (init_from_parent)
 randomization:
   nominal_share: 0.25  # a quarter of the resets keep the nominal physics, the rest draw
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   symmetry_coef: 0.0  # no mirror loss, as the parent
   gamma: 0.98  # a shorter horizon, as walk_thesis_pd_symmetric_short
 frames: 1_500_000

@@ -24,6 +24,7 @@ experiment:
   changes: [task.action_filter_hz, init_from]
 init_from: policy:walk_thesis_pd  # the parent's result
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   symmetry_coef: 1.0
   gamma: 0.98
   init_from_std: 0.12

@@ -21,6 +21,7 @@ experiment:
   changes: [task.rewards.action_rate.weight]
 init_from: null  # the parent's result (init_from_parent)
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   init_from_std: 0.12  # as its parent: the policy's std, already 0.12, stays there
 frames: 1_500_000
 task:

@@ -20,6 +20,7 @@ experiment:
   changes: [init_from, task.rewards.posture.weight]
 init_from: policy:walk_thesis_pd
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   critic_warmup: 10
 frames: 2_000_000
 task:

@@ -21,6 +21,7 @@ experiment:
   changes: [task.params.distance, task.rewards.fall.weight, frames]
 init_from: null  # the parent's result (init_from_parent)
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   symmetry_coef: 1.0
   gamma: 0.98
   init_from_std: 0.12

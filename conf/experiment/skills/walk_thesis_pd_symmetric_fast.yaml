@@ -21,6 +21,7 @@ experiment:
   changes: [curriculum.stages, frames, task.params.goal_mode, task.rewards.velocity_forward.weight]
 init_from: null  # the parent's result (init_from_parent)
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   symmetry_coef: 1.0
 frames: 2_000_000
 task:

@@ -24,6 +24,7 @@ experiment:
   changes: [task.critic_observations, init_from]
 init_from: policy:walk_thesis_pd  # walk_thesis_pd_symmetric_narrow's result, as the parent's
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   symmetry_coef: 1.0
   gamma: 0.98
 frames: 1_500_000

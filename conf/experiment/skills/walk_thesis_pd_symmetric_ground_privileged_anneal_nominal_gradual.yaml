@@ -29,6 +29,7 @@ randomization:
   nominal_share: 0.25  # a quarter of the resets keep the nominal physics, the rest draw
 init_from: policy:walk_thesis_pd  # walk_thesis_pd_symmetric_narrow's result, as the parent's
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   lr_max: 3.0e-4  # the adaptive rate never above its start: a fine-tune moves by small steps
   lr_schedule: linear  # that ceiling falls to lr_min (1e-5) by the last frame
   symmetry_coef: 1.0

@@ -22,6 +22,7 @@ experiment:
   changes: [algo.lr_max]
 init_from: policy:walk_thesis_pd  # walk_thesis_pd_symmetric_narrow's result, as the parent's
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   lr_max: 3.0e-4  # the adaptive rate never above its start: a fine-tune moves by small steps
   symmetry_coef: 1.0
   gamma: 0.98

@@ -21,6 +21,7 @@ experiment:
   changes: [algo.lr_max, algo.lr_schedule, frames, init_from, task.params.fixed_share]
 init_from: policy:walk_thesis_pd  # walk_thesis_pd_symmetric_narrow's result, shipped
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   symmetry_coef: 1.0
   gamma: 0.98
   init_from_std: 0.12

@@ -22,6 +22,7 @@ experiment:
   claim: ""
   changes: [algo.symmetry_coef]
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   symmetry_coef: 1.0
 frames: 4_500_000
 task:

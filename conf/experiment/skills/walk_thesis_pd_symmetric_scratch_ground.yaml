@@ -30,6 +30,7 @@ curriculum:
 randomization:
   nominal_share: 0.25  # a quarter of the resets keep the nominal physics, the rest draw
 algo:
+  loc_bound: null  # unbounded, as this recipe trained before algo.loc_bound's default (2026-12-24)
   symmetry_coef: 1.0
 frames: 4_500_000
 task:

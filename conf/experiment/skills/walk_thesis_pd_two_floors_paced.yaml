@@ -15,10 +15,10 @@ experiment:
   name: skills/walk_thesis_pd_two_floors_paced
   parent: skills/walk_thesis_pd_symmetric_narrow
   init_from_parent: false
-  change: "from policy:walk_thesis_pd (the parent's result, its critic widened for the floor): half the resets on soft ground (2.5x contact time), velocity paid up to 1.1 m/s and charged past it (overspeed -8), fall -300, 2 M frames"
+  change: "from policy:walk_thesis_pd (the parent's result, its critic widened for the floor): half the resets on soft ground (2.5x contact time), velocity paid up to 1.1 m/s and charged past it (overspeed -8), fall -300, 2 M frames; algo.loc_bound null -> 5 (the default since 2026-12-24; its parent trained unbounded)"
   note: "2026-12-25 (sixteenth session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 2.0 M frames, 16.4 min with its evaluation beside one other training (one thread each, sim.nthread=1 update_threads=1; /usr/bin/time), seed 0, from policy:walk_thesis_pd, its critic widened for the floor. Nominal floor (the straight goal 2 m ahead), seed 7: 0.962 m/s straight, 0.547 toward random goals, fell 0/10 and 0/10, walking on 1.160, fell 4/10; seed 1000: 0.951 / 0.573, fell 0 and 0, walking on 1.153, fell 3/10. Soft ground (its other floor): 1.057 / 0.410 (110 % / 75 %), fell 6/10 and 2/10, walking on 10/10; low_friction (outside the draws) 0.875 / 0.473 (91 % / 86 %), fell 1 and 0, walking on 10/10. Leg |da| 0.34, 1.0 % saturated. Toward random goals it keeps policy:walk_thesis_pd's 0.55 m/s, but the charge that paced the drawn-ground walk did not find this gait a soft-ground footing in 2 M frames (6/10), and walking on it falls even on the nominal floor: not kept"
   claim: ""
-  changes: [init_from, frames, randomization, task.critic_observations, task.rewards.velocity_forward.max_speed, task.rewards.overspeed.weight, task.rewards.fall.weight]
+  changes: [init_from, frames, randomization, task.critic_observations, task.rewards.velocity_forward.max_speed, task.rewards.overspeed.weight, task.rewards.fall.weight, algo.loc_bound]
 randomization:
   nominal_share: 0.5  # half the resets keep the nominal floor
   friction: {low: 1.0, high: 1.0}  # the nominal floor friction
