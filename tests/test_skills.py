@@ -242,6 +242,34 @@ def test_each_shipped_policy_loads_takes_a_step_and_is_small(name):
     assert torch.isfinite(out["next", "observation"]).all() and torch.isfinite(out["action"]).all()
 
 
+RUN_KEYS = ("seed", "sim.nthread", "update_threads", "init_from")  # how a run was launched, not its recipe
+
+
+@pytest.mark.parametrize("name", policies.available())
+def test_each_shipped_policy_s_recipe_trains_the_config_it_was_trained_with(name):
+    """The recipe a shipped policy names composes to the config saved with it, on every key saved
+    but how the run was launched, and with its action-mean bound: a policy saved without
+    `algo.loc_bound` trained unbounded, so its recipe must not train bounded."""
+    from omegaconf import OmegaConf
+
+    def flat(node, prefix=""):
+        out = {}
+        for key, value in node.items():
+            if isinstance(value, dict) and value:
+                out |= flat(value, f"{prefix}{key}.")
+            else:
+                out[f"{prefix}{key}"] = value
+        return out
+
+    saved = checkpoint.load(str(policies.path(name)))["config"]
+    recipe = compose_config("train", [f"+experiment={saved['experiment']['name']}"])
+    want = flat({k: v for k, v in saved.items() if k not in ("experiment", "hydra")})
+    got = flat(OmegaConf.to_container(recipe, resolve=True))
+    differ = sorted(k for k in want if not k.startswith(RUN_KEYS) and got.get(k, "<absent>") != want[k])
+    assert not differ, f"{name}: its recipe now trains {[(k, want[k], got.get(k, '<absent>')) for k in differ]}"
+    assert got["algo.loc_bound"] == want.get("algo.loc_bound")
+
+
 def test_a_termination_set_to_null_is_off():
     env = bezlab.make_env("kick", 2, ["task.terminations.ball_in_goal=null"])
     assert "ball_in_goal" not in [t.name for t in env.term_terms] and "fall" in [t.name for t in env.term_terms]
