@@ -202,6 +202,9 @@ def _train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None) -> dict:
     plain_cfg = OmegaConf.to_container(cfg, resolve=True)  # plain containers: loads with weights_only
     if overrides is None and resume is not None:
         overrides = resume.get("overrides")
+    # the command line that first launched the run: a sweep knows its job by it, also after a
+    # resume that changed something (`resume=<run> algo.loc_bound=5`)
+    launched = (resume.get("launched") or resume.get("overrides")) if resume is not None else overrides
 
     def save(final: bool = False, path: Path = run_dir / "checkpoint.pt") -> None:
         for name, module in (("actor", actor), ("critic", critic)):  # never write a broken policy
@@ -212,7 +215,7 @@ def _train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None) -> dict:
         checkpoint.save_atomic({
             "actor": actor.state_dict(), "critic": critic.state_dict(), "optim": ppo.optim.state_dict(),
             "frames": frames_done, "iteration": iteration, "updates": ppo.updates, "final": final,
-            "config": plain_cfg, "overrides": overrides, "obs_dim": base_env.obs_dim,
+            "config": plain_cfg, "overrides": overrides, "launched": launched, "obs_dim": base_env.obs_dim,
             "curriculum": curriculum.state_dict(),
             "minutes": minutes_before + (time.perf_counter() - start_time) / 60,
             **({"amp": amp.state_dict()} if amp is not None else {}),

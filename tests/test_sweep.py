@@ -42,6 +42,26 @@ def test_a_sweep_launched_again_skips_finished_jobs_and_continues_unfinished_one
 
 
 @pytest.mark.slow
+def test_a_job_resumed_with_a_change_is_still_the_sweep_s_job(tmp_path):
+    """A job stopped in a sweep and resumed with a change (as the loc_bound stop advises:
+    `resume=<run> algo.loc_bound=5`) is finished in its folder: the sweep launched again skips it
+    instead of calling it another run, and the run keeps the change."""
+    sweep = tmp_path / "sweep"
+    args = ["-m", *CHEAP, "frames=128", "seed=0", f"hydra.sweep.dir={sweep}"]
+    assert bezlab_train(args, tmp_path).returncode == 0
+    job = sweep / job_subdir([*CHEAP, "frames=128", "seed=0"])
+    stopped = checkpoint.load(job)  # as if it stopped itself after its first checkpoint
+    stopped["final"], stopped["frames"], stopped["iteration"] = False, 64, 1
+    checkpoint.save_atomic(stopped, job / "checkpoint.pt")
+    resumed = bezlab_train([f"resume={job}", "algo.loc_bound=5"], tmp_path)
+    assert resumed.returncode == 0, resumed.stderr[-3000:]
+    assert checkpoint.load(job)["config"]["algo"]["loc_bound"] == 5
+    again = bezlab_train(args, tmp_path)
+    assert again.returncode == 0, again.stderr[-3000:]
+    assert f"already finished: {job}" in again.stdout
+
+
+@pytest.mark.slow
 def test_a_child_experiment_trains_after_its_parent_in_one_sweep(tmp_path):
     """kick_22 ("21 + ... + checkpoint") starts from kick_21's policy; listed first, it trains
     kick_21 first, and kick_21's own job then finds itself finished."""

@@ -76,13 +76,13 @@ def with_experiment(overrides: list[str], name: str) -> list[str]:
 
 
 def saved_run(run_dir: Path, overrides: list[str]) -> dict | None:
-    """The checkpoint run_dir holds of this run (these overrides), None if it holds none.
-    Another run's checkpoint is an error (a sweep launched again into a folder that holds
-    something else)."""
+    """The checkpoint run_dir holds of this run (these overrides, or the ones it was first
+    launched with before a resume changed it), None if it holds none. Another run's checkpoint
+    is an error (a sweep launched again into a folder that holds something else)."""
     if not (run_dir / "checkpoint.pt").exists():
         return None
     saved = checkpoint.load(run_dir)
-    if saved.get("overrides") != run_overrides(overrides):
+    if run_overrides(overrides) not in (saved.get("overrides"), saved.get("launched")):
         raise ValueError(f"{run_dir} holds another run (overrides {saved.get('overrides')}); choose a new "
                          "hydra.run.dir / hydra.sweep.dir, or resume=<that run>")
     return saved
