@@ -1,5 +1,5 @@
-"""What several test files build: hand-made states for term tests, zero-action steps, and
-bezlab-train as a child process."""
+"""What several test files build: hand-made states for term tests, zero-action steps,
+bezlab-train as a child process, and configs flattened to dotted keys."""
 
 from __future__ import annotations
 
@@ -52,3 +52,15 @@ def bezlab_train(args: list[str], cwd: Path, timeout: float = 120) -> subprocess
     """Run `bezlab-train args...` to the end; its output is captured (text)."""
     cmd, kw = bezlab_train_cmd(args, cwd, capture_output=True, text=True)
     return subprocess.run(cmd, timeout=timeout, **kw)
+
+
+def flat(cfg, prefix=""):
+    """A nested config as {dotted key: value}; an empty mapping is a value (`lin_vel: {}` switches a term on)."""
+    out = {}
+    for key, value in cfg.items():
+        path = f"{prefix}{key}"
+        if isinstance(value, dict) and value:
+            out |= flat(value, path + ".")
+        else:
+            out[path] = value
+    return out

@@ -7,19 +7,9 @@ from omegaconf import OmegaConf
 
 from bezlab.envs.factory import compose_config, env_from_config
 from bezlab.training.sweep import experiment_override, experiments
+from helpers import flat
 
 EXPERIMENTS = experiments()  # <family>/<name>: conf/experiment/<family>/<name>.yaml
-
-
-def flat(cfg, prefix=""):
-    out = {}
-    for key, value in cfg.items():
-        path = f"{prefix}{key}"
-        if isinstance(value, dict) and value:  # an empty mapping is a value: `lin_vel: {}` switches a term on
-            out |= flat(value, path + ".")
-        else:
-            out[path] = value
-    return out
 
 
 def composed(name):

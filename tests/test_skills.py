@@ -20,6 +20,7 @@ from bezlab.evaluation.policy import load_policy, profile_of
 from bezlab.motion.keyframes import KeyframePlayer, load_motion
 from bezlab.robot.mjcf import links
 from bezlab.training import checkpoint
+from helpers import flat
 
 THESIS = ["robot=thesis_pd", "sim=thesis", "~task.terminations.fall"]
 
@@ -251,15 +252,6 @@ def test_each_shipped_policy_s_recipe_trains_the_config_it_was_trained_with(name
     but how the run was launched, and with its action-mean bound: a policy saved without
     `algo.loc_bound` trained unbounded, so its recipe must not train bounded."""
     from omegaconf import OmegaConf
-
-    def flat(node, prefix=""):
-        out = {}
-        for key, value in node.items():
-            if isinstance(value, dict) and value:
-                out |= flat(value, f"{prefix}{key}.")
-            else:
-                out[f"{prefix}{key}"] = value
-        return out
 
     saved = checkpoint.load(str(policies.path(name)))["config"]
     recipe = compose_config("train", [f"+experiment={saved['experiment']['name']}"])
