@@ -163,6 +163,7 @@ class Algo:
     reward_scale: float = 1.0
     symmetry_coef: float = 0.0  # the mirror-symmetry loss's weight (bezlab.objectives.symmetry); 0 = off
     loc_bound: Optional[float] = None  # the pre-tanh action mean held inside ±this (bezlab.nn.models.BoundedNormalScale)
+    loc_bound_fallback: Optional[float] = None  # unbounded and blown up (|loc| > 6, non-finite update): a job goes on with loc_bound=this
     amp: Optional[Amp] = None
 
 
@@ -246,6 +247,7 @@ RANGES = [
     ("algo.max_grad_norm", lambda v: v > 0, "positive"),
     ("algo.symmetry_coef", lambda v: v >= 0, ">= 0 (0 switches the symmetry loss off)"),
     ("algo.loc_bound", lambda v: v > 0, "positive, or null for no bound"),
+    ("algo.loc_bound_fallback", lambda v: v > 0, "positive, or null to stop where an unbounded mean blows up"),
     ("algo.amp.hidden", lambda v: len(v) >= 1 and min(v) >= 1, "a non-empty list of positive layer sizes"),
     ("algo.amp.lr", lambda v: v >= 0, ">= 0"),
     ("algo.amp.buffer_size", lambda v: v >= 1, "an integer >= 1"),

@@ -46,6 +46,16 @@ log = logging.getLogger("bezlab.train")
 # Above this share of unstable robot-steps in a batch, warn; above UNSTABLE_STOP for
 # UNSTABLE_PATIENCE batches running, stop: nothing is learned from physics that keeps blowing up.
 UNSTABLE_WARN, UNSTABLE_STOP, UNSTABLE_PATIENCE = 0.01, 0.5, 3
+LOC_BLOWN = 6.0  # a pre-tanh action mean past this when the update went non-finite: the round trip broke
+
+
+class MeanBlowUp(FloatingPointError):
+    """A non-finite update of an unbounded policy whose pre-tanh action mean had gone past
+    LOC_BLOWN (`loc`): the one stop `algo.loc_bound_fallback` can mend by bounding the mean."""
+
+    def __init__(self, message: str, loc: float):
+        super().__init__(message)
+        self.loc = loc
 
 
 def _resume_run_dir(resume, default: str) -> str:
@@ -102,15 +112,17 @@ class EnvMaker:
         return recurrent_env(env, actor)
 
 
-def train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None = None) -> dict:
+def train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None = None,
+          launched: list[str] | None = None) -> dict:
     """Run PPO as configured; return the final metrics. Used by the Hydra app and the tests.
     `overrides` (the command line that made the run) is saved with each checkpoint, so that a
-    resume can recompose the same config. The config is checked before anything runs, and the
-    run directory is held by one writer at a time."""
+    resume can recompose the same config; `launched` (default: `overrides`) is the command line a
+    sweep knows the run by. The config is checked before anything runs, and the run directory is
+    held by one writer at a time."""
     check_train(cfg)
     run_dir = Path(run_dir)
     with RunLock(run_dir):
-        return _train(cfg, run_dir, overrides)
+        return _train(cfg, run_dir, overrides, launched)
 
 
 def init_source(init_from: str) -> str:
@@ -134,7 +146,7 @@ def torch_threads(n: int):
         torch.set_num_threads(before)
 
 
-def _train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None) -> dict:
+def _train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None, launched: list[str] | None) -> dict:
     torch.set_num_threads(int(cfg.torch_threads))
     update_threads = int(cfg.get("update_threads", 0)) or os.cpu_count() or 1
     torch.manual_seed(cfg.seed)
@@ -204,7 +216,7 @@ def _train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None) -> dict:
         overrides = resume.get("overrides")
     # the command line that first launched the run: a sweep knows its job by it, also after a
     # resume that changed something (`resume=<run> algo.loc_bound=5`)
-    launched = (resume.get("launched") or resume.get("overrides")) if resume is not None else overrides
+    launched = (resume.get("launched") or resume.get("overrides")) if resume is not None else (launched or overrides)
 
     def save(final: bool = False, path: Path = run_dir / "checkpoint.pt") -> None:
         for name, module in (("actor", actor), ("critic", critic)):  # never write a broken policy
@@ -261,14 +273,18 @@ def _train(cfg: DictConfig, run_dir: Path, overrides: list[str] | None) -> dict:
                     update = ppo.update(batch)
             except FloatingPointError as err:
                 loc = float(batch["loc"].abs().max())
-                cause = (f"The policy's pre-tanh action mean reached {loc:.1f}: past ~7 a saturated action's log-prob "
-                         "cannot be recomputed in float32 and PPO's ratio and gradient are noise; go on with "
-                         f"resume={run_dir} algo.loc_bound=5 (it holds the mean inside ±5, which leaves the actions "
-                         "nearly as they were)" if loc > 6 else
-                         "Look for a reward term or weight that overflows, or a learning rate that is too high")
-                raise FloatingPointError(
-                    f"{err} at iteration {iteration}: training stopped before the policy was changed by it; the "
-                    f"last good checkpoint is {run_dir / 'checkpoint.pt'}. {cause}.") from None
+                last = (f"the last good checkpoint is {run_dir / 'checkpoint.pt'}" if (run_dir / "checkpoint.pt").exists()
+                        else "no checkpoint was written yet")
+                stopped = f"{err} at iteration {iteration}: training stopped before the policy was changed by it; {last}"
+                if loc > LOC_BLOWN and cfg.algo.get("loc_bound") is None:
+                    raise MeanBlowUp(
+                        f"{stopped}. The policy's pre-tanh action mean reached {loc:.1f}: past ~7 a saturated action's "
+                        "log-prob cannot be recomputed in float32 and PPO's ratio and gradient are noise; go on with "
+                        f"resume={run_dir} algo.loc_bound=5 (it holds the mean inside ±5, which leaves the actions "
+                        "nearly as they were; a bezlab-train job does so itself with algo.loc_bound_fallback=5)",
+                        loc) from None
+                raise FloatingPointError(f"{stopped}. Look for a reward term or weight that overflows, or a learning "
+                                         "rate that is too high.") from None
             collector.update_policy_weights_()
 
             now = time.perf_counter()
@@ -332,9 +348,6 @@ def run_dir_of(cfg: DictConfig) -> Path:
 def run(cfg: DictConfig, run_dir: Path, overrides: list[str], sweep_dir: Path | None = None) -> float:
     """One job, start to end: skip it if it is finished, go on if it is not, train its parent
     experiment first if it starts from it, train, then evaluate and record. Returns the return."""
-    from bezlab.cli import run_eval, run_play
-    from bezlab.evaluation.metrics import markdown_table
-
     if not cfg.resume:  # a sweep launched again into its own dir
         if sweep_dir is not None:  # in a sweep, a parallel job may be training it as its parent;
             sweep.wait_until_free(run_dir)  # alone, a busy dir is an error at once (RunLock below)
@@ -348,8 +361,11 @@ def run(cfg: DictConfig, run_dir: Path, overrides: list[str], sweep_dir: Path | 
             with open_dict(cfg):
                 cfg.resume = str(run_dir)
     if cfg.resume:  # recompose the run's config: its own command line, then this one's on top
-        cfg, overrides = resumed_config(cfg.resume, checkpoint.load(cfg.resume), overrides,
+        resume = cfg.resume
+        cfg, overrides = resumed_config(resume, checkpoint.load(resume), overrides,
                                         lambda o: compose_config("train", o))
+        with open_dict(cfg):  # a sweep's job or a fallback resumes with no resume= on its command line
+            cfg.resume = resume
     elif (cfg.get("experiment") or {}).get("init_from_parent") and not cfg.init_from:
         parent = sweep.parent_checkpoint(cfg, overrides, sweep_dir, lambda c, d, o: run(c, d, o, sweep_dir),
                                          lambda o: compose_config("train", o))
@@ -357,9 +373,22 @@ def run(cfg: DictConfig, run_dir: Path, overrides: list[str], sweep_dir: Path | 
             cfg.init_from = parent
     try:
         metrics = train(cfg, run_dir, run_overrides(overrides) if overrides is not None else None)
+    except MeanBlowUp as err:
+        if cfg.algo.get("loc_bound_fallback") is None:
+            log.error("training stopped: %s: %s", type(err).__name__, err)
+            raise
+        return _run_bounded(cfg, run_dir, overrides, sweep_dir, err)
     except Exception as err:  # the run's log says why it ended (bezlab-report shows the last line)
         log.error("training stopped: %s: %s", type(err).__name__, err)
         raise
+    return _after_training(cfg, run_dir, metrics)
+
+
+def _after_training(cfg: DictConfig, run_dir: Path, metrics: dict) -> float:
+    """A trained job's summary, its evaluation (on another seed than training's) and recording."""
+    from bezlab.cli import run_eval, run_play
+    from bezlab.evaluation.metrics import markdown_table
+
     ckpt = run_dir / "checkpoint.pt"
     print(f"trained {metrics['frames']} frames in {metrics['minutes']:.1f} min; "
           f"last episode return {metrics['return']:.3f}; checkpoint {ckpt}")
@@ -374,6 +403,31 @@ def run(cfg: DictConfig, run_dir: Path, overrides: list[str], sweep_dir: Path | 
         summary = run_play(str(ckpt), cfg.record.steps, str(run_dir / "rollout.rrd"), seed=cfg.seed)
         print(f"recording: rerun {summary['path']}")
     return float(metrics["return"])
+
+
+def _run_bounded(cfg: DictConfig, run_dir: Path, overrides: list[str] | None, sweep_dir: Path | None,
+                 err: MeanBlowUp) -> float:
+    """The job again after an unbounded policy's mean blew up, with `algo.loc_bound` set to
+    `algo.loc_bound_fallback`: from its last checkpoint (what `resume=<run> algo.loc_bound=5`
+    does by hand), or from its start where none was written. The saved command line gets the
+    bound, so a later resume keeps it; a sweep still knows the job by the one that launched it."""
+    bound = f"algo.loc_bound={float(cfg.algo.loc_bound_fallback):g}"
+    resumable = (run_dir / "checkpoint.pt").exists()
+    message = (f"the policy's pre-tanh action mean reached {err.loc:.1f} and the update went non-finite: going on "
+               f"with {bound} (algo.loc_bound_fallback) from {'the last checkpoint' if resumable else 'the start'}")
+    print(f"warning: {message}")
+    log.warning(message)
+    if resumable:
+        with open_dict(cfg):
+            cfg.resume = str(run_dir)
+        return run(cfg, run_dir, [*(overrides or []), bound], sweep_dir)
+    if cfg.logger.backend == "csv":
+        drop_logged_after(run_dir / "train", 0)  # the blown try's rows: the new start logs its own
+    launched = run_overrides(overrides) if overrides is not None else None
+    with open_dict(cfg):
+        cfg.algo.loc_bound = float(cfg.algo.loc_bound_fallback)
+    metrics = train(cfg, run_dir, [*(launched or []), bound], launched)
+    return _after_training(cfg, run_dir, metrics)
 
 
 @hydra.main(config_path=str(config_dir()), config_name="train", version_base=None)

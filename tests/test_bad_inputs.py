@@ -226,6 +226,7 @@ def test_a_non_finite_loss_stops_training_and_keeps_the_last_good_checkpoint(tmp
     ("algo.init_from_optim=true", "algo.init_from_optim=true needs init_from"),
     ("algo.symmetry_coef=-1", "algo.symmetry_coef must be >= 0"),
     ("algo.loc_bound=0", "algo.loc_bound must be positive, or null"),
+    ("algo.loc_bound_fallback=-5", "algo.loc_bound_fallback must be positive, or null"),
     ("algo.reward_scale=nan", "algo.reward_scale must be a finite number"),
     ("collector.kind=fast", r"collector.kind must be one of \['sync', 'multisync'\]"),
     ("sim.solver=magic", "sim.solver must be one of"),

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import pytest
 import torch
 from tensordict import TensorDict
 from torchrl.data import Bounded
@@ -11,7 +12,8 @@ from torchrl.modules import TanhNormal
 from bezlab.deploy import export
 from bezlab.envs.factory import compose_config
 from bezlab.nn.models import make_actor_critic
-from bezlab.train import train
+from bezlab.train import MeanBlowUp, run, train
+from bezlab.training import checkpoint
 
 SPEC = Bounded(-torch.ones(2), torch.ones(2), (2,))
 
@@ -71,3 +73,38 @@ def test_training_with_a_loc_bound_keeps_every_collected_mean_inside_it(tmp_path
     rows = (tmp_path / "run" / "train" / "scalars" / "policy" / "loc_max.csv").read_text().split()
     peaks = [float(r.split(",")[1]) for r in rows]
     assert len(peaks) == 4 and 0.25 < max(peaks) <= 0.3 + 1e-6, peaks  # pressed against the bound, never past it
+
+
+BLOWN = ["num_envs=8", "algo.horizon=8", "algo.minibatch=64", "algo.hidden=[16,16]", "task.episode_length_s=0.5",
+         "eval.episodes=0", "record.steps=0", "algo.init_action_gain=30.0", "algo.loc_bound=null"]  # |loc| ~23 at once
+
+
+def test_an_unbounded_mean_that_blows_up_stops_the_job_where_the_fallback_is_off(tmp_path):
+    overrides = [*BLOWN, "frames=256", "algo.loc_bound_fallback=null"]
+    with pytest.raises(MeanBlowUp, match=r"non-finite .* at iteration 1: .*no checkpoint was written yet.*"
+                                         r"pre-tanh action mean reached 2\d\.\d.*algo.loc_bound=5"):
+        run(compose_config("train", overrides), tmp_path / "run", overrides)
+
+
+def test_an_unbounded_mean_that_blows_up_at_the_start_trains_again_bounded(tmp_path, capsys):
+    overrides, job = [*BLOWN, "frames=256"], tmp_path / "run"
+    run(compose_config("train", overrides), job, overrides)
+    assert "reached 2" in capsys.readouterr().out  # the warning names the mean that blew up
+    saved = checkpoint.load(job)
+    assert saved["final"] and saved["frames"] == 256 and saved["config"]["algo"]["loc_bound"] == 5
+    assert saved["overrides"] == [*overrides, "algo.loc_bound=5"] and saved["launched"] == overrides
+    steps = [r.split(",")[0] for r in (job / "train" / "scalars" / "kl.csv").read_text().split()]
+    assert steps == ["64", "128", "192", "256"]  # the blown try's rows are gone
+
+
+def test_an_unbounded_mean_that_blows_up_later_goes_on_bounded_from_the_last_checkpoint(tmp_path, capsys):
+    job = tmp_path / "run"
+    first = [*BLOWN, "frames=64", "algo.loc_bound=5"]  # bounded: a checkpoint whose unbounded mean is ~23
+    run(compose_config("train", first), job, first)
+    again = [*BLOWN, "frames=256", f"resume={job}"]  # go on unbounded: the first update blows up
+    run(compose_config("train", again), job, again)
+    assert "going on with algo.loc_bound=5 (algo.loc_bound_fallback) from the last checkpoint" in capsys.readouterr().out
+    saved = checkpoint.load(job)
+    assert saved["final"] and saved["frames"] == 256 and saved["config"]["algo"]["loc_bound"] == 5
+    assert "algo.loc_bound=5" in saved["overrides"]  # a later resume keeps the bound
+    assert saved["launched"] == first  # a sweep still knows the job by its first command line

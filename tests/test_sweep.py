@@ -36,6 +36,7 @@ def test_a_sweep_launched_again_skips_finished_jobs_and_continues_unfinished_one
     assert again.returncode == 0, again.stderr[-3000:]
     assert f"already finished: {job0}" in again.stdout
     assert f"continuing the unfinished run in {job1} from 64 frames" in again.stdout
+    assert "64 of 128 frames to go" in (job1 / "train.log").read_text()  # from its checkpoint, not from scratch
     assert checkpoint.load(job1)["final"] and checkpoint.load(job1)["frames"] == 128
     other = bezlab_train([*CHEAP, "frames=128", "seed=5", f"hydra.run.dir={job0}"], tmp_path)
     assert other.returncode != 0 and "holds another run" in other.stderr

@@ -30,3 +30,4 @@ normalize_advantage: true
 reward_scale: 1.0         # rewards are multiplied by this before the value estimate
 symmetry_coef: 0.0        # mirror-symmetry loss (bezlab.objectives.symmetry): the mirrored state gets the mirrored action; 0 = off
 loc_bound: 5.0             # the pre-tanh action mean held inside ±5 (5 tanh(loc / 5)), so that a saturated action's log-prob can be recomputed (past ~7 it cannot, and PPO blows up); null = no bound (policies trained before 2026-12-24 have none)
+loc_bound_fallback: 5.0    # with loc_bound null: where the mean blows past ±6 and an update goes non-finite, the bezlab-train job goes on from its last checkpoint with loc_bound=5 (a warning says so; null = stop there)
