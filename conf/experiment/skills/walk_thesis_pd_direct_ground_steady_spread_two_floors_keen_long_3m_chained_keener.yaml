@@ -14,7 +14,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_steady
   init_from_parent: true
   change: "walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long_3m_chained with velocity_forward 12 -> 18 and overspeed -24 -> -36"
-  note: ""
+  note: "2026-12-25 (twenty-first session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 3.0 M frames, training seed 2 from the _steady run of training seed 2's chain (the one that made policy:walk_thesis_pd_two_floors: `bezlab-train +experiment/skills=walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long_3m_chained_keener seed=2 init_from=<that _steady run>/checkpoint.pt sim.nthread=1 update_threads=1`), side by side with the other variant and the first minutes of another training (26.2-26.5 min of training, /usr/bin/time). Its own evaluation, seed 1002 (nominal floor, the 2 m attempt): 0.907 m/s straight, 0.587 toward random goals, fell 0/10 and 1/10, walking on 1.215, fell 4/10; leg |da| 0.33, 5.5 % saturated. The same stage without the extra pay (policy:walk_thesis_pd_two_floors, the same start and seed): 0.969 / 0.615, fell 0 and 0: half as much again for speed walked 0.06 m/s slower straight and 0.03 toward random goals; held-out floors and seed 7 not measured; not kept"
   claim: ""
   changes: [randomization.nominal_share, randomization.friction, randomization.contact_time, task.params.fixed_share, task.params.distance_max, task.rewards.velocity_forward.weight, task.rewards.overspeed, frames]
 init_from: null  # the parent's result (init_from_parent)

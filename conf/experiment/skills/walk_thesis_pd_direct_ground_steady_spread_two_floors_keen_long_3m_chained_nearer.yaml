@@ -14,7 +14,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_steady
   init_from_parent: true
   change: "walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long_3m_chained with straight goals 2-4 m ahead (distance_max 12 -> 4)"
-  note: ""
+  note: "2026-12-25 (twenty-first session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 3.0 M frames, training seed 2 from the _steady run of training seed 2's chain (the one that made policy:walk_thesis_pd_two_floors: `bezlab-train +experiment/skills=walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long_3m_chained_nearer seed=2 init_from=<that _steady run>/checkpoint.pt sim.nthread=1 update_threads=1`), side by side with the other variant and the first minutes of another training (26.2-26.5 min of training, /usr/bin/time). Its own evaluation, seed 1002 (nominal floor, the 2 m attempt): 0.881 m/s straight, 0.604 toward random goals, fell 0/10 and 0/10, walking on 1.125, fell 10/10; leg |da| 0.38, 6.0 % saturated. The same stage with goals 2-12 m ahead (policy:walk_thesis_pd_two_floors, the same start and seed): 0.969 / 0.615, fell 0 and 0: three times the starts from standstill walked the 2 m attempt 0.09 m/s slower, and it cannot walk on (10/10 fell past the goal); held-out floors and seed 7 not measured; not kept"
   claim: ""
   changes: [randomization.nominal_share, randomization.friction, randomization.contact_time, task.params.fixed_share, task.params.distance_max, task.rewards.velocity_forward.weight, task.rewards.overspeed, frames]
 init_from: null  # the parent's result (init_from_parent)
