@@ -426,7 +426,11 @@ def _run_bounded(cfg: DictConfig, run_dir: Path, overrides: list[str] | None, sw
     launched = run_overrides(overrides) if overrides is not None else None
     with open_dict(cfg):
         cfg.algo.loc_bound = float(cfg.algo.loc_bound_fallback)
-    metrics = train(cfg, run_dir, [*(launched or []), bound], launched)
+    try:
+        metrics = train(cfg, run_dir, [*(launched or []), bound], launched)
+    except Exception as again:
+        log.error("training stopped: %s: %s", type(again).__name__, again)
+        raise
     return _after_training(cfg, run_dir, metrics)
 
 
