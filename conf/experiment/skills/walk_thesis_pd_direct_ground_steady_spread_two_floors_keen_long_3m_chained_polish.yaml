@@ -13,7 +13,7 @@ experiment:
   parent: skills/walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long_3m_chained
   init_from_parent: true
   change: "from walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long_3m_chained's result (its critic included): 1 M frames more with the learning rate's ceiling falling to lr_min (algo.lr_schedule linear)"
-  note: ""
+  note: "2026-12-25 (twenty-first session), AMD EPYC family 26 model 2 (Zen 5) 2 vCPU, 1.0 M frames from policy:walk_thesis_pd_two_floors (training seed 2's _3m_chained result, its critic included; `bezlab-train +experiment/skills=walk_thesis_pd_direct_ground_steady_spread_two_floors_keen_long_3m_chained_polish seed=2 init_from=policy:walk_thesis_pd_two_floors sim.nthread=1 update_threads=1`), 10.1 min of training beside the CI suite and one other training. Its own evaluation, seed 1002 (nominal floor, the 2 m attempt): 0.935 m/s straight, 0.600 toward random goals, fell 0/10 and 0/10, walking on 1.190, fell 1/10; leg |da| 0.38, 6.9 % saturated. The same 1 M frames at the constant ceiling (algo.lr_schedule=constant, beside it): 0.959 / 0.603, fell 0 and 0, walking on 1.224, 2/10, 7.0 % saturated. Its start: 0.969 / 0.615, walking on 7/10 falls. One more million frames, annealed or not, keeps the 2 m attempt where it was (0.01-0.03 m/s slower) and steadies the walk past the goal (1-2 falls in 10 instead of 7); held-out floors and seed 7 not measured; not kept"
   claim: ""
   changes: [algo.lr_schedule, frames]
 init_from: null  # the parent's result (init_from_parent)
