@@ -426,8 +426,8 @@ def _run_bounded(cfg: DictConfig, run_dir: Path, overrides: list[str] | None, sw
     launched = run_overrides(overrides) if overrides is not None else None
     with open_dict(cfg):
         cfg.algo.loc_bound = float(cfg.algo.loc_bound_fallback)
-    try:
-        metrics = train(cfg, run_dir, [*(launched or []), bound], launched)
+    try:  # a run with no command line (from Python) keeps none: a resume then reads its saved config
+        metrics = train(cfg, run_dir, None if launched is None else [*launched, bound], launched)
     except Exception as again:
         log.error("training stopped: %s: %s", type(again).__name__, again)
         raise

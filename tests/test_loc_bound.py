@@ -97,6 +97,15 @@ def test_an_unbounded_mean_that_blows_up_at_the_start_trains_again_bounded(tmp_p
     assert steps == ["64", "128", "192", "256"]  # the blown try's rows are gone
 
 
+def test_a_run_from_python_that_blows_up_at_the_start_saves_its_bound_in_its_config(tmp_path):
+    """No command line to add the bound to: the saved config holds it, which a resume reads."""
+    job = tmp_path / "run"
+    run(compose_config("train", [*BLOWN, "frames=128"]), job, None)
+    saved = checkpoint.load(job)
+    assert saved["overrides"] is None and saved["config"]["algo"]["loc_bound"] == 5
+    assert saved["config"]["algo"]["init_action_gain"] == 30.0 and saved["frames"] == 128
+
+
 def test_an_unbounded_mean_that_blows_up_later_goes_on_bounded_from_the_last_checkpoint(tmp_path, capsys):
     job = tmp_path / "run"
     first = [*BLOWN, "frames=64", "algo.loc_bound=5"]  # bounded: a checkpoint whose unbounded mean is ~23
